@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.21)
+project(curvesmooth VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(CURVESMOOTH_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
+option(CURVESMOOTH_BUILD_TOOLS "Build the command-line tool and benchmarks" ON)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Sources listed by hand: one concept per file (see STYLE.md).
+add_library(curvesmooth
+  src/options.cpp
+  src/smooth.cpp
+  src/adaptive_loop.cpp
+  src/uniform_solve.cpp
+  src/front/mask_boundary.cpp
+  src/render/rasterize_mesh.cpp
+  src/geometry/rings.cpp
+  src/mesh/flat_mesh.cpp
+  src/mesh/triangulation.cpp
+  src/level_set/signed_distance.cpp
+  src/level_set/energy.cpp
+  src/level_set/zero_contour.cpp
+  src/level_set/explicit_flow.cpp
+  src/level_set/lagged_flow.cpp
+  src/level_set/reinitialize.cpp
+)
+add_library(curvesmooth::curvesmooth ALIAS curvesmooth)
+target_compile_features(curvesmooth PUBLIC cxx_std_17)
+set_target_properties(curvesmooth PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
+target_include_directories(curvesmooth
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(curvesmooth
+  PUBLIC opencv_core opencv_imgproc
+  PRIVATE CGAL::CGAL Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_options(curvesmooth PRIVATE -Wall -Wextra -Wpedantic)
+
+# Synthetic noisy shapes for the tests and benchmarks (not installed).
+add_library(curvesmooth_synthetic STATIC src/synthetic/noisy_shapes.cpp)
+target_link_libraries(curvesmooth_synthetic PUBLIC curvesmooth)
+target_include_directories(curvesmooth_synthetic PUBLIC ${PROJECT_SOURCE_DIR}/src)
+
+if(CURVESMOOTH_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(CURVESMOOTH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

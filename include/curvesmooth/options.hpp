@@ -1,0 +1,53 @@
+#pragma once
+
+namespace curvesmooth {
+
+/// How the level-set flow is integrated in pseudo-time (SPEC.md section 3).
+enum class Scheme {
+  Fast,   // semi-implicit lagged diffusivity, large steps, Eigen sparse Cholesky (our default)
+  Paper,  // the paper's forward-Euler finite-volume step, dt = 1e-6; the reference
+};
+
+/// Which mesh the flow is solved on (SPEC.md section 5).
+enum class MeshMode {
+  Adaptive,  // SOLVE -> SIZING -> MODIFY -> REFINE until the energy converges
+  Uniform,   // one near-uniform mesh of size `h`, as in the paper's uniform tables
+};
+
+/// Every knob of the smoother. Lengths are normalized (longer image side = 1, SPEC.md section 2)
+/// unless the name ends in _px.
+struct Options {
+  // --- strength ---
+  double lambda = 0.0;     // fidelity weight, normalized units; when <= 0 it comes from radius_px
+  double radius_px = 4.0;  // blobs thinner than about this radius (pixels) vanish: lambda = 2 / (R * p)
+  double eps = 1e-6;       // regularizes |grad phi| and |phi - psi0| (SPEC.md section 2)
+
+  // --- solver ---
+  Scheme scheme = Scheme::Fast;
+  double paper_dt = 1e-6;        // forward-Euler step of Scheme::Paper
+  int reinit_every = 1000;       // Scheme::Paper: re-initialize phi to a signed distance every N steps (0 = never)
+  double steady_window = 0.0;    // pseudo-time window of the steady-state test; 0 = automatic
+  double steady_tol = 1e-4;      // steady when the relative energy change over one window is below this
+  long max_steps = 2000000;      // step cap of one solve
+
+  // --- mesh ---
+  MeshMode mesh = MeshMode::Adaptive;
+  double h = 0.0;                // uniform mode: mesh size; 0 = one pixel
+  double h0 = 1.0 / 32.0;        // adaptive mode: size of the initial coarse mesh
+  double band_factor = 3.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4)
+  double gradation = 1.4;        // largest size ratio allowed along an edge (H-correction)
+  double min_size_px = 0.5;      // adaptive mode: never refine below this size (pixels)
+  double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
+  int max_cycles = 10;           // adaptive mode: cycle cap
+};
+
+/// lambda in normalized units for an image of the given size: options.lambda when > 0,
+/// else 2 / (radius_px * p) with pixel size p = 1 / max(width, height).
+/// \throw InvalidInput when lambda and radius are both unusable (NaN, infinite, or <= 0).
+double effective_lambda(const Options& options, int width, int height);
+
+/// Checks every option's range; the message names the option and its value.
+/// \throw InvalidInput on the first bad option.
+void validate(const Options& options);
+
+}  // namespace curvesmooth

@@ -1,0 +1,57 @@
+#pragma once
+#include <curvesmooth/geometry.hpp>
+#include <curvesmooth/options.hpp>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace curvesmooth {
+
+/// Why the adaptive loop stopped (none of these is an error).
+enum class StopReason {
+  Converged,   // relative energy change between cycles below energy_rel_tol
+  MinSize,     // the next cycle would refine below min_size_px
+  MaxCycles,   // cycle cap reached
+  UniformMesh, // uniform mode: one solve, no loop
+  Trivial,     // nothing to smooth (empty or full mask)
+};
+
+/// One SOLVE on one mesh: the paper's table columns and more.
+struct CycleStats {
+  int vertices = 0;
+  int triangles = 0;
+  double min_size = 0.0;       // smallest vertex size (normalized)
+  double min_angle_deg = 0.0;  // smallest triangle angle
+  double energy = 0.0;         // E(phi) at the end of the solve
+  long steps = 0;              // solver steps
+  double pseudo_time = 0.0;    // pseudo-time reached
+  bool steady = false;         // the steady-state test passed (false = step cap)
+  double solve_seconds = 0.0;
+  double remesh_seconds = 0.0; // building this cycle's mesh (sizing, refinement, transfer)
+};
+
+struct SmoothReport {
+  StopReason stop = StopReason::Converged;
+  double lambda = 0.0;   // normalized units
+  double energy = 0.0;   // final energy, normalized units
+  double seconds = 0.0;  // wall time of the whole smoothing
+  int vertices = 0;      // vertices of the final mesh
+  std::vector<CycleStats> cycles;
+};
+
+struct Result {
+  cv::Mat mask;                   // CV_8UC1, 255 where phi < 0 at the pixel centre
+  std::vector<Contour> contours;  // the smoothed zero level set, pixel coordinates
+  SmoothReport report;
+};
+
+/// Smooths the boundaries of a binary mask (non-zero = foreground).
+/// \pre mask is non-empty, single-channel, 8 or 16 bit unsigned.
+/// \throw InvalidInput for a bad mask or option.
+Result smooth(const cv::Mat& mask, const Options& options = {});
+
+/// Smooths closed curves given in pixel coordinates inside a width x height image.
+/// Inside is decided by the even-odd rule over all rings, so nesting and orientation do not matter.
+/// \throw InvalidInput for a ring with fewer than 3 points, non-finite coordinates or a bad size.
+Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options = {});
+
+}  // namespace curvesmooth

@@ -1,0 +1,55 @@
+#pragma once
+#include "mesh/flat_mesh.hpp"
+
+#include <curvesmooth/options.hpp>
+
+#include <vector>
+
+namespace curvesmooth {
+
+/// The problem one solve works on: the mesh, the data psi0 and the per-vertex fidelity weight.
+struct FlowProblem {
+  const FlatMesh& mesh;
+  const std::vector<double>& psi0;    // per vertex, signed distance to the input curve (negative inside)
+  const std::vector<double>& lambda;  // per vertex, normalized units
+  double eps = 1e-6;                  // regularization of |grad phi| and |phi - psi0| (SPEC.md section 2)
+};
+
+/// Settings of one solve to steady state.
+struct FlowSettings {
+  Scheme scheme = Scheme::Fast;
+  double paper_dt = 1e-6;     // Scheme::Paper forward-Euler step
+  int reinit_every = 1000;    // Scheme::Paper re-initialization period in steps (0 = never)
+  double fast_dt = 0.0;       // Scheme::Fast pseudo-time step; 0 = automatic (see lagged_flow.cpp)
+  double window = 0.0;        // steady-state window in pseudo-time; 0 = automatic (steady_window())
+  double tol = 1e-4;          // steady when |E(t) - E(t - window)| / E(t) < tol
+  long max_steps = 2000000;
+};
+
+/// How one solve ended.
+struct FlowResult {
+  long steps = 0;
+  double pseudo_time = 0.0;
+  double energy = 0.0;  // the paper's E(phi) at the end
+  double seconds = 0.0;
+  bool steady = false;  // false: stopped at the step cap
+};
+
+/// Default steady-state window: the time the curvature flow takes to move a curve by the critical
+/// radius scale 1/lambda, (1/lambda)^2 / 2, but at least 100 steps of the paper's dt.
+double steady_window(double lambda_max, double paper_dt);
+
+/// Evolves phi (per vertex, in place) to a steady state of the flow of SPEC.md section 2.
+/// \throw SolverError when the linear solve fails or phi becomes non-finite.
+FlowResult solve_flow(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings);
+
+/// The paper's explicit scheme (SPEC.md section 3); same contract as solve_flow.
+FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings);
+
+/// Semi-implicit lagged-diffusivity scheme with IRLS fidelity; same contract as solve_flow.
+FlowResult solve_lagged(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings);
+
+/// Replaces phi by the signed distance to its own zero level set, keeping the sign of phi.
+void reinitialize(const FlatMesh& mesh, std::vector<double>& phi);
+
+}  // namespace curvesmooth

@@ -1,0 +1,161 @@
+#include "level_set/zero_contour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace curvesmooth {
+
+namespace {
+
+bool is_inside(double phi) { return phi < 0.0; }
+
+// The crossing on edge (inside vertex a, outside vertex b): phi_a < 0 <= phi_b, t in (0, 1].
+Vec2 crossing(Vec2 pa, Vec2 pb, double phi_a, double phi_b) {
+  const double t = phi_a / (phi_a - phi_b);
+  return pa + t * (pb - pa);
+}
+
+// Walks every sign-changing triangle and calls emit(edge_from, edge_to) with the two crossed edges,
+// ordered so the inside lies on the left. An edge is given as its (inside, outside) vertex pair.
+template <class Emit>
+void for_each_zero_segment(const FlatMesh& mesh, const std::vector<double>& phi, Emit emit) {
+  for (const TriangleVertices& v : mesh.triangle) {
+    const bool in0 = is_inside(phi[v[0]]), in1 = is_inside(phi[v[1]]), in2 = is_inside(phi[v[2]]);
+    if (in0 == in1 && in1 == in2) continue;
+    // k = the vertex whose side differs from the other two; a, b, c counter-clockwise from it.
+    const int k = (in0 != in1 && in0 != in2) ? 0 : (in1 != in0 && in1 != in2) ? 1 : 2;
+    const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
+    // For a counter-clockwise triangle with a alone inside, crossing(ab) -> crossing(ca) has a on
+    // its left; when a is alone outside the segment runs the other way.
+    if (is_inside(phi[a]))
+      emit(a, b, a, c);
+    else
+      emit(c, a, b, a);
+  }
+}
+
+// Position along the rectangle's boundary, counter-clockwise from (0,0) (x-right, y-up sense).
+double boundary_parameter(Vec2 p, double w, double h) {
+  const double tol = 1e-12 * (w + h);
+  if (std::abs(p.y) <= tol) return std::clamp(p.x, 0.0, w);
+  if (std::abs(p.x - w) <= tol) return w + std::clamp(p.y, 0.0, h);
+  if (std::abs(p.y - h) <= tol) return w + h + (w - std::clamp(p.x, 0.0, w));
+  return 2.0 * w + h + (h - std::clamp(p.y, 0.0, h));
+}
+
+}  // namespace
+
+ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi) {
+  ZeroSegments segments;
+  for_each_zero_segment(mesh, phi, [&](int i0, int o0, int i1, int o1) {
+    // The first pair is written (inside, outside) or (outside, inside); normalize.
+    auto point = [&](int p, int q) {
+      return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q])
+                               : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p]);
+    };
+    segments.a.push_back(point(i0, o0));
+    segments.b.push_back(point(i1, o1));
+  });
+  return segments;
+}
+
+std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<double>& phi) {
+  // One node per crossed edge, keyed by its (inside, outside) vertex pair.
+  std::unordered_map<std::uint64_t, int> node_of_edge;
+  std::vector<Vec2> node_point;
+  std::vector<int> next, has_incoming;
+  auto node = [&](int p, int q) {
+    const int inside = is_inside(phi[p]) ? p : q, outside = is_inside(phi[p]) ? q : p;
+    const std::uint64_t key = (static_cast<std::uint64_t>(inside) << 32) | static_cast<std::uint32_t>(outside);
+    auto [it, added] = node_of_edge.emplace(key, static_cast<int>(node_point.size()));
+    if (added) {
+      node_point.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside]));
+      next.push_back(-1);
+      has_incoming.push_back(0);
+    }
+    return it->second;
+  };
+  for_each_zero_segment(mesh, phi, [&](int p0, int q0, int p1, int q1) {
+    const int from = node(p0, q0), to = node(p1, q1);
+    next[from] = to;
+    has_incoming[to] = 1;
+  });
+
+  const double w = mesh.width, h = mesh.height;
+  std::vector<Polyline> rings;
+  std::vector<char> used(node_point.size(), 0);
+
+  // Open chains start and end on the rectangle's sides; close them along the sides, counter-clockwise,
+  // from each chain's end to the nearest chain start, taking the corners passed on the way.
+  std::vector<std::pair<double, int>> starts;  // (boundary parameter, node)
+  for (int n = 0; n < static_cast<int>(node_point.size()); ++n)
+    if (!has_incoming[n]) starts.push_back({boundary_parameter(node_point[n], w, h), n});
+  std::sort(starts.begin(), starts.end());
+  const double perimeter = 2.0 * (w + h);
+  const double corner_parameter[4] = {0.0, w, w + h, 2.0 * w + h};
+  const Vec2 corner_point[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  for (const auto& [unused, first] : starts) {
+    if (used[first]) continue;
+    Polyline ring;
+    int chain = first;
+    while (!used[chain]) {
+      int n = chain;
+      int last = n;
+      while (n >= 0) {
+        used[n] = 1;
+        ring.push_back(node_point[n]);
+        last = n;
+        n = next[n];
+      }
+      const double s_end = boundary_parameter(node_point[last], w, h);
+      auto after = std::upper_bound(starts.begin(), starts.end(), std::make_pair(s_end, -1));
+      if (after == starts.end()) after = starts.begin();
+      const double s_next = after->first;
+      double span = s_next - s_end;
+      if (span < 0.0) span += perimeter;
+      // Collect corners by their offset, then add them sorted.
+      std::vector<std::pair<double, int>> passed;
+      for (int c = 0; c < 4; ++c) {
+        double offset = corner_parameter[c] - s_end;
+        if (offset <= 0.0) offset += perimeter;
+        if (offset < span) passed.push_back({offset, c});
+      }
+      std::sort(passed.begin(), passed.end());
+      for (const auto& corner : passed) ring.push_back(corner_point[corner.second]);
+      chain = after->second;
+    }
+    rings.push_back(std::move(ring));
+  }
+
+  // Closed cycles inside the domain.
+  for (int n0 = 0; n0 < static_cast<int>(node_point.size()); ++n0) {
+    if (used[n0]) continue;
+    Polyline ring;
+    for (int n = n0; n >= 0 && !used[n]; n = next[n]) {
+      used[n] = 1;
+      ring.push_back(node_point[n]);
+    }
+    rings.push_back(std::move(ring));
+  }
+
+  // No crossing on the sides but the sides themselves inside: the rectangle is an outer ring.
+  if (starts.empty() && !mesh.triangle.empty() && is_inside(phi[mesh.corner[0]]))
+    rings.push_back({corner_point[0], corner_point[1], corner_point[2], corner_point[3]});
+
+  // Tidy: drop repeated points (a crossing at a vertex with phi = 0 is shared by several edges).
+  std::vector<Polyline> tidy;
+  for (Polyline& ring : rings) {
+    Polyline out;
+    for (const Vec2& p : ring)
+      if (out.empty() || p.x != out.back().x || p.y != out.back().y) out.push_back(p);
+    while (out.size() > 1 && out.front().x == out.back().x && out.front().y == out.back().y) out.pop_back();
+    double twice_area = 0.0;
+    for (std::size_t k = 0; k < out.size(); ++k) twice_area += cross(out[k], out[(k + 1) % out.size()]);
+    if (out.size() >= 3 && twice_area != 0.0) tidy.push_back(std::move(out));
+  }
+  return tidy;
+}
+
+}  // namespace curvesmooth

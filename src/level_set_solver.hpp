@@ -1,0 +1,26 @@
+#pragma once
+#include "level_set/signed_distance.hpp"
+#include "mesh/flat_mesh.hpp"
+
+#include <curvesmooth/options.hpp>
+#include <curvesmooth/smooth.hpp>
+
+#include <vector>
+
+namespace curvesmooth {
+
+/// The final state of a level-set smoothing: mesh, phi on it, and the report.
+struct LevelSetSolution {
+  FlatMesh mesh;
+  std::vector<double> phi;   // per vertex
+  std::vector<double> psi0;  // per vertex
+  SmoothReport report;
+};
+
+/// Runs the smoothing of closed curves (normalized units) in [0, width] x [0, height]:
+/// uniform mesh or the adaptive loop, as options.mesh says. `pixel` is the pixel size in normalized
+/// units (the floor of mesh sizes). lambda is options' effective lambda, already resolved.
+LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
+                                 double lambda, const Options& options);
+
+}  // namespace curvesmooth

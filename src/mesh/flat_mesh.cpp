@@ -1,0 +1,90 @@
+#include "mesh/flat_mesh.hpp"
+
+#include <curvesmooth/errors.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace curvesmooth {
+
+FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
+                        std::vector<TriangleVertices> triangle) {
+  FlatMesh mesh;
+  mesh.width = width;
+  mesh.height = height;
+  mesh.point = std::move(point);
+  mesh.triangle = std::move(triangle);
+  const std::size_t nt = mesh.triangle.size();
+  mesh.area.resize(nt);
+  mesh.grad_hat.resize(nt);
+  mesh.dual_area.assign(mesh.point.size(), 0.0);
+
+  for (std::size_t t = 0; t < nt; ++t) {
+    TriangleVertices& v = mesh.triangle[t];
+    double twice_area = cross(mesh.point[v[1]] - mesh.point[v[0]], mesh.point[v[2]] - mesh.point[v[0]]);
+    if (twice_area < 0.0) {
+      std::swap(v[1], v[2]);
+      twice_area = -twice_area;
+    }
+    if (!(twice_area > 0.0))
+      throw SolverError("mesh has a degenerate triangle (" + std::to_string(t) + ")");
+    mesh.area[t] = 0.5 * twice_area;
+    // grad(hat_k) is the inward normal of the opposite edge divided by twice the area:
+    // rotate the opposite edge (k+1 -> k+2) by +90 degrees.
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 edge = mesh.point[v[(k + 2) % 3]] - mesh.point[v[(k + 1) % 3]];
+      mesh.grad_hat[t][k] = Vec2{-edge.y, edge.x} / twice_area;
+    }
+    for (int k = 0; k < 3; ++k) mesh.dual_area[v[k]] += mesh.area[t] / 3.0;
+  }
+
+  const Vec2 corners[4] = {{0, 0}, {width, 0}, {width, height}, {0, height}};
+  for (int c = 0; c < 4; ++c) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < mesh.point.size(); ++i) {
+      const double d = distance(mesh.point[i], corners[c]);
+      if (d < best) {
+        best = d;
+        mesh.corner[c] = static_cast<int>(i);
+      }
+    }
+  }
+  return mesh;
+}
+
+double min_angle_degrees(const FlatMesh& mesh) {
+  double smallest = 180.0;
+  for (const TriangleVertices& v : mesh.triangle) {
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 a = mesh.point[v[(k + 1) % 3]] - mesh.point[v[k]];
+      const Vec2 b = mesh.point[v[(k + 2) % 3]] - mesh.point[v[k]];
+      const double angle = std::atan2(std::abs(cross(a, b)), dot(a, b));
+      smallest = std::min(smallest, angle * 180.0 / M_PI);
+    }
+  }
+  return smallest;
+}
+
+std::vector<double> mean_edge_length(const FlatMesh& mesh) {
+  // Every interior edge is seen from two triangles and every boundary edge from one; counting
+  // each (triangle, edge) pair still gives a mean of edge lengths weighted the same at both ends.
+  std::vector<double> sum(mesh.point.size(), 0.0);
+  std::vector<int> count(mesh.point.size(), 0);
+  for (const TriangleVertices& v : mesh.triangle) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = v[k], b = v[(k + 1) % 3];
+      const double length = distance(mesh.point[a], mesh.point[b]);
+      sum[a] += length;
+      sum[b] += length;
+      ++count[a];
+      ++count[b];
+    }
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    if (count[i] > 0) sum[i] /= count[i];
+  return sum;
+}
+
+}  // namespace curvesmooth

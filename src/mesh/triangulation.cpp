@@ -1,0 +1,62 @@
+#include "mesh/triangulation.hpp"
+
+#include <curvesmooth/errors.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace curvesmooth {
+
+Delaunay uniform_triangulation(double width, double height, double h) {
+  if (!(width > 0.0 && height > 0.0 && h > 0.0))
+    throw InvalidInput("uniform mesh needs positive width, height and size, got h = " + std::to_string(h));
+  const double row_step = h * std::sqrt(3.0) / 2.0;
+  const int rows = std::max(1, static_cast<int>(std::ceil(height / row_step)));
+  const int columns = std::max(1, static_cast<int>(std::ceil(width / h)));
+  const double dy = height / rows;
+  const double dx = width / columns;
+
+  std::vector<std::pair<CgalPoint, VertexInfo>> points;
+  points.reserve(static_cast<std::size_t>(rows + 1) * (columns + 2));
+  for (int j = 0; j <= rows; ++j) {
+    const double y = (j == rows) ? height : j * dy;
+    const bool shifted = (j % 2 == 1) && j != 0 && j != rows;
+    if (shifted) {
+      // Odd rows sit half a step over; they still start and end on the sides.
+      points.push_back({CgalPoint(0.0, y), VertexInfo{-1, h}});
+      for (int i = 0; i < columns; ++i) points.push_back({CgalPoint((i + 0.5) * dx, y), VertexInfo{-1, h}});
+      points.push_back({CgalPoint(width, y), VertexInfo{-1, h}});
+    } else {
+      for (int i = 0; i <= columns; ++i) {
+        const double x = (i == columns) ? width : i * dx;
+        points.push_back({CgalPoint(x, y), VertexInfo{-1, h}});
+      }
+    }
+  }
+  Delaunay triangulation;
+  triangulation.insert(points.begin(), points.end());
+  return triangulation;
+}
+
+FlatMesh flatten(Delaunay& triangulation, double width, double height) {
+  std::vector<Vec2> point;
+  point.reserve(triangulation.number_of_vertices());
+  int next = 0;
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
+    v->info().index = next++;
+    point.push_back({v->point().x(), v->point().y()});
+  }
+  std::vector<TriangleVertices> triangle;
+  triangle.reserve(triangulation.number_of_faces());
+  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f)
+    triangle.push_back({f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index});
+  return make_flat_mesh(width, height, std::move(point), std::move(triangle));
+}
+
+FlatMesh uniform_flat_mesh(double width, double height, double h) {
+  Delaunay triangulation = uniform_triangulation(width, height, h);
+  return flatten(triangulation, width, height);
+}
+
+}  // namespace curvesmooth

@@ -1,0 +1,91 @@
+#include <curvesmooth/errors.hpp>
+#include <curvesmooth/smooth.hpp>
+
+#include "front/mask_boundary.hpp"
+#include "geometry/rings.hpp"
+#include "level_set/zero_contour.hpp"
+#include "level_set_solver.hpp"
+#include "render/rasterize_mesh.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace curvesmooth {
+
+namespace {
+
+Result trivial_result(const cv::Mat& binary, double lambda, bool full) {
+  Result result;
+  result.mask = binary.clone();
+  if (full) {
+    const double w = binary.cols, h = binary.rows;
+    result.contours.push_back(Contour{{{0, 0}, {w, 0}, {w, h}, {0, h}}, false, -1});
+  }
+  result.report.stop = StopReason::Trivial;
+  result.report.lambda = lambda;
+  return result;
+}
+
+Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int height, const Options& options,
+                         const cv::Mat* binary) {
+  const auto start = std::chrono::steady_clock::now();
+  const double lambda = effective_lambda(options, width, height);
+  const double pixel = 1.0 / std::max(width, height);
+  std::vector<Polyline> curves = curves_px;
+  for (Polyline& ring : curves)
+    for (Vec2& p : ring) p = pixel * p;
+
+  LevelSetSolution solution = solve_level_set(curves, width * pixel, height * pixel, pixel, lambda, options);
+  Result result;
+  result.mask = rasterize_phi(solution.mesh, solution.phi, width, height, pixel);
+  result.contours = nest_rings(zero_contour(solution.mesh, solution.phi), 1.0 / pixel);
+  result.report = std::move(solution.report);
+  result.report.lambda = lambda;
+  result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  (void)binary;
+  return result;
+}
+
+}  // namespace
+
+Result smooth(const cv::Mat& mask, const Options& options) {
+  validate(options);
+  if (mask.empty()) throw InvalidInput("mask is empty");
+  if (mask.channels() != 1 || (mask.depth() != CV_8U && mask.depth() != CV_16U))
+    throw InvalidInput("mask must be single-channel 8- or 16-bit unsigned, got " + std::to_string(mask.channels()) +
+                       " channel(s) of depth " + std::to_string(mask.depth()));
+  cv::Mat binary;
+  cv::compare(mask, 0, binary, cv::CMP_NE);  // 255 where foreground
+  const double lambda = effective_lambda(options, mask.cols, mask.rows);
+  const int foreground = cv::countNonZero(binary);
+  if (foreground == 0) return trivial_result(binary, lambda, false);
+  if (foreground == mask.cols * mask.rows) return trivial_result(binary, lambda, true);
+  return smooth_normalized(mask_boundary(binary), mask.cols, mask.rows, options, &binary);
+}
+
+Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
+  validate(options);
+  if (width <= 0 || height <= 0)
+    throw InvalidInput("image size must be positive, got " + std::to_string(width) + " x " + std::to_string(height));
+  std::vector<Polyline> curves;
+  for (const Ring& ring : rings) {
+    if (ring.size() < 3) throw InvalidInput("a closed curve needs at least 3 points, got " + std::to_string(ring.size()));
+    Polyline polyline;
+    for (const Point2& p : ring) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidInput("curve has a non-finite point");
+      polyline.push_back({p.x, p.y});
+    }
+    curves.push_back(std::move(polyline));
+  }
+  if (curves.empty()) {
+    cv::Mat empty(height, width, CV_8UC1, cv::Scalar(0));
+    return trivial_result(empty, effective_lambda(options, width, height), false);
+  }
+  return smooth_normalized(curves, width, height, options, nullptr);
+}
+
+}  // namespace curvesmooth

@@ -1,0 +1,58 @@
+#include "level_set/energy.hpp"
+#include "level_set/flow.hpp"
+#include "level_set_solver.hpp"
+#include "mesh/triangulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace curvesmooth {
+
+FlowSettings flow_settings(const Options& options) {
+  FlowSettings settings;
+  settings.scheme = options.scheme;
+  settings.paper_dt = options.paper_dt;
+  settings.reinit_every = options.reinit_every;
+  settings.window = options.steady_window;
+  settings.tol = options.steady_tol;
+  settings.max_steps = options.max_steps;
+  return settings;
+}
+
+CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, const std::vector<double>& lambda,
+                         std::vector<double>& phi, const Options& options) {
+  const FlowProblem problem{mesh, psi0, lambda, options.eps};
+  const FlowResult flow = solve_flow(problem, phi, flow_settings(options));
+  CycleStats stats;
+  stats.vertices = mesh.vertex_count();
+  stats.triangles = mesh.triangle_count();
+  const std::vector<double> size = mean_edge_length(mesh);
+  stats.min_size = size.empty() ? 0.0 : *std::min_element(size.begin(), size.end());
+  stats.min_angle_deg = min_angle_degrees(mesh);
+  stats.energy = flow.energy;
+  stats.steps = flow.steps;
+  stats.pseudo_time = flow.pseudo_time;
+  stats.steady = flow.steady;
+  stats.solve_seconds = flow.seconds;
+  return stats;
+}
+
+LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double height, double h, double lambda,
+                               const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  LevelSetSolution solution;
+  solution.mesh = uniform_flat_mesh(width, height, h);
+  solution.psi0 = psi.evaluate(solution.mesh.point);
+  const double remesh = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  solution.phi = solution.psi0;
+  const std::vector<double> lambda_field(solution.mesh.vertex_count(), lambda);
+  CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options);
+  stats.remesh_seconds = remesh;
+  solution.report.cycles.push_back(stats);
+  solution.report.stop = StopReason::UniformMesh;
+  solution.report.energy = stats.energy;
+  solution.report.vertices = stats.vertices;
+  return solution;
+}
+
+}  // namespace curvesmooth
