@@ -11,6 +11,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
 
 # Sources listed by hand: one concept per file (see STYLE.md).
 add_library(curvesmooth
@@ -23,12 +24,25 @@ add_library(curvesmooth
   src/geometry/rings.cpp
   src/mesh/flat_mesh.cpp
   src/mesh/triangulation.cpp
+  src/mesh/sizing.cpp
+  src/mesh/refine.cpp
+  src/level_set/transfer.cpp
   src/level_set/signed_distance.cpp
   src/level_set/energy.cpp
   src/level_set/zero_contour.cpp
   src/level_set/explicit_flow.cpp
   src/level_set/lagged_flow.cpp
+  src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
+  src/front/threshold.cpp
+  src/render/rasterize_contours.cpp
+  src/render/overlay.cpp
+  src/geometry/simplify.cpp
+  src/io/contours_json.cpp
+  src/io/contours_svg.cpp
+  src/io/contours_geojson.cpp
+  src/io/stats_json.cpp
+  src/io/atomic_write.cpp
 )
 add_library(curvesmooth::curvesmooth ALIAS curvesmooth)
 target_compile_features(curvesmooth PUBLIC cxx_std_17)
@@ -40,6 +54,8 @@ target_link_libraries(curvesmooth
   PUBLIC opencv_core opencv_imgproc
   PRIVATE CGAL::CGAL Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(curvesmooth PRIVATE -Wall -Wextra -Wpedantic)
+# Header-only and used in src/io only: kept out of the exported link interface.
+target_link_libraries(curvesmooth PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # Synthetic noisy shapes for the tests and benchmarks (not installed).
 add_library(curvesmooth_synthetic STATIC src/synthetic/noisy_shapes.cpp)

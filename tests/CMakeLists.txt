@@ -6,7 +6,9 @@ add_executable(curvesmooth_tests
   flat_mesh_test.cpp
   signed_distance_test.cpp
   mask_boundary_test.cpp
+  adaptive_test.cpp
   energy_test.cpp
+  zero_contour_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)

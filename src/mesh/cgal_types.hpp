@@ -5,12 +5,15 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <limits>
+
 namespace curvesmooth {
 
 /// Per-vertex data carried by the triangulation.
 struct VertexInfo {
   int index = -1;     // position in the FlatMesh arrays after flatten()
   double size = 0.0;  // target edge length at this vertex (adaptive loop)
+  double psi0 = std::numeric_limits<double>::quiet_NaN();  // exact signed distance; NaN = not yet computed
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace curvesmooth {
@@ -24,13 +25,13 @@ Delaunay uniform_triangulation(double width, double height, double h) {
     const bool shifted = (j % 2 == 1) && j != 0 && j != rows;
     if (shifted) {
       // Odd rows sit half a step over; they still start and end on the sides.
-      points.push_back({CgalPoint(0.0, y), VertexInfo{-1, h}});
-      for (int i = 0; i < columns; ++i) points.push_back({CgalPoint((i + 0.5) * dx, y), VertexInfo{-1, h}});
-      points.push_back({CgalPoint(width, y), VertexInfo{-1, h}});
+      points.push_back({CgalPoint(0.0, y), VertexInfo{-1, h, std::numeric_limits<double>::quiet_NaN()}});
+      for (int i = 0; i < columns; ++i) points.push_back({CgalPoint((i + 0.5) * dx, y), VertexInfo{-1, h, std::numeric_limits<double>::quiet_NaN()}});
+      points.push_back({CgalPoint(width, y), VertexInfo{-1, h, std::numeric_limits<double>::quiet_NaN()}});
     } else {
       for (int i = 0; i <= columns; ++i) {
         const double x = (i == columns) ? width : i * dx;
-        points.push_back({CgalPoint(x, y), VertexInfo{-1, h}});
+        points.push_back({CgalPoint(x, y), VertexInfo{-1, h, std::numeric_limits<double>::quiet_NaN()}});
       }
     }
   }

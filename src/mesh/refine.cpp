@@ -1,0 +1,164 @@
+#include "mesh/refine.hpp"
+
+#include "mesh/sizing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace curvesmooth {
+
+namespace {
+
+using VertexHandle = Delaunay::Vertex_handle;
+
+double edge_length(VertexHandle a, VertexHandle b) {
+  const double dx = a->point().x() - b->point().x(), dy = a->point().y() - b->point().y();
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+double normalized(VertexHandle a, VertexHandle b) {
+  return normalized_length(edge_length(a, b), a->info().size, b->info().size);
+}
+
+struct Side {
+  double width, height;
+  bool on_boundary(const CgalPoint& p) const {
+    return p.x() == 0.0 || p.y() == 0.0 || p.x() == width || p.y() == height;
+  }
+  bool is_corner(const CgalPoint& p) const {
+    return (p.x() == 0.0 || p.x() == width) && (p.y() == 0.0 || p.y() == height);
+  }
+};
+
+// One pass of midpoint splits of every too-long edge; returns how many were split.
+int split_long_edges(Delaunay& triangulation) {
+  std::vector<std::pair<CgalPoint, double>> midpoints;
+  for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
+    const VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
+    const VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
+    if (normalized(a, b) <= std::sqrt(2.0)) continue;
+    const CgalPoint mid(0.5 * (a->point().x() + b->point().x()), 0.5 * (a->point().y() + b->point().y()));
+    midpoints.push_back({mid, 0.5 * (a->info().size + b->info().size)});
+  }
+  int splits = 0;
+  for (const auto& [point, size] : midpoints) {
+    const std::size_t before = triangulation.number_of_vertices();
+    const VertexHandle v = triangulation.insert(point);
+    if (triangulation.number_of_vertices() == before) continue;  // coincided with an existing vertex
+    v->info().size = size;
+    v->info().psi0 = std::numeric_limits<double>::quiet_NaN();
+    ++splits;
+  }
+  return splits;
+}
+
+// One pass of contractions: for each too-short edge (shortest first) remove one end, never a corner,
+// and leave the neighbourhood of a removed vertex alone until the next pass so removals don't pile up.
+int contract_short_edges(Delaunay& triangulation, const Side& side) {
+  int index = 0;
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+    v->info().index = index++;
+  std::vector<std::pair<double, std::pair<VertexHandle, VertexHandle>>> short_edges;
+  for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
+    const VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
+    const VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
+    const double length = normalized(a, b);
+    if (length < 1.0 / std::sqrt(2.0)) short_edges.push_back({length, {a, b}});
+  }
+  std::sort(short_edges.begin(), short_edges.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<char> touched(index, 0);
+  std::vector<VertexHandle> doomed;
+  for (const auto& item : short_edges) {
+    VertexHandle a = item.second.first, b = item.second.second;
+    if (touched[a->info().index] || touched[b->info().index]) continue;
+    // Keep the finer vertex: remove the one asking for the coarser size, unless it is a corner or
+    // it is on a side and the other is not (the sides must keep their vertices where they are).
+    if (a->info().size < b->info().size) std::swap(a, b);  // a = candidate to remove
+    const bool a_fixed = side.is_corner(a->point()) ||
+                         (side.on_boundary(a->point()) && !side.on_boundary(b->point()));
+    const bool b_fixed = side.is_corner(b->point()) ||
+                         (side.on_boundary(b->point()) && !side.on_boundary(a->point()));
+    if (a_fixed && b_fixed) continue;
+    if (a_fixed) std::swap(a, b);
+    doomed.push_back(a);
+    touched[a->info().index] = touched[b->info().index] = 1;
+    auto circulator = triangulation.incident_vertices(a), done = circulator;
+    do {
+      if (!triangulation.is_infinite(circulator)) touched[circulator->info().index] = 1;
+    } while (++circulator != done);
+  }
+  for (VertexHandle v : doomed) triangulation.remove(v);
+  return static_cast<int>(doomed.size());
+}
+
+// Moves each interior vertex part of the way to the centroid of its neighbours (Laplacian smoothing),
+// a move Delaunay keeps valid; side vertices stay where they are.
+int smooth_points(Delaunay& triangulation, const Side& side, int iterations) {
+  int moves = 0;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    std::vector<std::pair<VertexHandle, CgalPoint>> targets;
+    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
+      if (side.on_boundary(v->point())) continue;
+      double sx = 0.0, sy = 0.0, weight = 0.0;
+      auto circulator = triangulation.incident_vertices(v), done = circulator;
+      do {
+        if (triangulation.is_infinite(circulator)) continue;
+        // Weighting neighbours by 1/size keeps a graded mesh graded: fine neighbours pull harder.
+        const double w = 1.0 / circulator->info().size;
+        sx += w * circulator->point().x();
+        sy += w * circulator->point().y();
+        weight += w;
+      } while (++circulator != done);
+      if (weight <= 0.0) continue;
+      const double relax = 0.5;
+      const double x = v->point().x() + relax * (sx / weight - v->point().x());
+      const double y = v->point().y() + relax * (sy / weight - v->point().y());
+      if (x <= 0.0 || y <= 0.0 || x >= side.width || y >= side.height) continue;
+      targets.push_back({v, CgalPoint(x, y)});
+    }
+    for (const auto& [v, p] : targets) {
+      const VertexHandle moved = triangulation.move_if_no_collision(v, p);
+      if (moved == v) {
+        v->info().psi0 = std::numeric_limits<double>::quiet_NaN();
+        ++moves;
+      }
+    }
+  }
+  return moves;
+}
+
+}  // namespace
+
+RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height, int max_passes,
+                            int smoothing_iterations) {
+  const Side side{width, height};
+  RefineStats stats;
+  for (int pass = 0; pass < max_passes; ++pass) {
+    ++stats.passes;
+    const int splits = split_long_edges(triangulation);
+    stats.splits += splits;
+    if (splits > 0) continue;  // split until nothing is too long, then contract
+    const int removals = contract_short_edges(triangulation, side);
+    stats.removals += removals;
+    if (removals == 0) break;
+  }
+  stats.moves = smooth_points(triangulation, side, smoothing_iterations);
+  return stats;
+}
+
+double conforming_edge_fraction(const Delaunay& triangulation) {
+  long good = 0, total = 0;
+  for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
+    const VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
+    const VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
+    const double length = normalized(a, b);
+    ++total;
+    if (length >= 1.0 / std::sqrt(2.0) && length <= std::sqrt(2.0)) ++good;
+  }
+  return total > 0 ? static_cast<double>(good) / total : 1.0;
+}
+
+}  // namespace curvesmooth

@@ -1,0 +1,51 @@
+#include "mesh/sizing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace curvesmooth {
+
+double halve_sizes_in_band(std::vector<double>& size, const std::vector<double>& phi, double band_factor,
+                           double min_size) {
+  double finest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < size.size(); ++i) {
+    if (std::abs(phi[i]) >= band_factor * size[i]) continue;
+    finest = std::min(finest, size[i]);
+    size[i] = std::min(size[i], std::max(0.5 * size[i], min_size));
+  }
+  return finest;
+}
+
+void limit_gradation(const FlatMesh& mesh, std::vector<double>& size, double gradation) {
+  const double slope = gradation - 1.0;
+  // Unique edges (i < j) with their lengths, once.
+  std::vector<std::pair<int, int>> edge;
+  edge.reserve(3 * mesh.triangle.size());
+  for (const TriangleVertices& v : mesh.triangle)
+    for (int k = 0; k < 3; ++k) edge.push_back({std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3])});
+  std::sort(edge.begin(), edge.end());
+  edge.erase(std::unique(edge.begin(), edge.end()), edge.end());
+  std::vector<double> length(edge.size());
+  for (std::size_t e = 0; e < edge.size(); ++e) length[e] = distance(mesh.point[edge[e].first], mesh.point[edge[e].second]);
+
+  // Sweeps in both directions until stable; the bound only guards against a pathological mesh.
+  for (int sweep = 0; sweep < 1000; ++sweep) {
+    bool changed = false;
+    for (std::size_t e = 0; e < edge.size(); ++e) {
+      const int i = edge[e].first, j = edge[e].second;
+      const double cap_j = size[i] + slope * length[e];
+      const double cap_i = size[j] + slope * length[e];
+      if (size[j] > cap_j * (1.0 + 1e-12)) size[j] = cap_j, changed = true;
+      if (size[i] > cap_i * (1.0 + 1e-12)) size[i] = cap_i, changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
+double normalized_length(double length, double size_a, double size_b) {
+  if (std::abs(size_b - size_a) <= 1e-9 * (size_a + size_b)) return 2.0 * length / (size_a + size_b);
+  return length * std::log(size_b / size_a) / (size_b - size_a);
+}
+
+}  // namespace curvesmooth

@@ -1,0 +1,24 @@
+#pragma once
+#include "mesh/flat_mesh.hpp"
+
+#include <vector>
+
+namespace curvesmooth {
+
+/// SIZING (SPEC.md section 5): vertices with |phi| < band_factor * h keep half their size h, but
+/// never less than min_size. Returns the smallest size found in the band before halving
+/// (+infinity when the band is empty), so the caller can tell when the band is at the floor.
+/// \pre size and phi are per vertex.
+double halve_sizes_in_band(std::vector<double>& size, const std::vector<double>& phi, double band_factor,
+                        double min_size);
+
+/// MODIFY: H-correction (Borouchaki, Hecht, Frey 1998). Along every edge of length L the size may
+/// grow at most linearly, h_j <= h_i + (gradation - 1) * L, so neighbours' sizes differ by at most
+/// the gradation factor for edges of about unit normalized length. Sweeps until nothing changes.
+void limit_gradation(const FlatMesh& mesh, std::vector<double>& size, double gradation);
+
+/// Edge length measured in units of a size that varies linearly from size_a to size_b along it:
+/// L * ln(size_b / size_a) / (size_b - size_a), and L / size_a when the sizes are equal.
+double normalized_length(double length, double size_a, double size_b);
+
+}  // namespace curvesmooth

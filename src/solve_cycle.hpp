@@ -1,0 +1,23 @@
+#pragma once
+#include "level_set/flow.hpp"
+#include "level_set_solver.hpp"
+
+namespace curvesmooth {
+
+/// The solver settings the options ask for.
+FlowSettings flow_settings(const Options& options);
+
+/// SOLVE on one mesh: evolves phi to a steady state and fills the cycle's statistics
+/// (remesh_seconds is left for the caller).
+CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, const std::vector<double>& lambda,
+                         std::vector<double>& phi, const Options& options);
+
+/// The paper's "uniform" mode: one solve on a near-uniform mesh of size h.
+LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double height, double h, double lambda,
+                               const Options& options);
+
+/// The adaptive loop SOLVE -> SIZING -> MODIFY -> REFINE (SPEC.md section 5).
+LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
+                                const Options& options);
+
+}  // namespace curvesmooth

@@ -1,0 +1,176 @@
+#include "level_set/energy.hpp"
+#include "level_set/signed_distance.hpp"
+#include "level_set/transfer.hpp"
+#include "level_set/zero_contour.hpp"
+#include "mesh/refine.hpp"
+#include "mesh/sizing.hpp"
+#include "mesh/triangulation.hpp"
+#include "solve_cycle.hpp"
+#include "synthetic/noisy_shapes.hpp"
+
+#include <curvesmooth/smooth.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+using namespace curvesmooth;
+
+namespace {
+// A band of fine sizes around a circle, graded outwards: the kind of field the loop produces.
+void set_band_sizes(Delaunay& triangulation, Vec2 centre, double r, double fine, double coarse, double gradation) {
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
+    const double d = std::abs(distance({v->point().x(), v->point().y()}, centre) - r);
+    v->info().size = std::min(coarse, fine + (gradation - 1.0) * std::max(0.0, d - 3.0 * fine));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a refined mesh conforms to its sizing and keeps its quality and its rectangle", "[adaptive][mesh]") {
+  const double w = 1.0, h = 0.8;
+  Delaunay triangulation = uniform_triangulation(w, h, 1.0 / 16.0);
+  set_band_sizes(triangulation, {0.5, 0.4}, 0.25, 0.005, 1.0 / 16.0, 1.4);
+  const RefineStats stats = refine_to_sizes(triangulation, w, h);
+  CHECK(stats.splits > 0);
+  CHECK(conforming_edge_fraction(triangulation) >= 0.90);  // the bar for a size-conforming mesh
+  const FlatMesh mesh = flatten(triangulation, w, h);
+  CHECK(min_angle_degrees(mesh) > 20.0);  // Delaunay of well-spread points; the stated bound
+  double total = 0.0;
+  for (double a : mesh.area) {
+    CHECK(a > 0.0);
+    total += a;
+  }
+  CHECK(total == Approx(w * h).epsilon(1e-12));  // the hull is still exactly the rectangle
+  for (int c = 0; c < 4; ++c) {
+    const Vec2 corner = mesh.point[mesh.corner[c]];
+    CHECK((corner.x == 0.0 || corner.x == w));
+    CHECK((corner.y == 0.0 || corner.y == h));
+  }
+  for (const Vec2& p : mesh.point) CHECK((p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h));
+}
+
+TEST_CASE("P1 transfer is exact for linear fields", "[adaptive][transfer][identity]") {
+  Delaunay old_triangulation = uniform_triangulation(1.0, 1.0, 0.1);
+  const FlatMesh old_mesh = flatten(old_triangulation, 1.0, 1.0);
+  auto linear = [](Vec2 p) { return 0.25 + 1.5 * p.x - 0.75 * p.y; };
+  std::vector<double> old_values;
+  for (const Vec2& p : old_mesh.point) old_values.push_back(linear(p));
+  Delaunay refined = old_triangulation;
+  set_band_sizes(refined, {0.5, 0.5}, 0.3, 0.01, 0.1, 1.4);
+  refine_to_sizes(refined, 1.0, 1.0);
+  const FlatMesh mesh = flatten(refined, 1.0, 1.0);
+  const std::vector<double> values = transfer_p1(old_triangulation, old_values, mesh.point);
+  for (int i = 0; i < mesh.vertex_count(); ++i) CHECK(values[i] == Approx(linear(mesh.point[i])).margin(1e-12));
+}
+
+TEST_CASE("H-correction bounds the growth of sizes along every edge", "[adaptive][sizing]") {
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, 0.05);
+  std::vector<double> size(mesh.vertex_count(), 0.05);
+  size[mesh.corner[0]] = 0.001;
+  limit_gradation(mesh, size, 1.3);
+  for (const TriangleVertices& v : mesh.triangle)
+    for (int k = 0; k < 3; ++k) {
+      const int a = v[k], b = v[(k + 1) % 3];
+      const double length = distance(mesh.point[a], mesh.point[b]);
+      CHECK(size[b] <= size[a] + 0.3 * length + 1e-12);
+    }
+}
+
+TEST_CASE("the adaptive loop resolves the curve at the finest size and keeps psi0 exact", "[adaptive][loop]") {
+  const Vec2 centre{0.5, 0.5};
+  const Polyline noisy = synthetic::radial_noise(synthetic::circle(centre, 0.3, 300), centre, 0.01, 7);
+  const SignedDistance psi({noisy});
+  Options options;
+  options.min_size_px = 1.0;
+  const double pixel = 1.0 / 128.0;
+  const LevelSetSolution solution = solve_adaptive(psi, 1.0, 1.0, pixel, 20.0, options);
+  REQUIRE(solution.report.cycles.size() >= 2);
+  // psi0 at every vertex of the final, refined mesh is the exact distance (never interpolated).
+  for (int i = 0; i < solution.mesh.vertex_count(); ++i) CHECK(solution.psi0[i] == psi(solution.mesh.point[i]));
+  // Every triangle the zero level set crosses is of the finest size class: its longest edge is
+  // within sqrt(2) (the split threshold) of the minimum size, with gradation slack of one class.
+  const double finest = options.min_size_px * pixel;
+  int crossed = 0;
+  for (const TriangleVertices& v : solution.mesh.triangle) {
+    const double f0 = solution.phi[v[0]], f1 = solution.phi[v[1]], f2 = solution.phi[v[2]];
+    const bool mixed = !((f0 < 0) == (f1 < 0) && (f1 < 0) == (f2 < 0));
+    if (!mixed) continue;
+    ++crossed;
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, distance(solution.mesh.point[v[k]], solution.mesh.point[v[(k + 1) % 3]]));
+    CHECK(longest <= 2.0 * std::sqrt(2.0) * finest);
+  }
+  CHECK(crossed > 0);
+  // Rings of the result are closed by construction; there must be exactly one (a smoothed circle).
+  CHECK(zero_contour(solution.mesh, solution.phi).size() == 1);
+}
+
+TEST_CASE("adaptive meshes reach the fine uniform energy with far fewer vertices", "[adaptive][convergence]") {
+  const Vec2 centre{0.5, 0.5};
+  struct Case {
+    const char* name;
+    Polyline curve;
+    double lambda;
+  };
+  const Case cases[] = {
+      {"noisy circle", synthetic::radial_noise(synthetic::circle(centre, 0.3, 400), centre, 0.01, 7), 20.0},
+      {"noisy rectangle",
+       synthetic::radial_noise(synthetic::polygon({{0.15, 0.25}, {0.85, 0.25}, {0.85, 0.75}, {0.15, 0.75}}, 100),
+                               centre, 0.01, 11),
+       20.0},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const SignedDistance psi({c.curve});
+    Options options;
+    const double finest_h = 0.00625;
+    options.min_size_px = 1.0;
+    const LevelSetSolution uniform = solve_uniform(psi, 1.0, 1.0, finest_h, c.lambda, options);
+    const LevelSetSolution adaptive = solve_adaptive(psi, 1.0, 1.0, finest_h, c.lambda, options);
+    const auto& cycles = adaptive.report.cycles;
+    REQUIRE(cycles.size() >= 2);
+    // The problem is convex; on a finer mesh its discrete minimum can only go down to the
+    // continuous one, so each refinement lowers the energy, up to the 0.5 % at which we compare.
+    for (std::size_t k = 1; k < cycles.size(); ++k) CHECK(cycles[k].energy <= cycles[k - 1].energy * 1.005);
+    const double uniform_energy = uniform.report.energy;
+    CHECK(adaptive.report.energy <= uniform_energy * 1.005);
+    CHECK(adaptive.report.vertices <= uniform.report.vertices / 4);
+  }
+}
+
+TEST_CASE("topology changes: near disks merge, a small blob vanishes, a pinhole closes", "[adaptive][topology]") {
+  const int size = 128;
+  Options options;
+  options.radius_px = 8.0;  // blobs thinner than about 8 px vanish (lambda = 2 / (R p))
+  SECTION("two disks closer than the smoothing scale merge") {
+    cv::Mat mask(size, size, CV_8UC1, cv::Scalar(0));
+    cv::circle(mask, {44, 64}, 20, cv::Scalar(255), cv::FILLED);
+    cv::circle(mask, {84, 64}, 20, cv::Scalar(255), cv::FILLED);  // 40 px apart: they overlap into a waist
+    cv::rectangle(mask, cv::Rect(60, 50, 8, 28), cv::Scalar(0), cv::FILLED);  // a 8-px gap between them
+    const Result result = smooth(mask, options);
+    int outer = 0;
+    for (const Contour& c : result.contours) outer += c.hole ? 0 : 1;
+    CHECK(outer == 1);
+  }
+  SECTION("a blob below the scale vanishes while a large one stays") {
+    cv::Mat mask(size, size, CV_8UC1, cv::Scalar(0));
+    cv::circle(mask, {40, 64}, 25, cv::Scalar(255), cv::FILLED);
+    cv::circle(mask, {100, 64}, 4, cv::Scalar(255), cv::FILLED);  // radius 4 < 8: removed
+    const Result result = smooth(mask, options);
+    CHECK(result.contours.size() == 1);
+    CHECK(result.mask.at<unsigned char>(64, 100) == 0);
+    CHECK(result.mask.at<unsigned char>(64, 40) == 255);
+  }
+  SECTION("a pinhole closes") {
+    cv::Mat mask(size, size, CV_8UC1, cv::Scalar(0));
+    cv::circle(mask, {64, 64}, 40, cv::Scalar(255), cv::FILLED);
+    cv::circle(mask, {64, 64}, 2, cv::Scalar(0), cv::FILLED);
+    const Result result = smooth(mask, options);
+    CHECK(result.contours.size() == 1);
+    CHECK(result.mask.at<unsigned char>(64, 64) == 255);
+  }
+}
