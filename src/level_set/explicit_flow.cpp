@@ -1,5 +1,6 @@
 #include "level_set/energy.hpp"
 #include "level_set/flow.hpp"
+#include "level_set/primal_dual_flow.hpp"
 #include "level_set/steady_state.hpp"
 
 #include <curvesmooth/errors.hpp>
@@ -67,7 +68,7 @@ FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, 
 
 FlowResult solve_flow(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings) {
   if (settings.scheme == Scheme::Paper) return solve_explicit(problem, phi, settings);
-  return solve_lagged(problem, phi, settings);
+  return solve_primal_dual(problem, phi, settings);
 }
 
 }  // namespace curvesmooth
