@@ -1,0 +1,10 @@
+#pragma once
+// Umbrella header: the whole public API of curvesmooth.
+#include <curvesmooth/errors.hpp>
+#include <curvesmooth/export.hpp>
+#include <curvesmooth/geometry.hpp>
+#include <curvesmooth/options.hpp>
+#include <curvesmooth/render.hpp>
+#include <curvesmooth/simplify.hpp>
+#include <curvesmooth/smooth.hpp>
+#include <curvesmooth/threshold.hpp>

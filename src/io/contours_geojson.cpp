@@ -1,0 +1,48 @@
+#include <curvesmooth/export.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+namespace curvesmooth {
+
+namespace {
+
+// A closed GeoJSON linear ring with the wanted orientation (shoelace sign as written).
+nlohmann::ordered_json linear_ring(const Ring& ring, bool counter_clockwise) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  const bool reverse = (signed_area(ring) > 0.0) != counter_clockwise;
+  const std::size_t n = ring.size();
+  for (std::size_t k = 0; k <= n; ++k) {
+    const Point2& p = ring[reverse ? (n - k % n) % n : k % n];
+    out.push_back({p.x, p.y});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string contours_to_geojson(const std::vector<Contour>& contours) {
+  const std::size_t count = contours.size();
+  std::vector<std::vector<std::size_t>> holes(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const int parent = contours[k].parent;
+    if (contours[k].hole && parent >= 0 && parent < static_cast<int>(count) && !contours[parent].hole)
+      holes[parent].push_back(k);
+  }
+  nlohmann::ordered_json features = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < count; ++k) {
+    if (contours[k].hole || contours[k].points.size() < 3) continue;
+    nlohmann::ordered_json rings = nlohmann::ordered_json::array();
+    rings.push_back(linear_ring(contours[k].points, true));
+    for (std::size_t hole : holes[k])
+      if (contours[hole].points.size() >= 3) rings.push_back(linear_ring(contours[hole].points, false));
+    features.push_back({{"type", "Feature"},
+                        {"properties", {{"contour", k}}},
+                        {"geometry", {{"type", "Polygon"}, {"coordinates", std::move(rings)}}}});
+  }
+  const nlohmann::ordered_json document{{"type", "FeatureCollection"}, {"features", std::move(features)}};
+  return document.dump() + "\n";
+}
+
+}  // namespace curvesmooth

@@ -1,0 +1,63 @@
+#include <curvesmooth/export.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace curvesmooth {
+
+namespace {
+
+const char* stop_name(StopReason stop) {
+  switch (stop) {
+    case StopReason::Converged:
+      return "converged";
+    case StopReason::MinSize:
+      return "min_size";
+    case StopReason::MaxCycles:
+      return "max_cycles";
+    case StopReason::UniformMesh:
+      return "uniform_mesh";
+    case StopReason::Trivial:
+      return "trivial";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::string stats_to_json(const Result& result) {
+  const SmoothReport& report = result.report;
+  const int width = result.mask.cols, height = result.mask.rows;
+  const double pixel = width > 0 && height > 0 ? 1.0 / std::max(width, height) : 0.0;
+  nlohmann::ordered_json cycles = nlohmann::ordered_json::array();
+  for (const CycleStats& cycle : report.cycles) {
+    cycles.push_back({{"vertices", cycle.vertices},
+                      {"triangles", cycle.triangles},
+                      {"min_size", cycle.min_size},
+                      {"min_angle_deg", cycle.min_angle_deg},
+                      {"energy", cycle.energy},
+                      {"steps", cycle.steps},
+                      {"pseudo_time", cycle.pseudo_time},
+                      {"steady", cycle.steady},
+                      {"solve_seconds", cycle.solve_seconds},
+                      {"remesh_seconds", cycle.remesh_seconds}});
+  }
+  // NaN or infinite values (never expected) come out as null.
+  const nlohmann::ordered_json document{
+      {"energy", report.energy},
+      {"seconds", report.seconds},
+      {"lambda", report.lambda},
+      {"vertices", report.vertices},
+      {"stop", stop_name(report.stop)},
+      {"width", width},
+      {"height", height},
+      {"pixel_size", pixel},
+      {"radius_px", report.lambda > 0 && pixel > 0 ? 2.0 / (report.lambda * pixel) : 0.0},
+      {"contours", result.contours.size()},
+      {"cycles", std::move(cycles)},
+  };
+  return document.dump(2) + "\n";
+}
+
+}  // namespace curvesmooth

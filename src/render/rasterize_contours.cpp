@@ -1,0 +1,46 @@
+#include <curvesmooth/errors.hpp>
+#include <curvesmooth/render.hpp>
+
+#include "front/mask_boundary.hpp"
+#include "geometry/rings.hpp"
+#include "level_set/signed_distance.hpp"
+
+#include <string>
+
+namespace curvesmooth {
+
+std::vector<Contour> mask_contours(const cv::Mat& mask) {
+  if (mask.empty()) throw InvalidInput("mask is empty");
+  if (mask.channels() != 1 || (mask.depth() != CV_8U && mask.depth() != CV_16U))
+    throw InvalidInput("mask must be single-channel 8- or 16-bit unsigned, got " + std::to_string(mask.channels()) +
+                       " channel(s) of depth " + std::to_string(mask.depth()));
+  cv::Mat binary;
+  cv::compare(mask, 0, binary, cv::CMP_NE);
+  return nest_rings(mask_boundary(binary), 1.0);
+}
+
+cv::Mat rasterize(const std::vector<Contour>& contours, cv::Size size) {
+  if (size.width <= 0 || size.height <= 0)
+    throw InvalidInput("raster size must be positive, got " + std::to_string(size.width) + " x " +
+                       std::to_string(size.height));
+  std::vector<Polyline> rings;
+  rings.reserve(contours.size());
+  for (const Contour& contour : contours) {
+    if (contour.points.size() < 2) continue;
+    Polyline ring;
+    ring.reserve(contour.points.size());
+    for (const Point2& p : contour.points) ring.push_back({p.x, p.y});
+    rings.push_back(std::move(ring));
+  }
+  cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+  if (rings.empty()) return mask;
+  const EvenOddRule rule(rings);
+  for (int r = 0; r < size.height; ++r) {
+    unsigned char* row = mask.ptr<unsigned char>(r);
+    for (int c = 0; c < size.width; ++c)
+      if (rule.inside({c + 0.5, r + 0.5})) row[c] = 255;
+  }
+  return mask;
+}
+
+}  // namespace curvesmooth
