@@ -5,3 +5,14 @@ target_compile_options(bench_flow PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(bench_adaptive bench_adaptive.cpp)
 target_link_libraries(bench_adaptive PRIVATE curvesmooth_synthetic)
 target_compile_options(bench_adaptive PRIVATE -Wall -Wextra -Wpedantic)
+
+# The command-line tool (installed as `curvesmooth`).
+include(GNUInstallDirs)
+find_package(CLI11 REQUIRED)
+add_executable(curvesmooth_cli curvesmooth_main.cpp)
+set_target_properties(curvesmooth_cli PROPERTIES OUTPUT_NAME curvesmooth)
+target_link_libraries(curvesmooth_cli PRIVATE curvesmooth opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
+                                              OpenMP::OpenMP_CXX)
+target_compile_definitions(curvesmooth_cli PRIVATE CURVESMOOTH_VERSION="${PROJECT_VERSION}")
+target_compile_options(curvesmooth_cli PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS curvesmooth_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,530 @@
+// curvesmooth: the command line. One file or a folder of files in; smoothed masks, overlays,
+// contours and statistics out. Every error is one line on stderr naming the file; outputs are
+// written to temporary files and renamed, so no half-written file is ever left behind.
+#include <curvesmooth/curvesmooth.hpp>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <new>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#ifndef CURVESMOOTH_VERSION
+#define CURVESMOOTH_VERSION "unknown"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Exit statuses (documented in --help and the README; scripts rely on them).
+constexpr int kOk = 0;
+constexpr int kBadUsage = 2;
+constexpr int kBadInput = 3;
+constexpr int kFailed = 4;
+
+/// A failure with its exit status; the message already names the file.
+struct Failure {
+  int status;
+  std::string message;
+};
+
+std::mutex output_mutex;  // one line at a time on stderr
+
+void print_error(const std::string& message) {
+  const std::lock_guard<std::mutex> lock(output_mutex);
+  std::cerr << "curvesmooth: error: " << message << "\n";
+}
+
+void print_note(const std::string& message) {
+  const std::lock_guard<std::mutex> lock(output_mutex);
+  std::cerr << "curvesmooth: " << message << "\n";
+}
+
+std::string lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text;
+}
+
+std::string number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// Everything the command line sets, already checked.
+struct Settings {
+  curvesmooth::Options options;
+  curvesmooth::ThresholdOptions threshold;
+  std::string threshold_text = "otsu";
+  double simplify_px = 0.0;
+  int overlay_scale = 1;
+  curvesmooth::ContourFormat folder_contour_format = curvesmooth::ContourFormat::Json;
+  int jobs = 0;
+  bool quiet = false;
+};
+
+// The outputs of one input; empty paths are not written.
+struct Job {
+  std::string input;  // as the user would write it (folder / name)
+  fs::path output, overlay, contours, stats;
+  curvesmooth::ContourFormat contour_format = curvesmooth::ContourFormat::Json;
+};
+
+struct Outcome {
+  int status = kOk;
+  std::string message;  // error message, or the success summary
+};
+
+// --- input ---
+
+cv::Mat read_image(const std::string& name) {
+  std::error_code error;
+  const fs::file_status status = fs::status(name, error);
+  if (!fs::exists(status)) throw Failure{kBadInput, name + ": no such file"};
+  if (fs::is_directory(status)) throw Failure{kBadInput, name + ": is a folder, not an image"};
+  std::ifstream in(name, std::ios::binary);
+  if (!in) throw Failure{kBadInput, name + ": cannot read: " + std::strerror(errno)};
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Failure{kBadInput, name + ": cannot read: " + std::strerror(errno)};
+  if (bytes.empty()) throw Failure{kBadInput, name + ": not an image (empty file)"};
+  cv::Mat image;
+  try {
+    image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
+  if (image.empty()) throw Failure{kBadInput, name + ": not an image"};
+  return image;
+}
+
+// --- one file through the pipeline ---
+
+std::string encode_png_or_other(const fs::path& path, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  const std::string extension = lower(path.extension().string());
+  if (!cv::imencode(extension, image, bytes)) throw Failure{kFailed, path.string() + ": cannot encode the image"};
+  return std::string(bytes.begin(), bytes.end());
+}
+
+std::size_t vertex_count(const std::vector<curvesmooth::Contour>& contours) {
+  std::size_t total = 0;
+  for (const curvesmooth::Contour& contour : contours) total += contour.points.size();
+  return total;
+}
+
+Outcome run_job(const Job& job, const Settings& settings) {
+  Outcome outcome;
+  try {
+    const cv::Mat image = read_image(job.input);
+    cv::Mat mask;
+    try {
+      mask = curvesmooth::threshold_image(image, settings.threshold);
+    } catch (const curvesmooth::Error& e) {
+      throw Failure{kBadInput, job.input + ": " + e.what()};
+    }
+    curvesmooth::Result result;
+    try {
+      result = curvesmooth::smooth(mask, settings.options);
+    } catch (const std::bad_alloc&) {
+      throw Failure{kFailed, job.input + ": smoothing failed: out of memory"};
+    } catch (const std::exception& e) {
+      throw Failure{kFailed, job.input + ": smoothing failed: " + e.what()};
+    }
+    if (settings.simplify_px > 0.0) result.contours = curvesmooth::simplify(result.contours, settings.simplify_px);
+
+    std::vector<curvesmooth::PendingFile> files;
+    files.push_back({job.output.string(), encode_png_or_other(job.output, result.mask)});
+    if (!job.overlay.empty()) {
+      curvesmooth::OverlayStyle style;
+      style.scale = settings.overlay_scale;
+      const cv::Mat overlay =
+          curvesmooth::draw_overlay(image, curvesmooth::mask_contours(mask), result.contours, style);
+      files.push_back({job.overlay.string(), encode_png_or_other(job.overlay, overlay)});
+    }
+    if (!job.contours.empty())
+      files.push_back({job.contours.string(), curvesmooth::format_contours(result.contours, mask.cols, mask.rows,
+                                                                           job.contour_format)});
+    if (!job.stats.empty()) {
+      nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::stats_to_json(result));
+      stats["input"] = job.input;
+      stats["threshold"] = settings.threshold_text;
+      stats["invert"] = settings.threshold.invert;
+      stats["simplify_px"] = settings.simplify_px;
+      stats["contour_vertices"] = vertex_count(result.contours);
+      stats["foreground_pixels_in"] = cv::countNonZero(mask);
+      stats["foreground_pixels_out"] = cv::countNonZero(result.mask);
+      files.push_back({job.stats.string(), stats.dump(2) + "\n"});
+    }
+    try {
+      curvesmooth::write_files_atomically(files);
+    } catch (const curvesmooth::IoError& e) {
+      throw Failure{kFailed, e.what()};
+    }
+    std::ostringstream summary;
+    summary << job.input << ": " << result.contours.size() << " contours, " << vertex_count(result.contours)
+            << " points, " << std::fixed;
+    summary.precision(2);
+    summary << result.report.seconds << " s";
+    outcome.message = summary.str();
+  } catch (const Failure& failure) {
+    outcome = {failure.status, failure.message};
+  } catch (const std::bad_alloc&) {
+    outcome = {kFailed, job.input + ": out of memory"};
+  } catch (const std::exception& e) {
+    outcome = {kFailed, job.input + ": " + e.what()};
+  }
+  return outcome;
+}
+
+// --- checks of the command line ---
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw Failure{kBadUsage, message};
+}
+
+void check_image_output(const std::string& option, const fs::path& path) {
+  require(!path.filename().empty(), option + " " + path.string() + ": needs a file name");
+  require(cv::haveImageWriter(path.string()),
+          option + " " + path.string() + ": unknown image type (use .png, .tif, .bmp, ...)");
+}
+
+void check_parent_folder(const std::string& option, const fs::path& path) {
+  std::error_code error;
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  require(fs::is_directory(parent, error), option + " " + path.string() + ": folder " + parent.string() + " does not exist");
+}
+
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::error_code error;
+  if (fs::exists(a, error) && fs::exists(b, error)) return fs::equivalent(a, b, error);
+  return fs::weakly_canonical(a, error) == fs::weakly_canonical(b, error);
+}
+
+bool is_image_name(const fs::path& path) {
+  static const char* const kExtensions[] = {".png", ".jpg",  ".jpeg", ".jpe", ".tif", ".tiff", ".bmp", ".dib",
+                                            ".pbm", ".pgm",  ".ppm",  ".pnm", ".pxm", ".webp", ".jp2", ".exr",
+                                            ".hdr", ".pic", ".sr",   ".ras"};
+  const std::string extension = lower(path.extension().string());
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return extension == e; });
+}
+
+std::string contour_extension(curvesmooth::ContourFormat format) {
+  switch (format) {
+    case curvesmooth::ContourFormat::Json:
+      return ".json";
+    case curvesmooth::ContourFormat::Svg:
+      return ".svg";
+    case curvesmooth::ContourFormat::GeoJson:
+      return ".geojson";
+  }
+  return ".json";
+}
+
+void make_folder(const std::string& option, const fs::path& folder) {
+  std::error_code error;
+  if (fs::is_directory(folder, error)) return;
+  fs::create_directories(folder, error);
+  require(!error, option + " " + folder.string() + ": cannot create the folder: " + error.message());
+}
+
+// Folder mode: every image in `input` (not recursive, hidden files skipped), sorted by name.
+std::vector<Job> folder_jobs(const std::string& input, const std::string& output, const std::string& overlay,
+                             const std::string& contours, const std::string& stats, const Settings& settings) {
+  std::vector<fs::path> names;
+  std::error_code error;
+  for (fs::directory_iterator it(input, error), end; !error && it != end; it.increment(error)) {
+    const fs::path name = it->path().filename();
+    if (name.string().empty() || name.string()[0] == '.' || !is_image_name(name)) continue;
+    std::error_code kind;
+    if (it->is_directory(kind)) continue;
+    names.push_back(name);
+  }
+  if (error) throw Failure{kBadInput, input + ": cannot read the folder: " + error.message()};
+  if (names.empty()) throw Failure{kBadInput, input + ": no images in the folder"};
+  std::sort(names.begin(), names.end());
+
+  const fs::path in_folder(input);
+  const std::pair<std::string, std::string> folders[] = {
+      {"-o", output}, {"--overlay", overlay}, {"--contours", contours}, {"--stats", stats}};
+  for (const auto& [option, folder] : folders) {
+    if (folder.empty()) continue;
+    require(!same_file(in_folder, folder), option + " " + folder + ": must not be the input folder");
+    make_folder(option, folder);
+  }
+  // Outputs are named by the input's stem; when two inputs share a stem (a.png, a.tif) both keep
+  // their whole name instead, so no output is written twice.
+  std::map<std::string, int> stems;
+  for (const fs::path& name : names) ++stems[name.stem().string()];
+  std::vector<Job> jobs;
+  for (const fs::path& name : names) {
+    const std::string base = stems[name.stem().string()] > 1 ? name.string() : name.stem().string();
+    Job job;
+    job.input = (in_folder / name).string();
+    job.output = fs::path(output) / (base + ".png");
+    if (!overlay.empty()) job.overlay = fs::path(overlay) / (base + ".overlay.png");
+    if (!contours.empty()) {
+      job.contour_format = settings.folder_contour_format;
+      job.contours = fs::path(contours) / (base + ".contours" + contour_extension(job.contour_format));
+    }
+    if (!stats.empty()) job.stats = fs::path(stats) / (base + ".stats.json");
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+// Parses --threshold otsu|adaptive|VALUE.
+void parse_threshold(const std::string& text, curvesmooth::ThresholdOptions& threshold) {
+  const std::string word = lower(text);
+  if (word == "otsu") {
+    threshold.method = curvesmooth::ThresholdMethod::Otsu;
+    return;
+  }
+  if (word == "adaptive") {
+    threshold.method = curvesmooth::ThresholdMethod::Adaptive;
+    return;
+  }
+  std::size_t used = 0;
+  double value = std::nan("");
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  require(used == text.size() && std::isfinite(value),
+          "--threshold " + text + ": must be otsu, adaptive or a finite number");
+  threshold.method = curvesmooth::ThresholdMethod::Fixed;
+  threshold.value = value;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{
+      "curvesmooth " CURVESMOOTH_VERSION
+      ": smooths the boundaries of a binary mask (or a thresholded image) with the adaptive\n"
+      "variational level-set method of Wang, Song, Tan and Wang (2009). Blobs thinner than about\n"
+      "--radius pixels vanish; larger shapes keep their place and lose their jagged edges.",
+      "curvesmooth"};
+  app.footer(
+      "INPUT may be a folder: then -o, --overlay, --contours and --stats name folders (created if\n"
+      "missing), outputs are NAME.png, NAME.overlay.png, NAME.contours.EXT and NAME.stats.json, files\n"
+      "run in parallel (--jobs) and one bad file does not stop the others.\n"
+      "Exit status: 0 success; 2 bad usage or option value; 3 input missing, unreadable or not an\n"
+      "image; 4 processing or writing failed (folder mode: the worst status of any file).");
+  app.set_version_flag("--version", std::string("curvesmooth ") + CURVESMOOTH_VERSION);
+
+  std::string input, output, overlay, contours, stats, contours_format = "json";
+  std::string threshold = "otsu", mesh = "adaptive", scheme = "fast";
+  double lambda = 0.0, radius = 0.0, h = 0.0, simplify = 0.0, blur = 0.0;
+  int jobs = 0, overlay_scale = 1;
+  bool invert = false, quiet = false;
+  app.add_option("INPUT", input, "input image or mask (any format OpenCV reads), or a folder of them")->required();
+  app.add_option("-o,--output", output, "smoothed mask, 8-bit 0/255, same size as the input (a folder in folder mode)")
+      ->required();
+  app.add_option("--overlay", overlay, "image with the input boundary (orange) and the smoothed one (cyan)");
+  app.add_option("--overlay-scale", overlay_scale, "draw the overlay N times larger (close-ups)")->capture_default_str();
+  app.add_option("--contours", contours, "smoothed contours in pixel coordinates: FILE.svg, FILE.json or FILE.geojson");
+  app.add_option("--contours-format", contours_format, "folder mode: format of the contour files")
+      ->check(CLI::IsMember({"json", "svg", "geojson"}));
+  app.add_option("--stats", stats, "statistics of the run as JSON (energy, seconds, lambda, vertices, cycles)");
+  CLI::Option* lambda_option =
+      app.add_option("--lambda", lambda, "fidelity weight in normalized units (longer image side = 1)");
+  CLI::Option* radius_option = app.add_option(
+      "--radius", radius,
+      "smoothing scale in pixels: blobs thinner than about R px vanish; lambda = 2 / (R * pixel size) (default " +
+          number(curvesmooth::Options{}.radius_px) + ")");
+  lambda_option->excludes(radius_option);
+  app.add_option("--threshold", threshold, "otsu, adaptive or a fixed VALUE (foreground where intensity > VALUE); "
+                                           "two-valued images are used as masks as they are")
+      ->capture_default_str();
+  app.add_flag("--invert", invert, "swap foreground and background after thresholding");
+  app.add_option("--blur", blur, "Gaussian pre-blur (sigma, pixels) of grey-level images before thresholding");
+  app.add_option("--mesh", mesh, "adaptive or uniform")->check(CLI::IsMember({"adaptive", "uniform"}))->capture_default_str();
+  app.add_option("--h", h, "mesh size, normalized units: the uniform mesh's size, or the adaptive loop's first size");
+  app.add_option("--scheme", scheme, "fast (semi-implicit) or paper (the paper's explicit scheme, slow)")
+      ->check(CLI::IsMember({"paper", "fast"}))
+      ->capture_default_str();
+  app.add_option("--simplify", simplify, "reduce contour vertices, at most PX pixels off, keeping the geometry valid");
+  app.add_option("--jobs", jobs, "parallel files (folder mode) or threads (one file); 0 = all cores")->capture_default_str();
+  app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    print_error(e.what());
+    return kBadUsage;
+  }
+
+  Settings settings;
+  settings.quiet = quiet;
+  try {
+    require(lambda_option->count() == 0 || (std::isfinite(lambda) && lambda > 0.0),
+            "--lambda " + number(lambda) + ": must be a finite number > 0");
+    require(radius_option->count() == 0 || (std::isfinite(radius) && radius > 0.0),
+            "--radius " + number(radius) + ": must be a finite number > 0");
+    require(app.count("--h") == 0 || (std::isfinite(h) && h > 0.0 && h <= 1.0),
+            "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
+    require(std::isfinite(simplify) && simplify >= 0.0, "--simplify " + number(simplify) + ": must be a finite number >= 0");
+    require(std::isfinite(blur) && blur >= 0.0, "--blur " + number(blur) + ": must be a finite number >= 0");
+    require(overlay_scale >= 1 && overlay_scale <= 16,
+            "--overlay-scale " + std::to_string(overlay_scale) + ": must be in [1, 16]");
+    require(jobs >= 0, "--jobs " + std::to_string(jobs) + ": must be >= 0");
+
+    curvesmooth::Options& options = settings.options;
+    if (lambda_option->count() > 0) options.lambda = lambda;
+    if (radius_option->count() > 0) options.radius_px = radius;
+    options.mesh = mesh == "uniform" ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
+    options.scheme = scheme == "paper" ? curvesmooth::Scheme::Paper : curvesmooth::Scheme::Fast;
+    if (app.count("--h") > 0) {
+      if (options.mesh == curvesmooth::MeshMode::Uniform)
+        options.h = h;
+      else
+        options.h0 = h;
+    }
+    parse_threshold(threshold, settings.threshold);
+    settings.threshold_text = threshold;
+    settings.threshold.invert = invert;
+    settings.threshold.blur_sigma_px = blur;
+    settings.simplify_px = simplify;
+    settings.overlay_scale = overlay_scale;
+    settings.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    settings.folder_contour_format = curvesmooth::contour_format_for("." + contours_format);
+    try {
+      curvesmooth::validate(settings.options);
+      curvesmooth::validate(settings.threshold);
+    } catch (const curvesmooth::InvalidInput& e) {
+      throw Failure{kBadUsage, e.what()};
+    }
+
+    std::error_code error;
+    const bool folder_mode = fs::is_directory(input, error);
+    std::vector<Job> jobs_to_run;
+    if (folder_mode) {
+      jobs_to_run = folder_jobs(input, output, overlay, contours, stats, settings);
+    } else {
+      Job job;
+      job.input = input;
+      job.output = output;
+      job.overlay = overlay;
+      job.contours = contours;
+      job.stats = stats;
+      check_image_output("-o", job.output);
+      check_parent_folder("-o", job.output);
+      if (!overlay.empty()) check_image_output("--overlay", job.overlay), check_parent_folder("--overlay", job.overlay);
+      if (!contours.empty()) {
+        try {
+          job.contour_format = curvesmooth::contour_format_for(contours);
+        } catch (const curvesmooth::InvalidInput& e) {
+          throw Failure{kBadUsage, std::string("--contours ") + e.what()};
+        }
+        check_parent_folder("--contours", job.contours);
+      }
+      if (!stats.empty()) check_parent_folder("--stats", job.stats);
+      // Every output is a different file, and none is the input.
+      std::vector<std::pair<std::string, fs::path>> named{{"-o", job.output}};
+      if (!overlay.empty()) named.emplace_back("--overlay", job.overlay);
+      if (!contours.empty()) named.emplace_back("--contours", job.contours);
+      if (!stats.empty()) named.emplace_back("--stats", job.stats);
+      for (std::size_t a = 0; a < named.size(); ++a) {
+        require(!same_file(named[a].second, input),
+                named[a].first + " " + named[a].second.string() + ": would overwrite the input");
+        for (std::size_t b = a + 1; b < named.size(); ++b)
+          require(!same_file(named[a].second, named[b].second),
+                  named[a].first + " and " + named[b].first + " name the same file " + named[b].second.string());
+      }
+      jobs_to_run.push_back(std::move(job));
+    }
+
+    if (!folder_mode) {
+      omp_set_num_threads(settings.jobs);
+      const Outcome outcome = run_job(jobs_to_run.front(), settings);
+      if (outcome.status != kOk) {
+        print_error(outcome.message);
+        return outcome.status;
+      }
+      if (!settings.quiet) print_note(outcome.message);
+      return kOk;
+    }
+
+    // Folder mode: a pool of workers takes files in order; each file's library call runs on one
+    // thread when the pool is as large as the machine, so the two levels do not oversubscribe it.
+    const auto start = std::chrono::steady_clock::now();
+    const int workers = std::min<int>(settings.jobs, static_cast<int>(jobs_to_run.size()));
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads_per_file = std::max(1, cores / workers);
+    if (workers > 1) cv::setNumThreads(1);
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> done{0};
+    std::vector<Outcome> outcomes(jobs_to_run.size());
+    const auto work = [&] {
+      omp_set_num_threads(threads_per_file);
+      for (std::size_t k = next++; k < jobs_to_run.size(); k = next++) {
+        outcomes[k] = run_job(jobs_to_run[k], settings);
+        const std::size_t finished = ++done;
+        const std::string counter = "[" + std::to_string(finished) + "/" + std::to_string(jobs_to_run.size()) + "] ";
+        if (outcomes[k].status != kOk)
+          print_error(outcomes[k].message);
+        else if (!settings.quiet)
+          print_note(counter + outcomes[k].message);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+    work();
+    for (std::thread& thread : pool) thread.join();
+
+    int status = kOk;
+    std::string failed;
+    std::size_t failures = 0;
+    for (std::size_t k = 0; k < outcomes.size(); ++k) {
+      if (outcomes[k].status == kOk) continue;
+      status = std::max(status, outcomes[k].status);
+      failed += (failures++ ? ", " : "") + jobs_to_run[k].input;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (failures > 0) {
+      print_error(std::to_string(failures) + " of " + std::to_string(outcomes.size()) + " files failed: " + failed);
+    } else if (!settings.quiet) {
+      std::ostringstream summary;
+      summary << outcomes.size() << " files done in " << std::fixed;
+      summary.precision(1);
+      summary << seconds << " s";
+      print_note(summary.str());
+    }
+    return status;
+  } catch (const Failure& failure) {
+    print_error(failure.message);
+    return failure.status;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::bad_alloc&) {
+    print_error("out of memory");
+  } catch (const std::exception& e) {
+    print_error(e.what());
+  } catch (...) {
+    print_error("unknown failure");
+  }
+  return kFailed;
+}
