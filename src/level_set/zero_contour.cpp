@@ -13,6 +13,9 @@ bool is_inside(double phi) { return phi < 0.0; }
 
 // The crossing on edge (inside vertex a, outside vertex b): phi_a < 0 <= phi_b, t in (0, 1].
 Vec2 crossing(Vec2 pa, Vec2 pb, double phi_a, double phi_b) {
+  // phi_b == 0: the crossing is the vertex b itself, exactly, so that the crossings of all the edges at b
+  // coincide bit for bit (pa + 1 * (pb - pa) can miss pb by an ulp).
+  if (phi_b == 0.0) return pb;
   const double t = phi_a / (phi_a - phi_b);
   return pa + t * (pb - pa);
 }
@@ -45,6 +48,25 @@ double boundary_parameter(Vec2 p, double w, double h) {
   return 2.0 * w + h + (h - std::clamp(p.y, 0.0, h));
 }
 
+// Order of a chain end or start along the rectangle's boundary, counter-clockwise. Two such nodes share a
+// position only at a boundary vertex with phi = 0, where the crossings of its two boundary edges meet; the
+// node on the edge behind the vertex (its inside vertex has a smaller parameter, modulo the perimeter)
+// comes first, so an end there goes on along the boundary instead of jumping to another piece's start.
+struct BoundaryKey {
+  double s = 0.0;
+  int side = 0;  // -1: the node's inside vertex lies behind it along the boundary, +1: ahead
+  bool operator<(const BoundaryKey& o) const { return s < o.s || (s == o.s && side < o.side); }
+};
+
+BoundaryKey boundary_key(Vec2 p, Vec2 inside_vertex, double w, double h) {
+  const double perimeter = 2.0 * (w + h);
+  const double s = boundary_parameter(p, w, h);
+  double offset = boundary_parameter(inside_vertex, w, h) - s;
+  if (offset > 0.5 * perimeter) offset -= perimeter;
+  if (offset <= -0.5 * perimeter) offset += perimeter;
+  return {s, offset < 0.0 ? -1 : 1};
+}
+
 }  // namespace
 
 ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi) {
@@ -65,6 +87,7 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
   // One node per crossed edge, keyed by its (inside, outside) vertex pair.
   std::unordered_map<std::uint64_t, int> node_of_edge;
   std::vector<Vec2> node_point;
+  std::vector<int> node_inside;  // the edge's inside vertex
   std::vector<int> next, has_incoming;
   auto node = [&](int p, int q) {
     const int inside = is_inside(phi[p]) ? p : q, outside = is_inside(phi[p]) ? q : p;
@@ -72,6 +95,7 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
     auto [it, added] = node_of_edge.emplace(key, static_cast<int>(node_point.size()));
     if (added) {
       node_point.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside]));
+      node_inside.push_back(inside);
       next.push_back(-1);
       has_incoming.push_back(0);
     }
@@ -89,10 +113,12 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
 
   // Open chains start and end on the rectangle's sides; close them along the sides, counter-clockwise,
   // from each chain's end to the nearest chain start, taking the corners passed on the way.
-  std::vector<std::pair<double, int>> starts;  // (boundary parameter, node)
+  std::vector<std::pair<BoundaryKey, int>> starts;  // (position along the boundary, node)
+  auto key_of = [&](int n) { return boundary_key(node_point[n], mesh.point[node_inside[n]], w, h); };
   for (int n = 0; n < static_cast<int>(node_point.size()); ++n)
-    if (!has_incoming[n]) starts.push_back({boundary_parameter(node_point[n], w, h), n});
-  std::sort(starts.begin(), starts.end());
+    if (!has_incoming[n]) starts.push_back({key_of(n), n});
+  std::sort(starts.begin(), starts.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first || (!(b.first < a.first) && a.second < b.second); });
   const double perimeter = 2.0 * (w + h);
   const double corner_parameter[4] = {0.0, w, w + h, 2.0 * w + h};
   const Vec2 corner_point[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
@@ -109,16 +135,21 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
         last = n;
         n = next[n];
       }
-      const double s_end = boundary_parameter(node_point[last], w, h);
-      auto after = std::upper_bound(starts.begin(), starts.end(), std::make_pair(s_end, -1));
-      if (after == starts.end()) after = starts.begin();
-      const double s_next = after->first;
-      double span = s_next - s_end;
-      if (span < 0.0) span += perimeter;
+      const BoundaryKey end = key_of(last);
+      auto after = std::upper_bound(starts.begin(), starts.end(), end,
+                                    [](const BoundaryKey& k, const auto& start) { return k < start.first; });
+      double span;
+      if (after == starts.end()) {
+        // Past the last start: wrap around through the boundary parameter's origin (0, 0).
+        after = starts.begin();
+        span = after->first.s - end.s + perimeter;
+      } else {
+        span = after->first.s - end.s;
+      }
       // Collect corners by their offset, then add them sorted.
       std::vector<std::pair<double, int>> passed;
       for (int c = 0; c < 4; ++c) {
-        double offset = corner_parameter[c] - s_end;
+        double offset = corner_parameter[c] - end.s;
         if (offset <= 0.0) offset += perimeter;
         if (offset < span) passed.push_back({offset, c});
       }
