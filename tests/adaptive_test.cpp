@@ -150,7 +150,9 @@ TEST_CASE("topology changes: near disks merge, a small blob vanishes, a pinhole 
     cv::Mat mask(size, size, CV_8UC1, cv::Scalar(0));
     cv::circle(mask, {44, 64}, 20, cv::Scalar(255), cv::FILLED);
     cv::circle(mask, {84, 64}, 20, cv::Scalar(255), cv::FILLED);  // 40 px apart: they overlap into a waist
-    cv::rectangle(mask, cv::Rect(60, 50, 8, 28), cv::Scalar(0), cv::FILLED);  // a 8-px gap between them
+    // A 4-px gap, 28 px tall: filling it costs lambda * area = (2/8) * 4 * 28 = 28 px of energy and
+    // saves the gap's two walls, 56 px of length, so the minimizer bridges it (Chan-Esedoglu).
+    cv::rectangle(mask, cv::Rect(62, 50, 4, 28), cv::Scalar(0), cv::FILLED);
     const Result result = smooth(mask, options);
     int outer = 0;
     for (const Contour& c : result.contours) outer += c.hole ? 0 : 1;

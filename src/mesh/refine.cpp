@@ -83,6 +83,16 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
                          (side.on_boundary(b->point()) && !side.on_boundary(a->point()));
     if (a_fixed && b_fixed) continue;
     if (a_fixed) std::swap(a, b);
+    // Contracting a onto b joins b to a's other neighbours: refuse when that makes a long edge,
+    // or the next split pass would put the vertex back and the passes would never settle.
+    bool makes_long_edge = false;
+    auto neighbour = triangulation.incident_vertices(a), first = neighbour;
+    do {
+      if (!triangulation.is_infinite(neighbour) && neighbour != b &&
+          normalized(neighbour, b) > std::sqrt(2.0))
+        makes_long_edge = true;
+    } while (!makes_long_edge && ++neighbour != first);
+    if (makes_long_edge) continue;
     doomed.push_back(a);
     touched[a->info().index] = touched[b->info().index] = 1;
     auto circulator = triangulation.incident_vertices(a), done = circulator;
@@ -97,11 +107,29 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
 // Moves each interior vertex part of the way to the centroid of its neighbours (Laplacian smoothing),
 // a move Delaunay keeps valid; side vertices stay where they are.
 int smooth_points(Delaunay& triangulation, const Side& side, int iterations) {
+  // Only where the mesh changed: new vertices (psi0 unknown) and their neighbours. The rest was
+  // smoothed when it was made, and moving it again would cost a full pass and new psi0 values.
+  std::vector<VertexHandle> active;
+  {
+    int index = 0;
+    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+      v->info().index = index++;
+    std::vector<char> chosen(index, 0);
+    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
+      if (!std::isnan(v->info().psi0)) continue;
+      auto circulator = triangulation.incident_vertices(v), done = circulator;
+      chosen[v->info().index] = 1;
+      do {
+        if (!triangulation.is_infinite(circulator)) chosen[circulator->info().index] = 1;
+      } while (++circulator != done);
+    }
+    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+      if (chosen[v->info().index] && !side.on_boundary(v->point())) active.push_back(v);
+  }
   int moves = 0;
   for (int iteration = 0; iteration < iterations; ++iteration) {
     std::vector<std::pair<VertexHandle, CgalPoint>> targets;
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
-      if (side.on_boundary(v->point())) continue;
+    for (VertexHandle v : active) {
       double sx = 0.0, sy = 0.0, weight = 0.0;
       auto circulator = triangulation.incident_vertices(v), done = circulator;
       do {
@@ -119,10 +147,10 @@ int smooth_points(Delaunay& triangulation, const Side& side, int iterations) {
       if (x <= 0.0 || y <= 0.0 || x >= side.width || y >= side.height) continue;
       targets.push_back({v, CgalPoint(x, y)});
     }
-    for (const auto& [v, p] : targets) {
-      const VertexHandle moved = triangulation.move_if_no_collision(v, p);
-      if (moved == v) {
-        v->info().psi0 = std::numeric_limits<double>::quiet_NaN();
+    for (auto& target : targets) {
+      const VertexHandle moved = triangulation.move_if_no_collision(target.first, target.second);
+      if (moved == target.first) {
+        moved->info().psi0 = std::numeric_limits<double>::quiet_NaN();
         ++moves;
       }
     }
