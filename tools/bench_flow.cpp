@@ -6,7 +6,7 @@
 //   bench_flow [H [LAMBDAS [REPEATS [STABLE_DT]]]]
 //     H         uniform mesh size (default 0.01: 11875 vertices)
 //     LAMBDAS   comma-separated list (default 8,20,60)
-//     REPEATS   timed repeats of each fast scheme; the median is printed (default 3)
+//     REPEATS   timed repeats of the primal-dual scheme; the median is printed (default 3); others run once
 //     STABLE_DT skip the search and use this explicit dt
 #include "level_set/energy.hpp"
 #include "level_set/flow.hpp"
@@ -119,17 +119,20 @@ int main(int argc, char** argv) {
                     total_variation_energy(mesh, phi, psi0, lambda, 1e-6), curve_energy(mesh, phi, psi0, lambda).total(),
                     r.seconds);
       }
-      for (double c : {0.01, 0.02, 0.03, 0.05, 0.1, 0.2}) {
+      for (double c : {0.02, 0.03, 0.05, 0.1}) {
         for (int every : {5, 10, 20}) {
+         for (bool curve : {false, true}) {
           FlowSettings s;
           PrimalDualSettings pd;
           pd.step_ratio = c;
           pd.check_every = every;
+          pd.steady_on_curve = curve;
           std::vector<double> phi = psi0;
           const FlowResult r = solve_primal_dual(problem, phi, s, pd);
-          std::printf("lambda=%g c=%g every=%d steps=%ld E=%.6f TV=%.6f curve=%.6f s=%.4f\n", lambda_value, c, every,
-                      r.steps, r.energy, total_variation_energy(mesh, phi, psi0, lambda, 1e-6),
+          std::printf("lambda=%g c=%g every=%d on=%s steps=%ld E=%.6f TV=%.6f curve=%.6f s=%.4f\n", lambda_value, c,
+                      every, curve ? "curve" : "TV", r.steps, r.energy, total_variation_energy(mesh, phi, psi0, lambda, 1e-6),
                       curve_energy(mesh, phi, psi0, lambda).total(), r.seconds);
+         }
         }
       }
     }
@@ -147,7 +150,7 @@ int main(int argc, char** argv) {
     runs.push_back(run("fast: primal-dual", problem, with(fast), repeats));
     runs.push_back(run("lagged diffusivity", problem,
                        [](const FlowProblem& p, std::vector<double>& phi) { return solve_lagged(p, phi, {}); },
-                       repeats));
+                       1));  // one run: it is slow, and not the default
     FlowSettings paper;
     paper.scheme = Scheme::Paper;
     const Run reference = run("paper, dt=1e-6", problem, with(paper), 1);

@@ -77,7 +77,7 @@ FlowResult solve_lagged(const FlowProblem& problem, std::vector<double>& phi, co
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   // Jacobi-preconditioned CG warm-started from the last step: measured twice as fast as a sparse
   // LDLT factorization per step on 12k vertices (bench_flow); the factorization is the fallback.
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> cg;  // Lower: no OpenMP threads (see BENCHMARKS.md)
   cg.setTolerance(1e-10);
   cg.setMaxIterations(std::max(200, n / 4));
   bool analyzed = false;

@@ -53,7 +53,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
   }
 
-  auto functional = [&] { return total_variation_energy(mesh, phi, problem.psi0, problem.lambda, problem.eps); };
+  auto functional = [&] {
+    return primal_dual.steady_on_curve ? curve_energy(mesh, phi, problem.psi0, problem.lambda).total()
+                                       : total_variation_energy(mesh, phi, problem.psi0, problem.lambda, problem.eps);
+  };
   FlowResult result;
   double last = functional();
   int quiet_checkpoints = 0;

@@ -7,8 +7,12 @@ namespace curvesmooth {
 
 /// Knobs of the primal-dual solver; the defaults are the measured best (BENCHMARKS.md, issue 2).
 struct PrimalDualSettings {
-  double step_ratio = 0.03;  // primal steps are multiplied by this, dual steps divided (tau * sigma fixed)
+  double step_ratio = 0.02;  // primal steps are multiplied by this, dual steps divided (tau * sigma fixed)
   int check_every = 10;     // iterations between two steady-state checkpoints
+  // true: the checkpoints compare curve_energy() (the zero level set, the product, as the explicit scheme with
+  // re-initialization effectively does); false: the TV-L1 functional, which also waits for phi far from the
+  // curve (the flat top phi grows inside radius 2/lambda), 2 to 6 times more iterations.
+  bool steady_on_curve = true;
 };
 
 /// Minimizes the convex lumped TV-L1 functional that the flow of SPEC.md section 2 descends,
@@ -16,8 +20,8 @@ struct PrimalDualSettings {
 /// (per triangle T, per vertex i), with the diagonally preconditioned primal-dual method of Pock and
 /// Chambolle (ICCV 2011). eps is not needed by the iteration (the dual projection handles |grad phi| = 0);
 /// the reported energy is the paper's E(phi). Steps are iterations; pseudo_time stays 0 (no time step).
-/// Steady when the relative change of the functional between checkpoints `check_every` iterations
-/// apart is below settings.tol on two checkpoints in a row.
+/// Steady when the relative change of the curve energy (or of the functional) between checkpoints
+/// `check_every` iterations apart is below settings.tol on two checkpoints in a row.
 /// \throw SolverError when phi becomes non-finite.
 FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings,
                              const PrimalDualSettings& primal_dual = {});
