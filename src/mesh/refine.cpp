@@ -34,18 +34,24 @@ struct Side {
 
 // One pass of midpoint splits of every too-long edge; returns how many were split.
 int split_long_edges(Delaunay& triangulation) {
-  std::vector<std::pair<CgalPoint, double>> midpoints;
+  struct Midpoint {
+    CgalPoint point;
+    double size;
+    VertexHandle near;  // an end of the split edge: where point location starts
+  };
+  std::vector<Midpoint> midpoints;
   for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
     const VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
     const VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
     if (normalized(a, b) <= std::sqrt(2.0)) continue;
     const CgalPoint mid(0.5 * (a->point().x() + b->point().x()), 0.5 * (a->point().y() + b->point().y()));
-    midpoints.push_back({mid, 0.5 * (a->info().size + b->info().size)});
+    midpoints.push_back({mid, 0.5 * (a->info().size + b->info().size), a});
   }
   int splits = 0;
-  for (const auto& [point, size] : midpoints) {
+  for (const auto& [point, size, near] : midpoints) {
     const std::size_t before = triangulation.number_of_vertices();
-    const VertexHandle v = triangulation.insert(point);
+    // Vertex handles survive insertions, so the edge's end is a valid start for the walk.
+    const VertexHandle v = triangulation.insert(point, near->face());
     if (triangulation.number_of_vertices() == before) continue;  // coincided with an existing vertex
     v->info().size = size;
     v->info().psi0 = std::numeric_limits<double>::quiet_NaN();
