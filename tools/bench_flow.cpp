@@ -148,6 +148,13 @@ int main(int argc, char** argv) {
     FlowSettings fast;
     fast.scheme = Scheme::Fast;
     runs.push_back(run("fast: primal-dual", problem, with(fast), repeats));
+    runs.push_back(run("primal-dual, curve test", problem,
+                       [](const FlowProblem& p, std::vector<double>& phi) {
+                         PrimalDualSettings curve;
+                         curve.steady_on_curve = true;
+                         return solve_primal_dual(p, phi, {}, curve);
+                       },
+                       repeats));
     runs.push_back(run("lagged diffusivity", problem,
                        [](const FlowProblem& p, std::vector<double>& phi) { return solve_lagged(p, phi, {}); },
                        1));  // one run: it is slow, and not the default

@@ -9,10 +9,10 @@ namespace curvesmooth {
 struct PrimalDualSettings {
   double step_ratio = 0.02;  // primal steps are multiplied by this, dual steps divided (tau * sigma fixed)
   int check_every = 10;     // iterations between two steady-state checkpoints
-  // true: the checkpoints compare curve_energy() (the zero level set, the product, as the explicit scheme with
-  // re-initialization effectively does); false: the TV-L1 functional, which also waits for phi far from the
-  // curve (the flat top phi grows inside radius 2/lambda), 2 to 6 times more iterations.
-  bool steady_on_curve = true;
+  // false: the checkpoints compare the TV-L1 functional, so energy() is converged too (the adaptive loop
+  // compares energy() across passes); true: curve_energy() (the zero level set alone), 2 to 12 times fewer
+  // iterations: what still moves then is phi's flat top inside radius 2/lambda, far from the curve.
+  bool steady_on_curve = false;
 };
 
 /// Minimizes the convex lumped TV-L1 functional that the flow of SPEC.md section 2 descends,
