@@ -69,3 +69,22 @@ if(CURVESMOOTH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# --- install and export ---
+# find_package(curvesmooth) + target_link_libraries(app curvesmooth::curvesmooth), as pmp does it.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(CURVESMOOTH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/curvesmooth)
+install(TARGETS curvesmooth EXPORT curvesmoothTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/curvesmooth DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT curvesmoothTargets NAMESPACE curvesmooth:: DESTINATION ${CURVESMOOTH_CMAKE_DIR})
+configure_package_config_file(cmake/curvesmoothConfig.cmake.in ${PROJECT_BINARY_DIR}/curvesmoothConfig.cmake
+  INSTALL_DESTINATION ${CURVESMOOTH_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/curvesmoothConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/curvesmoothConfig.cmake ${PROJECT_BINARY_DIR}/curvesmoothConfigVersion.cmake
+  DESTINATION ${CURVESMOOTH_CMAKE_DIR})

@@ -10,8 +10,38 @@ add_executable(curvesmooth_tests
   energy_test.cpp
   zero_contour_test.cpp
   flow_test.cpp
+  front_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(curvesmooth_tests PRIVATE CURVESMOOTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(curvesmooth_tests PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)
+target_compile_definitions(curvesmooth_tests PRIVATE CURVESMOOTH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 catch_discover_tests(curvesmooth_tests)
+
+# The command line, run as a user runs it (a separate executable: it needs the built CLI).
+if(TARGET curvesmooth_cli)
+  add_executable(curvesmooth_cli_tests cli_test.cpp)
+  target_link_libraries(curvesmooth_cli_tests PRIVATE curvesmooth opencv_imgcodecs nlohmann_json::nlohmann_json
+                                                      Catch2::Catch2WithMain)
+  target_compile_options(curvesmooth_cli_tests PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_definitions(curvesmooth_cli_tests PRIVATE CURVESMOOTH_CLI="$<TARGET_FILE:curvesmooth_cli>"
+                                                           CURVESMOOTH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+  add_dependencies(curvesmooth_cli_tests curvesmooth_cli)
+  catch_discover_tests(curvesmooth_cli_tests)
+endif()
+
+# The installed CMake package: install into the build tree, then configure, build and run
+# samples/example against it with find_package(curvesmooth).
+set(CURVESMOOTH_TEST_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
+add_test(NAME package_install
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${CURVESMOOTH_TEST_PREFIX})
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP curvesmooth_package)
+add_test(NAME package_example_builds
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR}/samples/example
+          ${CMAKE_CURRENT_BINARY_DIR}/package/example
+          --build-generator ${CMAKE_GENERATOR}
+          --build-options -DCMAKE_PREFIX_PATH=${CURVESMOOTH_TEST_PREFIX} -DCMAKE_BUILD_TYPE=Release
+          --test-command example_smooth ${PROJECT_SOURCE_DIR}/samples/noisy_shape.png
+                         ${CMAKE_CURRENT_BINARY_DIR}/package/noisy_shape_smoothed.png)
+set_tests_properties(package_example_builds PROPERTIES FIXTURES_REQUIRED curvesmooth_package)

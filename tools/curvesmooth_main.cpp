@@ -9,11 +9,16 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -105,10 +110,23 @@ cv::Mat read_image(const std::string& name) {
   if (in.bad()) throw Failure{kBadInput, name + ": cannot read: " + std::strerror(errno)};
   if (bytes.empty()) throw Failure{kBadInput, name + ": not an image (empty file)"};
   cv::Mat image;
-  try {
-    image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    image.release();
+  {
+    // Codecs (libpng, libtiff) print their own complaints on stderr; hide them, so that each error
+    // stays one line of ours. Holding the output lock keeps other threads' lines from being hidden.
+    const std::lock_guard<std::mutex> lock(output_mutex);
+    std::fflush(stderr);
+    const int saved = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    try {
+      image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception&) {
+      image.release();
+    }
+    std::fflush(stderr);
+    if (saved >= 0 && null >= 0) ::dup2(saved, STDERR_FILENO);
+    if (saved >= 0) ::close(saved);
+    if (null >= 0) ::close(null);
   }
   if (image.empty()) throw Failure{kBadInput, name + ": not an image"};
   return image;
@@ -127,6 +145,13 @@ std::size_t vertex_count(const std::vector<curvesmooth::Contour>& contours) {
   std::size_t total = 0;
   for (const curvesmooth::Contour& contour : contours) total += contour.points.size();
   return total;
+}
+
+bool is_two_valued(const cv::Mat& image) {
+  if (image.channels() != 1) return false;
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(image, &lo, &hi);
+  return cv::countNonZero(image == lo) + cv::countNonZero(image == hi) == static_cast<int>(image.total());
 }
 
 Outcome run_job(const Job& job, const Settings& settings) {
@@ -154,6 +179,8 @@ Outcome run_job(const Job& job, const Settings& settings) {
     if (!job.overlay.empty()) {
       curvesmooth::OverlayStyle style;
       style.scale = settings.overlay_scale;
+      style.thickness_px = std::max(1, settings.overlay_scale / 2);
+      if (is_two_valued(image)) style.image_gain = 0.45;  // lines stand out better on a grey mask
       const cv::Mat overlay =
           curvesmooth::draw_overlay(image, curvesmooth::mask_contours(mask), result.contours, style);
       files.push_back({job.overlay.string(), encode_png_or_other(job.overlay, overlay)});

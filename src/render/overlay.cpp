@@ -81,7 +81,10 @@ cv::Mat draw_overlay(const cv::Mat& image, const std::vector<Contour>& input, co
     throw InvalidInput("overlay thickness must be in [1, 64], got " + std::to_string(style.thickness_px));
   if (style.scale < 1 || style.scale > 64)
     throw InvalidInput("overlay scale must be in [1, 64], got " + std::to_string(style.scale));
+  if (!(style.image_gain >= 0.0 && style.image_gain <= 1.0))
+    throw InvalidInput("overlay image gain must be in [0, 1], got " + std::to_string(style.image_gain));
   cv::Mat canvas = to_bgr8(image);
+  if (style.image_gain != 1.0) canvas.convertTo(canvas, CV_8U, style.image_gain);
   if (style.scale > 1) cv::resize(canvas, canvas, cv::Size(), style.scale, style.scale, cv::INTER_NEAREST);
   draw(canvas, input, style.input_colour, style.thickness_px, style.scale);
   draw(canvas, smoothed, style.smoothed_colour, style.thickness_px, style.scale);

@@ -1,0 +1,439 @@
+// The command line, run as users run it: the built binary, its exit statuses, its messages and the
+// files it leaves. Each test works in a fresh folder of its own; runs use a uniform mesh with a
+// coarse h where the mesh does not matter, so the suite stays fast.
+#include <curvesmooth/curvesmooth.hpp>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCli = CURVESMOOTH_CLI;
+const std::string kSamples = CURVESMOOTH_SAMPLES_DIR;
+
+struct Run {
+  int status = -1;
+  std::string err;  // stderr
+  std::vector<std::string> lines() const {
+    std::vector<std::string> out;
+    std::istringstream in(err);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  }
+};
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// A fresh working folder per test case, removed at the end.
+class Folder {
+ public:
+  explicit Folder(const std::string& name)
+      : path_(fs::temp_directory_path() / ("curvesmooth_cli_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~Folder() { fs::remove_all(path_); }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+  const fs::path& path() const { return path_; }
+
+  /// Runs the CLI with `arguments` (already quoted where needed) inside this folder.
+  Run run(const std::string& arguments) const {
+    const std::string err = (path_ / ".stderr").string();
+    const std::string command = "cd " + quote(path_.string()) + " && " + quote(kCli) + " " + arguments + " > " +
+                                quote((path_ / ".stdout").string()) + " 2> " + quote(err);
+    const int raw = std::system(command.c_str());
+    Run result;
+    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    result.err = read_text(err);
+    fs::remove(err);
+    fs::remove(path_ / ".stdout");
+    return result;
+  }
+  std::string out() const { return read_text(path_ / ".stdout"); }
+
+  /// File names in the folder (not hidden), sorted.
+  std::vector<std::string> files(const std::string& sub = "") const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(path_ / sub))
+      if (entry.path().filename().string()[0] != '.') names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  fs::path path_;
+};
+
+cv::Mat disks_mask(cv::Size size, const std::vector<cv::Vec3d>& disks) {
+  cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x)
+      for (const cv::Vec3d& d : disks)
+        if (std::hypot(x + 0.5 - d[0], y + 0.5 - d[1]) < d[2]) mask.at<unsigned char>(y, x) = 255;
+  return mask;
+}
+
+int mismatches(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat differ;
+  cv::compare(a != 0, b != 0, differ, cv::CMP_NE);
+  return cv::countNonZero(differ);
+}
+
+// Every error is exactly one line "curvesmooth: error: ..." that contains `names`.
+void check_one_error_line(const Run& run, const std::string& names) {
+  const std::vector<std::string> lines = run.lines();
+  INFO(run.err);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].rfind("curvesmooth: error: ", 0) == 0);
+  CHECK(lines[0].find(names) != std::string::npos);
+}
+
+const std::string kFast = " --mesh uniform --h 0.03125 -q";  // 32 triangles across the image
+
+}  // namespace
+
+TEST_CASE("the help and version flags exit 0 and print to stdout", "[cli][status]") {
+  Folder folder("help");
+  Run help = folder.run("--help");
+  CHECK(help.status == 0);
+  Run version = folder.run("--version");
+  CHECK(version.status == 0);
+  CHECK(version.err.empty());
+}
+
+TEST_CASE("bad usage and bad values exit 2 with one line naming the problem", "[cli][status][errors]") {
+  Folder folder("usage");
+  cv::imwrite(folder / "in.png", disks_mask({20, 20}, {{10, 10, 5}}));
+  struct Case {
+    const char* arguments;
+    const char* names;
+  };
+  const Case cases[] = {
+      {"in.png -o out.png --bogus", "--bogus"},
+      {"in.png", "--output"},
+      {"-o out.png", "INPUT"},
+      {"in.png -o out.png --lambda -3", "--lambda"},
+      {"in.png -o out.png --lambda nan", "--lambda"},
+      {"in.png -o out.png --lambda 0", "--lambda"},
+      {"in.png -o out.png --radius 0", "--radius"},
+      {"in.png -o out.png --radius inf", "--radius"},
+      {"in.png -o out.png --radius 2 --lambda 5", "--lambda"},
+      {"in.png -o out.png --h 0", "--h"},
+      {"in.png -o out.png --mesh triangles", "--mesh"},
+      {"in.png -o out.png --scheme slow", "--scheme"},
+      {"in.png -o out.png --threshold bright", "--threshold"},
+      {"in.png -o out.png --simplify -1", "--simplify"},
+      {"in.png -o out.png --jobs -2", "--jobs"},
+      {"in.png -o out.txt", "out.txt"},
+      {"in.png -o out.png --contours c.txt", "c.txt"},
+      {"in.png -o no/such/folder/out.png", "no/such/folder"},
+      {"in.png -o in.png", "input"},
+      {"in.png -o out.png --overlay out.png", "same file"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.arguments);
+    const Run run = folder.run(c.arguments);
+    CHECK(run.status == 2);
+    check_one_error_line(run, c.names);
+  }
+  CHECK(folder.files() == std::vector<std::string>{"in.png"});  // nothing written, input untouched
+}
+
+TEST_CASE("a missing, unreadable or non-image input exits 3 naming the file", "[cli][status][errors]") {
+  Folder folder("input");
+  std::ofstream(folder / "text.png") << "this is not a PNG";
+  std::ofstream(folder / "empty.png");
+  // A truncated PNG: the first half of a real one.
+  const std::string real = read_text(kSamples + "/bbbc039_crop.png");
+  std::ofstream(folder / "half.png", std::ios::binary) << real.substr(0, real.size() / 2);
+  for (const char* name : {"missing.png", "text.png", "empty.png", "half.png"}) {
+    INFO(name);
+    const Run run = folder.run(std::string(name) + " -o out.png");
+    CHECK(run.status == 3);
+    check_one_error_line(run, name);
+  }
+  if (::geteuid() != 0) {  // root reads everything
+    std::ofstream(folder / "locked.png") << real;
+    fs::permissions(folder / "locked.png", fs::perms::none);
+    const Run run = folder.run("locked.png -o out.png");
+    CHECK(run.status == 3);
+    check_one_error_line(run, "locked.png");
+  }
+  CHECK(!fs::exists(folder / "out.png"));
+}
+
+TEST_CASE("a failure while writing exits 4 and leaves no file, half-written or other", "[cli][status][atomic]") {
+  Folder folder("write");
+  cv::imwrite(folder / "in.png", disks_mask({24, 24}, {{12, 12, 7}}));
+  fs::create_directories(folder / "taken.png");  // the mask's name is taken by a folder
+  const Run run = folder.run("in.png -o taken.png --overlay overlay.png --contours c.json --stats s.json" + kFast);
+  CHECK(run.status == 4);
+  check_one_error_line(run, "taken.png");
+  // The other outputs were ready too, but none is written when one cannot be.
+  CHECK(folder.files() == std::vector<std::string>{"in.png", "taken.png"});
+  CHECK(fs::is_empty(folder / "taken.png"));
+}
+
+TEST_CASE("outputs replace only the named files, and a failed run leaves existing outputs alone",
+          "[cli][atomic]") {
+  Folder folder("atomic");
+  const cv::Mat mask = disks_mask({40, 30}, {{20, 15, 9}});
+  cv::imwrite(folder / "in.png", mask);
+  std::ofstream(folder / "out.png") << "previous result";
+  std::ofstream(folder / "out.png.tmp") << "a file of the user's";
+  std::ofstream(folder / "bad.png") << "not an image";
+  // A failed run (bad input) does not touch the existing output.
+  CHECK(folder.run("bad.png -o out.png" + kFast).status == 3);
+  CHECK(read_text(folder / "out.png") == "previous result");
+  // A good run replaces it, and only it; the user's .tmp file survives.
+  const Run run = folder.run("in.png -o out.png --contours c.svg" + kFast);
+  CHECK(run.status == 0);
+  CHECK(run.err.empty());  // --quiet
+  CHECK(read_text(folder / "out.png.tmp") == "a file of the user's");
+  CHECK(folder.files() == std::vector<std::string>{"bad.png", "c.svg", "in.png", "out.png", "out.png.tmp"});
+  const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+  REQUIRE(!out.empty());
+  CHECK(out.type() == CV_8UC1);
+  CHECK(out.size() == mask.size());
+}
+
+TEST_CASE("folder mode processes the good files, reports the corrupt one, and exits non-zero", "[cli][folder]") {
+  Folder folder("batch");
+  fs::create_directories(folder / "in");
+  for (int k = 0; k < 4; ++k)
+    cv::imwrite(folder / ("in/good" + std::to_string(k) + ".png"),
+                disks_mask({32, 24}, {{8.0 + 4 * k, 12, 6}, {26, 8, 3}}));
+  std::ofstream(folder / "in/corrupt.png") << "\x89PNG but nothing else";
+  std::ofstream(folder / "in/README.txt") << "not an image name: skipped";
+  const Run run = folder.run("in -o out --overlay out --contours out --contours-format geojson --stats out --jobs 2" +
+                             std::string(" --mesh uniform --h 0.0625"));
+  CHECK(run.status == 3);
+  INFO(run.err);
+  // Progress for the good files, one error line for the corrupt one, and a summary naming it.
+  const std::vector<std::string> lines = run.lines();
+  int errors = 0, progress = 0;
+  for (const std::string& line : lines) {
+    if (line.rfind("curvesmooth: error: ", 0) == 0) {
+      ++errors;
+      CHECK(line.find("corrupt.png") != std::string::npos);
+    } else if (line.find("good") != std::string::npos && line.find("/5]") != std::string::npos) {
+      ++progress;
+    }
+  }
+  CHECK(errors == 2);  // the file's own line and the summary
+  CHECK(progress == 4);
+  CHECK(run.err.find("1 of 5 files failed") != std::string::npos);
+  std::vector<std::string> expected;
+  for (int k = 0; k < 4; ++k) {
+    const std::string base = "good" + std::to_string(k);
+    for (const char* suffix : {".contours.geojson", ".overlay.png", ".png", ".stats.json"}) expected.push_back(base + suffix);
+  }
+  std::sort(expected.begin(), expected.end());
+  CHECK(folder.files("out") == expected);
+  // Each good output is a real, complete result.
+  const nlohmann::json geojson = nlohmann::json::parse(read_text(folder / "out/good2.contours.geojson"));
+  CHECK(geojson["type"] == "FeatureCollection");
+  CHECK(!geojson["features"].empty());
+  // The output folder may not be the input folder (outputs would mix with inputs).
+  const Run same = folder.run("in -o in" + kFast);
+  CHECK(same.status == 2);
+  check_one_error_line(same, "input folder");
+}
+
+TEST_CASE("all-background, all-foreground and 1x1 masks come back unchanged with exit 0", "[cli][edge]") {
+  Folder folder("trivial");
+  struct Case {
+    const char* name;
+    cv::Mat mask;
+  };
+  const Case cases[] = {{"background.png", cv::Mat(30, 40, CV_8UC1, cv::Scalar(0))},
+                        {"foreground.png", cv::Mat(30, 40, CV_8UC1, cv::Scalar(255))},
+                        {"pixel_on.png", cv::Mat(1, 1, CV_8UC1, cv::Scalar(255))},
+                        {"pixel_off.png", cv::Mat(1, 1, CV_8UC1, cv::Scalar(0))}};
+  for (const Case& c : cases) {
+    INFO(c.name);
+    cv::imwrite(folder / c.name, c.mask);
+    const Run run = folder.run(std::string(c.name) + " -o out.png --overlay ov.png --contours c.json --stats s.json -q");
+    CHECK(run.status == 0);
+    CHECK(run.err.empty());
+    const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+    REQUIRE(!out.empty());
+    CHECK(mismatches(out, c.mask) == 0);
+    const nlohmann::json contours = nlohmann::json::parse(read_text(folder / "c.json"));
+    CHECK(contours["width"] == c.mask.cols);
+    CHECK(contours["contours"].size() == (cv::countNonZero(c.mask) > 0 ? 1u : 0u));
+    CHECK(cv::imread(folder / "ov.png").size() == c.mask.size());
+  }
+}
+
+TEST_CASE("the radius rule: disks of radius 0.7 R vanish and disks of 1.4 R stay", "[cli][analytic]") {
+  // Chan-Esedoglu (SPEC 2): a lone disk is kept iff r > 2 / lambda = R pixels. 30% and 40% margins
+  // keep mesh and rasterization error (about a pixel here) from flipping the verdict.
+  Folder folder("radius");
+  const double R = 8.0;
+  const cv::Mat mask = disks_mask({112, 56}, {{24, 28, 0.7 * R}, {76, 28, 1.4 * R}});
+  cv::imwrite(folder / "disks.png", mask);
+  const Run run = folder.run("disks.png -o out.png --radius 8 --mesh uniform --h 0.00892857 -q");  // h = 1 px
+  REQUIRE(run.status == 0);
+  const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+  REQUIRE(!out.empty());
+  CHECK(cv::countNonZero(out(cv::Rect(0, 0, 50, 56))) == 0);  // the small disk is gone
+  const double area = cv::countNonZero(out(cv::Rect(50, 0, 62, 56)));
+  const double radius = std::sqrt(area / M_PI);
+  CHECK(radius == Approx(1.4 * R).margin(1.0));  // a disk above 2 / lambda is a fixed point; 1 px for the raster
+}
+
+TEST_CASE("a real mask goes through the whole pipeline with consistent outputs", "[cli][end-to-end]") {
+  Folder folder("real");
+  const std::string input = kSamples + "/cellmigration_voronoi_otsu_t00.png";
+  const Run run = folder.run(quote(input) +
+                             " -o out.png --overlay ov.png --contours c.json --stats s.json --mesh uniform --h 0.015625");
+  REQUIRE(run.status == 0);
+  const cv::Mat in = cv::imread(input, cv::IMREAD_UNCHANGED);
+  const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+  REQUIRE(out.size() == in.size());
+  REQUIRE(out.type() == CV_8UC1);
+  cv::Mat not_binary = (out != 0) & (out != 255);
+  CHECK(cv::countNonZero(not_binary) == 0);
+  // Smoothing at 4 px moves the boundary, it does not replace the shapes: IoU with the input.
+  const double intersection = cv::countNonZero((in != 0) & (out != 0));
+  const double uni = cv::countNonZero((in != 0) | (out != 0));
+  CHECK(intersection / uni > 0.9);
+
+  // The contours file describes the mask: its even-odd raster is the output mask.
+  const nlohmann::json document = nlohmann::json::parse(read_text(folder / "c.json"));
+  CHECK(document["width"] == in.cols);
+  CHECK(document["height"] == in.rows);
+  std::vector<curvesmooth::Contour> contours;
+  for (const nlohmann::json& c : document["contours"]) {
+    curvesmooth::Contour contour;
+    for (const nlohmann::json& p : c["points"]) contour.points.push_back({p[0].get<double>(), p[1].get<double>()});
+    contour.hole = c["hole"];
+    contour.parent = c["parent"];
+    contours.push_back(std::move(contour));
+  }
+  REQUIRE(!contours.empty());
+  CHECK(curvesmooth::validity_problem(contours).empty());
+  CHECK(mismatches(curvesmooth::rasterize(contours, in.size()), out) <= 2);
+
+  const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
+  CHECK(stats["energy"].get<double>() > 0);
+  CHECK(stats["seconds"].get<double>() > 0);
+  CHECK(stats["lambda"].get<double>() == Approx(2.0 / (4.0 / 130.0)));
+  CHECK(stats["vertices"].get<int>() > 0);
+  REQUIRE(!stats["cycles"].empty());
+  CHECK(stats["cycles"][0]["triangles"].get<int>() > 0);
+
+  const cv::Mat overlay = cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED);
+  CHECK(overlay.size() == in.size());
+  CHECK(overlay.type() == CV_8UC3);
+  // The one-line summary on stderr (not quiet) names the input.
+  CHECK(run.err.find("cellmigration_voronoi_otsu_t00.png") != std::string::npos);
+  CHECK(run.err.find("error") == std::string::npos);
+}
+
+TEST_CASE("simplifying cuts vertices and keeps the geometry valid, in SVG and GeoJSON", "[cli][simplify]") {
+  Folder folder("simplify");
+  const std::string input = kSamples + "/noisy_shape.png";
+  const std::string common = " --mesh uniform --h 0.0125 -q";
+  REQUIRE(folder.run(quote(input) + " -o a.png --contours full.json" + common).status == 0);
+  REQUIRE(folder.run(quote(input) + " -o b.png --contours simple.json --simplify 1.5" + common).status == 0);
+  REQUIRE(folder.run(quote(input) + " -o c.png --contours simple.geojson --simplify 1.5" + common).status == 0);
+  REQUIRE(folder.run(quote(input) + " -o d.png --contours simple.svg --simplify 1.5" + common).status == 0);
+  const auto load = [&](const std::string& name) {
+    std::vector<curvesmooth::Contour> contours;
+    const nlohmann::json document = nlohmann::json::parse(read_text(folder / name));
+    for (const nlohmann::json& c : document["contours"]) {
+      curvesmooth::Contour contour;
+      for (const nlohmann::json& p : c["points"]) contour.points.push_back({p[0].get<double>(), p[1].get<double>()});
+      contour.hole = c["hole"];
+      contour.parent = c["parent"];
+      contours.push_back(std::move(contour));
+    }
+    return contours;
+  };
+  const std::vector<curvesmooth::Contour> full = load("full.json"), simple = load("simple.json");
+  REQUIRE(full.size() == simple.size());
+  std::size_t before = 0, after = 0;
+  for (std::size_t k = 0; k < full.size(); ++k) before += full[k].points.size(), after += simple[k].points.size();
+  CHECK(after * 3 < before);
+  CHECK(curvesmooth::validity_problem(simple).empty());
+  const nlohmann::json geojson = nlohmann::json::parse(read_text(folder / "simple.geojson"));
+  CHECK(!geojson["features"].empty());
+  CHECK(read_text(folder / "simple.svg").find("<path d=\"M") != std::string::npos);
+}
+
+TEST_CASE("shapes on the border, thousands of components, 16-bit and colour inputs all work", "[cli][edge]") {
+  Folder folder("inputs");
+  // Half-disks cut by the image border, and a full-height bar along the left side.
+  cv::Mat border = disks_mask({60, 40}, {{0, 20, 12}, {60, 0, 10}});
+  border(cv::Rect(0, 0, 3, 40)).setTo(255);
+  cv::imwrite(folder / "border.png", border);
+  Run run = folder.run("border.png -o border_out.png --contours border.json --radius 3 --mesh uniform --h 0.02 -q");
+  CHECK(run.status == 0);
+  const cv::Mat border_out = cv::imread(folder / "border_out.png", cv::IMREAD_UNCHANGED);
+  CHECK(border_out.at<unsigned char>(20, 0) == 255);   // still touching the left side
+  CHECK(border_out.at<unsigned char>(0, 59) == 255);   // and the top-right corner
+  CHECK(mismatches(border_out, border) < 0.05 * border.total());
+
+  // 2500 components: 2x2 squares every 4 px. With radius 1 px they survive (rounded); all in one go.
+  cv::Mat many(200, 200, CV_8UC1, cv::Scalar(0));
+  for (int y = 1; y < 200; y += 4)
+    for (int x = 1; x < 200; x += 4) many(cv::Rect(x, y, 2, 2)).setTo(255);
+  cv::imwrite(folder / "many.png", many);
+  run = folder.run("many.png -o many_out.png --contours many.json --radius 0.8 --mesh uniform --h 0.0025 -q");
+  REQUIRE(run.status == 0);
+  const nlohmann::json many_contours = nlohmann::json::parse(read_text(folder / "many.json"));
+  CHECK(many_contours["contours"].size() == 2500);
+
+  // A 16-bit grey image (Otsu on 16 bit) and a colour image.
+  cv::Mat noise(48, 64, CV_16UC1);
+  cv::randu(noise, 0, 3000);  // many grey levels: not a mask, so Otsu decides
+  cv::Mat grey(48, 64, CV_16UC1, cv::Scalar(9000));
+  cv::circle(grey, {32, 24}, 14, cv::Scalar(40000), cv::FILLED);
+  grey += noise;
+  cv::imwrite(folder / "grey16.png", grey);
+  cv::Mat colour(48, 64, CV_8UC3, cv::Scalar(20, 30, 40));
+  cv::circle(colour, {32, 24}, 14, cv::Scalar(200, 180, 160), cv::FILLED);
+  cv::imwrite(folder / "colour.png", colour);
+  for (const char* name : {"grey16.png", "colour.png"}) {
+    INFO(name);
+    run = folder.run(std::string(name) + " -o out.png --overlay ov.png" + kFast);
+    CHECK(run.status == 0);
+    const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+    REQUIRE(!out.empty());
+    const double radius = std::sqrt(cv::countNonZero(out) / M_PI);
+    CHECK(radius == Approx(14.5).margin(1.5));  // cv::circle's radius 14 covers about 14.5 px
+  }
+  // --invert swaps foreground and background.
+  run = folder.run("colour.png -o inverted.png --invert" + kFast);
+  CHECK(run.status == 0);
+  const cv::Mat inverted = cv::imread(folder / "inverted.png", cv::IMREAD_UNCHANGED);
+  CHECK(inverted.at<unsigned char>(24, 32) == 0);
+  CHECK(inverted.at<unsigned char>(2, 2) == 255);
+}
