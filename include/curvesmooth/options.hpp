@@ -4,7 +4,7 @@ namespace curvesmooth {
 
 /// How the level-set flow is integrated in pseudo-time (SPEC.md section 3).
 enum class Scheme {
-  Fast,   // semi-implicit lagged diffusivity, large steps, Eigen sparse Cholesky (our default)
+  Fast,   // diagonally preconditioned primal-dual solver of the same convex TV-L1 problem (our default)
   Paper,  // the paper's forward-Euler finite-volume step, dt = 1e-6; the reference
 };
 

@@ -32,8 +32,15 @@ FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, 
   SteadyStateTest test(window, settings.tol);
   std::vector<double> flux(n);
 
+  // The steady test watches a function the iteration settles: without re-initialization the lumped
+  // TV-L1 functional the step descends (the paper's E is not monotone along the flow); with it the
+  // curve energy, which re-initialization leaves unchanged.
+  auto watched = [&] {
+    return settings.reinit_every > 0 ? curve_energy(mesh, phi, problem.psi0, problem.lambda).total()
+                                     : total_variation_energy(mesh, phi, problem.psi0, problem.lambda, eps);
+  };
   FlowResult result;
-  test.steady(0.0, energy(mesh, phi, problem.psi0, problem.lambda).total());
+  test.steady(0.0, watched());
   while (result.steps < settings.max_steps) {
     // Curvature flux out of each dual cell. Inside triangle T the flux out of C_i is
     // -|T| * n_T . grad(hat_i)_T (SPEC.md section 3), so one pass over the triangles fills every cell.
@@ -52,7 +59,7 @@ FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, 
     ++result.steps;
     result.pseudo_time = result.steps * dt;
     if (test.due(result.pseudo_time)) {
-      const double e = energy(mesh, phi, problem.psi0, problem.lambda).total();
+      const double e = watched();
       if (!std::isfinite(e)) throw SolverError("explicit scheme diverged (non-finite energy); reduce dt");
       if (test.steady(result.pseudo_time, e)) {
         result.steady = true;

@@ -20,7 +20,7 @@ struct FlowSettings {
   Scheme scheme = Scheme::Fast;
   double paper_dt = 1e-6;     // Scheme::Paper forward-Euler step
   int reinit_every = 1000;    // Scheme::Paper re-initialization period in steps (0 = never)
-  double fast_dt = 0.0;       // Scheme::Fast pseudo-time step; 0 = automatic (see lagged_flow.cpp)
+  double fast_dt = 0.0;       // solve_lagged's pseudo-time step; 0 = automatic (see lagged_flow.cpp)
   double window = 0.0;        // steady-state window in pseudo-time; 0 = automatic (steady_window())
   double tol = 1e-4;          // steady when |E(t) - E(t - window)| / E(t) < tol
   long max_steps = 2000000;
