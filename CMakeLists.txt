@@ -26,6 +26,7 @@ add_library(curvesmooth
   src/mesh/triangulation.cpp
   src/mesh/sizing.cpp
   src/mesh/refine.cpp
+  src/mesh/triangle_locator.cpp
   src/level_set/transfer.cpp
   src/level_set/signed_distance.cpp
   src/level_set/energy.cpp

@@ -83,10 +83,10 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
       v->info().size = size[v->info().index];
 
     // REFINE, then carry phi over by P1 interpolation and compute psi0 exactly at new vertices.
-    const Delaunay previous_triangulation = triangulation;
+    const FlatMesh previous_mesh = std::move(solution.mesh);
     refine_to_sizes(triangulation, width, height);
     solution.mesh = flatten(triangulation, width, height);
-    solution.phi = transfer_p1(previous_triangulation, solution.phi, solution.mesh.point);
+    solution.phi = transfer_p1(previous_mesh, solution.phi, solution.mesh.point);
     solution.psi0 = exact_psi0(triangulation, solution.mesh, psi);
     remesh_seconds = seconds_since(clock);
   }

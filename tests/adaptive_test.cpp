@@ -62,7 +62,7 @@ TEST_CASE("P1 transfer is exact for linear fields", "[adaptive][transfer][identi
   set_band_sizes(refined, {0.5, 0.5}, 0.3, 0.01, 0.1, 1.4);
   refine_to_sizes(refined, 1.0, 1.0);
   const FlatMesh mesh = flatten(refined, 1.0, 1.0);
-  const std::vector<double> values = transfer_p1(old_triangulation, old_values, mesh.point);
+  const std::vector<double> values = transfer_p1(old_mesh, old_values, mesh.point);
   for (int i = 0; i < mesh.vertex_count(); ++i) CHECK(values[i] == Approx(linear(mesh.point[i])).margin(1e-12));
 }
 
