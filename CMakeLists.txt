@@ -44,6 +44,12 @@ add_library(curvesmooth
   src/io/contours_geojson.cpp
   src/io/stats_json.cpp
   src/io/atomic_write.cpp
+  src/render/sample_phi.cpp
+  src/labels/smooth_crop.cpp
+  src/labels/smooth_labels.cpp
+  src/labels/partition_contours.cpp
+  src/labels/label_export.cpp
+  src/labels/label_overlay.cpp
 )
 add_library(curvesmooth::curvesmooth ALIAS curvesmooth)
 target_compile_features(curvesmooth PUBLIC cxx_std_17)

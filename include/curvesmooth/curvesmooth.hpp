@@ -3,6 +3,7 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/export.hpp>
 #include <curvesmooth/geometry.hpp>
+#include <curvesmooth/labels.hpp>
 #include <curvesmooth/options.hpp>
 #include <curvesmooth/render.hpp>
 #include <curvesmooth/simplify.hpp>

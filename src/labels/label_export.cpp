@@ -1,0 +1,97 @@
+#include <curvesmooth/export.hpp>
+#include <curvesmooth/labels.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace curvesmooth {
+
+namespace {
+
+const char* stop_name(StopReason stop) {
+  switch (stop) {
+    case StopReason::Converged: return "converged";
+    case StopReason::MinSize: return "min_size";
+    case StopReason::MaxCycles: return "max_cycles";
+    case StopReason::UniformMesh: return "uniform_mesh";
+    case StopReason::Trivial: return "trivial";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::string label_contours_to_json(const LabelResult& result) {
+  nlohmann::ordered_json contours = nlohmann::ordered_json::array();
+  for (const LabelContour& labelled : result.contours) {
+    nlohmann::ordered_json points = nlohmann::ordered_json::array();
+    for (const Point2& p : labelled.contour.points) points.push_back({p.x, p.y});
+    contours.push_back({{"points", std::move(points)},
+                        {"hole", labelled.contour.hole},
+                        {"parent", labelled.contour.parent},
+                        {"label", labelled.label}});
+  }
+  const nlohmann::ordered_json document{
+      {"width", result.width}, {"height", result.height}, {"contours", std::move(contours)}};
+  return document.dump() + "\n";
+}
+
+std::string label_contours_to_geojson(const LabelResult& result) {
+  // Each label's rings go through contours_to_geojson (one writer of rings, orientation and closure);
+  // its features then get the label and the global contour index as properties.
+  nlohmann::ordered_json features = nlohmann::ordered_json::array();
+  std::size_t begin = 0;
+  while (begin < result.contours.size()) {
+    std::size_t end = begin;
+    const int label = result.contours[begin].label;
+    std::vector<Contour> local;
+    while (end < result.contours.size() && result.contours[end].label == label) {
+      Contour contour = result.contours[end].contour;
+      if (contour.parent >= 0) contour.parent -= static_cast<int>(begin);
+      local.push_back(std::move(contour));
+      ++end;
+    }
+    nlohmann::ordered_json part = nlohmann::ordered_json::parse(contours_to_geojson(local));
+    for (nlohmann::ordered_json& feature : part["features"]) {
+      const std::size_t index = begin + feature["properties"]["contour"].get<std::size_t>();
+      feature["properties"] = {{"label", label}, {"contour", index}};
+      features.push_back(std::move(feature));
+    }
+    begin = end;
+  }
+  const nlohmann::ordered_json document{{"type", "FeatureCollection"}, {"features", std::move(features)}};
+  return document.dump() + "\n";
+}
+
+std::string label_stats_to_json(const LabelResult& result) {
+  const double pixel = 1.0 / std::max(std::max(result.width, result.height), 1);
+  nlohmann::ordered_json labels = nlohmann::ordered_json::array();
+  int labels_out = 0;
+  for (const LabelStats& stats : result.per_label) {
+    if (stats.output_pixels > 0) ++labels_out;
+    labels.push_back({{"label", stats.label},
+                      {"input_pixels", stats.input_pixels},
+                      {"output_pixels", stats.output_pixels},
+                      {"crop", {stats.crop.x, stats.crop.y, stats.crop.width, stats.crop.height}},
+                      {"energy", stats.report.energy},
+                      {"vertices", stats.report.vertices},
+                      {"cycles", stats.report.cycles.size()},
+                      {"stop", stop_name(stats.report.stop)},
+                      {"seconds", stats.report.seconds}});
+  }
+  const nlohmann::ordered_json document{{"width", result.width},
+                                        {"height", result.height},
+                                        {"lambda", result.lambda},
+                                        {"radius_px", result.lambda > 0 ? 2.0 / (result.lambda * pixel) : 0.0},
+                                        {"seconds", result.seconds},
+                                        {"background_label", result.background_label},
+                                        {"labels_in", result.per_label.size()},
+                                        {"labels_out", labels_out},
+                                        {"labels", std::move(labels)}};
+  return document.dump(1) + "\n";
+}
+
+}  // namespace curvesmooth

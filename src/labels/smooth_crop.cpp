@@ -1,0 +1,38 @@
+#include "labels/smooth_crop.hpp"
+
+#include "front/mask_boundary.hpp"
+#include "level_set_solver.hpp"
+#include "render/sample_phi.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace curvesmooth {
+
+CropLevelSet smooth_crop(const cv::Mat& binary, double pixel, double lambda, const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  CropLevelSet crop;
+  crop.report.lambda = lambda;
+  const int inside = cv::countNonZero(binary);
+  if (inside == 0 || inside == binary.rows * binary.cols) {
+    const double infinity = std::numeric_limits<double>::infinity();
+    crop.phi = cv::Mat(binary.size(), CV_64FC1, cv::Scalar(inside == 0 ? infinity : -infinity));
+    crop.report.stop = StopReason::Trivial;
+    return crop;
+  }
+  std::vector<Polyline> curves = mask_boundary(binary);
+  for (Polyline& ring : curves)
+    for (Vec2& p : ring) p = pixel * p;
+  Options crop_options = options;
+  crop_options.h0 = std::min(options.h0, 0.25 * pixel * std::max(binary.cols, binary.rows));
+  LevelSetSolution solution =
+      solve_level_set(curves, binary.cols * pixel, binary.rows * pixel, pixel, lambda, crop_options);
+  crop.phi = sample_phi(solution.mesh, solution.phi, binary.cols, binary.rows, pixel);
+  crop.report = std::move(solution.report);
+  crop.report.lambda = lambda;
+  crop.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return crop;
+}
+
+}  // namespace curvesmooth

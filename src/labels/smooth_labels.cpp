@@ -1,0 +1,231 @@
+#include <curvesmooth/errors.hpp>
+#include <curvesmooth/labels.hpp>
+
+#include "labels/partition_contours.hpp"
+#include "labels/smooth_crop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace curvesmooth {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct LabelBox {
+  int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max();
+  int x1 = -1, y1 = -1;  // inclusive
+  int pixels = 0;
+};
+
+void check_input(const cv::Mat& labels, const LabelOptions& options) {
+  validate(options.smoothing);
+  if (labels.empty()) throw InvalidInput("label image is empty");
+  const int depth = labels.depth();
+  if (labels.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
+    throw InvalidInput("label image must be single-channel 8- or 16-bit unsigned or 32-bit signed, got " +
+                       std::to_string(labels.channels()) + " channel(s) of depth " + std::to_string(depth));
+  if (!(options.margin_radii >= 0.0) || !std::isfinite(options.margin_radii))
+    throw InvalidInput("margin_radii must be finite and >= 0, got " + std::to_string(options.margin_radii));
+  const int bg = options.background_label;
+  if ((depth == CV_8U && (bg < 0 || bg > 255)) || (depth == CV_16U && (bg < 0 || bg > 65535)))
+    throw InvalidInput("background label " + std::to_string(bg) + " does not fit the image's " +
+                       (depth == CV_8U ? "8" : "16") + "-bit type");
+}
+
+// Bounding box and pixel count of every label, in one pass over the image.
+std::unordered_map<int, LabelBox> label_boxes(const cv::Mat& labels, int background) {
+  std::unordered_map<int, LabelBox> boxes;
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    int c = 0;
+    while (c < labels.cols) {
+      const int label = row[c];
+      int end = c + 1;
+      while (end < labels.cols && row[end] == label) ++end;  // one map look-up per run
+      if (label != background) {
+        LabelBox& box = boxes[label];
+        box.x0 = std::min(box.x0, c);
+        box.x1 = std::max(box.x1, end - 1);
+        box.y0 = std::min(box.y0, r);
+        box.y1 = std::max(box.y1, r);
+        box.pixels += end - c;
+      }
+      c = end;
+    }
+  }
+  return boxes;
+}
+
+}  // namespace
+
+LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_input(labels, options);
+  const int width = labels.cols, height = labels.rows;
+  const int background = options.background_label;
+  cv::Mat input;
+  labels.convertTo(input, CV_32S);
+
+  LabelResult result;
+  result.width = width;
+  result.height = height;
+  result.background_label = background;
+  result.lambda = effective_lambda(options.smoothing, width, height);
+  const double pixel = 1.0 / std::max(width, height);
+  const double radius_px = 2.0 / (result.lambda * pixel);
+  const double margin_real = std::ceil(options.margin_radii * radius_px) + 2.0;
+  const int margin = static_cast<int>(std::min<double>(margin_real, std::max(width, height)));
+
+  const std::unordered_map<int, LabelBox> boxes = label_boxes(input, background);
+  std::vector<int> ids;
+  ids.reserve(boxes.size());
+  for (const auto& entry : boxes) ids.push_back(entry.first);
+  std::sort(ids.begin(), ids.end());
+  const int count = static_cast<int>(ids.size());
+
+  // Smooth each label on its own crop, in parallel: the cost is the sum over labels of their meshes,
+  // which the adaptive loop keeps proportional to their boundary lengths. Task `count` is the
+  // background's own level set (BackgroundRule::OwnLevelSet), the largest task, so it is taken first.
+  const bool own_background = options.background_rule == BackgroundRule::OwnLevelSet;
+  result.per_label.resize(count);
+  std::vector<cv::Mat> phi(count);
+  cv::Mat phi_background;
+  std::exception_ptr failure;
+  const int tasks = count + (own_background ? 1 : 0);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int task = 0; task < tasks; ++task) {
+    const int n = own_background ? task - 1 : task;  // -1 = the background
+    try {
+      if (n < 0) {
+        const cv::Mat binary = input == background;
+        phi_background = smooth_crop(binary, pixel, result.lambda, options.smoothing).phi;
+        continue;
+      }
+      const LabelBox& box = boxes.at(ids[n]);
+      const cv::Rect crop = cv::Rect(box.x0 - margin, box.y0 - margin, box.x1 - box.x0 + 1 + 2 * margin,
+                                     box.y1 - box.y0 + 1 + 2 * margin) &
+                            cv::Rect(0, 0, width, height);
+      const cv::Mat binary = input(crop) == ids[n];
+      CropLevelSet level_set = smooth_crop(binary, pixel, result.lambda, options.smoothing);
+      phi[n] = level_set.phi;
+      LabelStats& stats = result.per_label[n];
+      stats.label = ids[n];
+      stats.input_pixels = box.pixels;
+      stats.crop = crop;
+      stats.report = std::move(level_set.report);
+    } catch (...) {
+#pragma omp critical(curvesmooth_label_failure)
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  // Reassembly as a partition. Per pixel: the smallest phi (m1), whose it is (winner: index into ids,
+  // `count` = background), and the second smallest (m2). Labels are visited in increasing order with a
+  // strict comparison, so an exact tie goes to the smaller id. Outside every crop a label's phi is
+  // +infinity.
+  const int background_index = count;
+  cv::Mat m1(height, width, CV_64FC1, cv::Scalar(kInfinity)), m2 = m1.clone();
+  cv::Mat winner(height, width, CV_32SC1, cv::Scalar(background_index));
+  for (int n = 0; n < count; ++n) {
+    const cv::Rect& crop = result.per_label[n].crop;
+    for (int r = 0; r < crop.height; ++r) {
+      const double* value = phi[n].ptr<double>(r);
+      double* first = m1.ptr<double>(crop.y + r) + crop.x;
+      double* second = m2.ptr<double>(crop.y + r) + crop.x;
+      int* who = winner.ptr<int>(crop.y + r) + crop.x;
+      for (int c = 0; c < crop.width; ++c) {
+        if (value[c] < first[c]) {
+          second[c] = first[c];
+          first[c] = value[c];
+          who[c] = n;
+        } else if (value[c] < second[c]) {
+          second[c] = value[c];
+        }
+      }
+    }
+  }
+  // The background is one more candidate: its own smoothed level set, or -min_k phi_k (then it wins,
+  // ties included, exactly where every label's phi >= 0).
+  for (int r = 0; r < height; ++r) {
+    double* first = m1.ptr<double>(r);
+    double* second = m2.ptr<double>(r);
+    int* who = winner.ptr<int>(r);
+    const double* own = own_background ? phi_background.ptr<double>(r) : nullptr;
+    for (int c = 0; c < width; ++c) {
+      const double value = own ? own[c] : -first[c];
+      if (own ? value < first[c] : value <= first[c]) {
+        second[c] = first[c];
+        first[c] = value;
+        who[c] = background_index;
+      } else if (value < second[c]) {
+        second[c] = value;
+      }
+    }
+  }
+  cv::Mat output(height, width, CV_32SC1);
+  std::vector<int> output_pixels(count, 0);
+  for (int r = 0; r < height; ++r) {
+    const int* who = winner.ptr<int>(r);
+    int* out = output.ptr<int>(r);
+    for (int c = 0; c < width; ++c) {
+      if (who[c] == background_index) {
+        out[c] = background;
+      } else {
+        out[c] = ids[who[c]];
+        ++output_pixels[who[c]];
+      }
+    }
+  }
+  for (int n = 0; n < count; ++n) result.per_label[n].output_pixels = output_pixels[n];
+  output.convertTo(result.labels, labels.depth());
+
+  // Contours of the partition: label k's region is {d_k < 0}, d_k = phi_k - min over the other
+  // candidates (background included) = phi_k - (k wins ? m2 : m1). Two labels that only compete with
+  // each other have d_a = -d_b, so they share their boundary exactly.
+  std::vector<std::vector<Contour>> per_label_contours(count);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int n = 0; n < count; ++n) {
+    if (output_pixels[n] == 0) continue;
+    const cv::Rect& crop = result.per_label[n].crop;
+    cv::Mat d(crop.size(), CV_64FC1);
+    const double clamp = 4.0;  // normalized units; the image is 1 long, so this only tames infinities
+    for (int r = 0; r < crop.height; ++r) {
+      const double* value = phi[n].ptr<double>(r);
+      const double* first = m1.ptr<double>(crop.y + r) + crop.x;
+      const double* second = m2.ptr<double>(crop.y + r) + crop.x;
+      const int* who = winner.ptr<int>(crop.y + r) + crop.x;
+      double* out = d.ptr<double>(r);
+      for (int c = 0; c < crop.width; ++c) {
+        const double other = who[c] == n ? second[c] : first[c];
+        out[c] = std::clamp(value[c] - other, -clamp, clamp);
+      }
+    }
+    per_label_contours[n] = field_contours(d, crop.tl());
+  }
+  for (int n = 0; n < count; ++n) {
+    const int offset = static_cast<int>(result.contours.size());
+    for (Contour& contour : per_label_contours[n]) {
+      if (contour.parent >= 0) contour.parent += offset;
+      result.contours.push_back(LabelContour{std::move(contour), ids[n]});
+    }
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+LabelResult smooth_labels(const cv::Mat& labels, const Options& options) {
+  LabelOptions label_options;
+  label_options.smoothing = options;
+  return smooth_labels(labels, label_options);
+}
+
+}  // namespace curvesmooth
