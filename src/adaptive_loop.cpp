@@ -84,7 +84,12 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
 
     // REFINE, then carry phi over by P1 interpolation and compute psi0 exactly at new vertices.
     const FlatMesh previous_mesh = std::move(solution.mesh);
-    refine_to_sizes(triangulation, width, height);
+    const RefineStats refined = refine_to_sizes(triangulation, width, height);
+    if (refined.splits == 0 && refined.removals == 0) {
+      report.stop = StopReason::MinSize;  // the sizes asked for are within sqrt(2) of the mesh: nothing to do
+      solution.mesh = previous_mesh;
+      break;
+    }
     solution.mesh = flatten(triangulation, width, height);
     solution.phi = transfer_p1(previous_mesh, solution.phi, solution.mesh.point);
     solution.psi0 = exact_psi0(triangulation, solution.mesh, psi);
