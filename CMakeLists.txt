@@ -69,6 +69,16 @@ add_library(curvesmooth_synthetic STATIC src/synthetic/noisy_shapes.cpp)
 target_link_libraries(curvesmooth_synthetic PUBLIC curvesmooth)
 target_include_directories(curvesmooth_synthetic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 
+# The paper's uniform-grid scheme and the simple mask smoothers, as baselines for tools/bench_paper (not installed).
+add_library(curvesmooth_baselines STATIC
+  src/baselines/grid_flow.cpp
+  src/baselines/mask_filters.cpp
+  src/baselines/curve_distance.cpp
+)
+target_link_libraries(curvesmooth_baselines PUBLIC curvesmooth)
+target_include_directories(curvesmooth_baselines PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(curvesmooth_baselines PRIVATE -Wall -Wextra -Wpedantic)
+
 if(CURVESMOOTH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

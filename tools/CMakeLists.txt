@@ -16,3 +16,9 @@ target_link_libraries(curvesmooth_cli PRIVATE curvesmooth opencv_imgcodecs CLI11
 target_compile_definitions(curvesmooth_cli PRIVATE CURVESMOOTH_VERSION="${PROJECT_VERSION}")
 target_compile_options(curvesmooth_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS curvesmooth_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The paper's experiments with baselines and a gallery (issue 5); reads samples/ only.
+add_executable(bench_paper bench_paper.cpp)
+target_link_libraries(bench_paper PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs OpenMP::OpenMP_CXX)
+target_compile_definitions(bench_paper PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(bench_paper PRIVATE -Wall -Wextra -Wpedantic)
