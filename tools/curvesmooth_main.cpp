@@ -83,6 +83,8 @@ struct Settings {
   curvesmooth::ContourFormat folder_contour_format = curvesmooth::ContourFormat::Json;
   int jobs = 0;
   bool quiet = false;
+  bool labels = false;       // --labels: a label image, each label smoothed on its own (issue 7)
+  int background_label = 0;  // --background-label
 };
 
 // The outputs of one input; empty paths are not written.
@@ -154,10 +156,70 @@ bool is_two_valued(const cv::Mat& image) {
   return cv::countNonZero(image == lo) + cv::countNonZero(image == hi) == static_cast<int>(image.total());
 }
 
+// Label mode (--labels, issue 7): each label smoothed on its own and reassembled as a partition.
+Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image) {
+  const int depth = image.depth();
+  if (image.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
+    throw Failure{kBadInput, job.input + ": --labels needs a single-channel 8-, 16- or 32-bit integer label image"};
+  curvesmooth::LabelOptions options;
+  options.smoothing = settings.options;
+  options.background_label = settings.background_label;
+  curvesmooth::LabelResult result;
+  try {
+    result = curvesmooth::smooth_labels(image, options);
+  } catch (const curvesmooth::InvalidInput& e) {
+    throw Failure{kBadInput, job.input + ": " + e.what()};
+  } catch (const std::bad_alloc&) {
+    throw Failure{kFailed, job.input + ": smoothing failed: out of memory"};
+  } catch (const std::exception& e) {
+    throw Failure{kFailed, job.input + ": smoothing failed: " + e.what()};
+  }
+  std::vector<curvesmooth::PendingFile> files;
+  files.push_back({job.output.string(), encode_png_or_other(job.output, result.labels)});
+  if (!job.overlay.empty()) {
+    curvesmooth::OverlayStyle style;
+    style.scale = settings.overlay_scale;
+    style.thickness_px = std::max(1, settings.overlay_scale / 2);
+    style.image_gain = 0.45;
+    style.input_colour = cv::Scalar(110, 110, 110);  // grey: the colours belong to the labels
+    files.push_back({job.overlay.string(),
+                     encode_png_or_other(job.overlay, curvesmooth::draw_label_overlay(image, image, result, style))});
+  }
+  if (!job.contours.empty()) {
+    std::vector<curvesmooth::Contour> plain;  // SVG has no label field: the rings as they are
+    for (const curvesmooth::LabelContour& c : result.contours) plain.push_back(c.contour);
+    files.push_back({job.contours.string(),
+                     job.contour_format == curvesmooth::ContourFormat::Json
+                         ? curvesmooth::label_contours_to_json(result)
+                     : job.contour_format == curvesmooth::ContourFormat::GeoJson
+                         ? curvesmooth::label_contours_to_geojson(result)
+                         : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
+  }
+  if (!job.stats.empty()) {
+    nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::label_stats_to_json(result));
+    stats["input"] = job.input;
+    files.push_back({job.stats.string(), stats.dump(1) + "\n"});
+  }
+  try {
+    curvesmooth::write_files_atomically(files);
+  } catch (const curvesmooth::IoError& e) {
+    throw Failure{kFailed, e.what()};
+  }
+  int survivors = 0;
+  for (const curvesmooth::LabelStats& stats : result.per_label) survivors += stats.output_pixels > 0;
+  std::ostringstream summary;
+  summary << job.input << ": " << survivors << " of " << result.per_label.size() << " labels, "
+          << result.contours.size() << " contours, " << std::fixed;
+  summary.precision(2);
+  summary << result.seconds << " s";
+  return {kOk, summary.str()};
+}
+
 Outcome run_job(const Job& job, const Settings& settings) {
   Outcome outcome;
   try {
     const cv::Mat image = read_image(job.input);
+    if (settings.labels) return run_label_job(job, settings, image);
     cv::Mat mask;
     try {
       mask = curvesmooth::threshold_image(image, settings.threshold);
@@ -389,6 +451,13 @@ int run(int argc, char** argv) {
   app.add_option("--simplify", simplify, "reduce contour vertices, at most PX pixels off, keeping the geometry valid");
   app.add_option("--jobs", jobs, "parallel files (folder mode) or threads (one file); 0 = all cores")->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
+  bool labels = false;
+  int background_label = 0;
+  app.add_flag("--labels", labels,
+               "label image mode (8/16-bit or 32-bit ids): each label smoothed on its own, -o is a label image "
+               "of the input's type; without it a many-valued image is thresholded");
+  app.add_option("--background-label", background_label, "label mode: the background's value")
+      ->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -400,6 +469,8 @@ int run(int argc, char** argv) {
 
   Settings settings;
   settings.quiet = quiet;
+  settings.labels = labels;
+  settings.background_label = background_label;
   try {
     require(lambda_option->count() == 0 || (std::isfinite(lambda) && lambda > 0.0),
             "--lambda " + number(lambda) + ": must be a finite number > 0");
@@ -412,6 +483,7 @@ int run(int argc, char** argv) {
     require(overlay_scale >= 1 && overlay_scale <= 16,
             "--overlay-scale " + std::to_string(overlay_scale) + ": must be in [1, 16]");
     require(jobs >= 0, "--jobs " + std::to_string(jobs) + ": must be >= 0");
+    require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
 
     curvesmooth::Options& options = settings.options;
     if (lambda_option->count() > 0) options.lambda = lambda;
