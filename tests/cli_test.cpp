@@ -199,8 +199,7 @@ TEST_CASE("a failure while writing exits 4 and leaves no file, half-written or o
   CHECK(fs::is_empty(folder / "taken.png"));
 }
 
-TEST_CASE("outputs replace only the named files, and a failed run leaves existing outputs alone",
-          "[cli][atomic]") {
+TEST_CASE("outputs replace only the named files, and a failed run leaves existing outputs alone", "[cli][atomic]") {
   Folder folder("atomic");
   const cv::Mat mask = disks_mask({40, 30}, {{20, 15, 9}});
   cv::imwrite(folder / "in.png", mask);
@@ -251,7 +250,8 @@ TEST_CASE("folder mode processes the good files, reports the corrupt one, and ex
   std::vector<std::string> expected;
   for (int k = 0; k < 4; ++k) {
     const std::string base = "good" + std::to_string(k);
-    for (const char* suffix : {".contours.geojson", ".overlay.png", ".png", ".stats.json"}) expected.push_back(base + suffix);
+    for (const char* suffix : {".contours.geojson", ".overlay.png", ".png", ".stats.json"})
+      expected.push_back(base + suffix);
   }
   std::sort(expected.begin(), expected.end());
   CHECK(folder.files("out") == expected);
@@ -278,7 +278,8 @@ TEST_CASE("all-background, all-foreground and 1x1 masks come back unchanged with
   for (const Case& c : cases) {
     INFO(c.name);
     cv::imwrite(folder / c.name, c.mask);
-    const Run run = folder.run(std::string(c.name) + " -o out.png --overlay ov.png --contours c.json --stats s.json -q");
+    const Run run =
+        folder.run(std::string(c.name) + " -o out.png --overlay ov.png --contours c.json --stats s.json -q");
     CHECK(run.status == 0);
     CHECK(run.err.empty());
     const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
@@ -311,8 +312,8 @@ TEST_CASE("the radius rule: disks of radius 0.7 R vanish and disks of 1.4 R stay
 TEST_CASE("a real mask goes through the whole pipeline with consistent outputs", "[cli][end-to-end]") {
   Folder folder("real");
   const std::string input = kSamples + "/cellmigration_voronoi_otsu_t00.png";
-  const Run run = folder.run(quote(input) +
-                             " -o out.png --overlay ov.png --contours c.json --stats s.json --mesh uniform --h 0.015625");
+  const Run run = folder.run(
+      quote(input) + " -o out.png --overlay ov.png --contours c.json --stats s.json --mesh uniform --h 0.015625");
   REQUIRE(run.status == 0);
   const cv::Mat in = cv::imread(input, cv::IMREAD_UNCHANGED);
   const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
@@ -397,8 +398,8 @@ TEST_CASE("shapes on the border, thousands of components, 16-bit and colour inpu
   Run run = folder.run("border.png -o border_out.png --contours border.json --radius 3 --mesh uniform --h 0.02 -q");
   CHECK(run.status == 0);
   const cv::Mat border_out = cv::imread(folder / "border_out.png", cv::IMREAD_UNCHANGED);
-  CHECK(border_out.at<unsigned char>(20, 0) == 255);   // still touching the left side
-  CHECK(border_out.at<unsigned char>(0, 59) == 255);   // and the top-right corner
+  CHECK(border_out.at<unsigned char>(20, 0) == 255);  // still touching the left side
+  CHECK(border_out.at<unsigned char>(0, 59) == 255);  // and the top-right corner
   CHECK(mismatches(border_out, border) < 0.05 * border.total());
 
   // 2500 components: 2x2 squares every 4 px. With radius 1 px they survive (rounded); all in one go.
@@ -436,4 +437,49 @@ TEST_CASE("shapes on the border, thousands of components, 16-bit and colour inpu
   const cv::Mat inverted = cv::imread(folder / "inverted.png", cv::IMREAD_UNCHANGED);
   CHECK(inverted.at<unsigned char>(24, 32) == 0);
   CHECK(inverted.at<unsigned char>(2, 2) == 255);
+}
+
+TEST_CASE("--labels smooths a 16-bit label image label by label; without it the image is thresholded",
+          "[cli][labels]") {
+  Folder folder("labels");
+  // Two touching squares (ids 300 and 7) and a 3 x 3 label (id 12) below the 4 px smoothing scale.
+  cv::Mat labels(64, 96, CV_16UC1, cv::Scalar(0));
+  labels(cv::Rect(12, 12, 32, 36)).setTo(300);
+  labels(cv::Rect(44, 12, 32, 36)).setTo(7);
+  labels(cv::Rect(84, 54, 3, 3)).setTo(12);
+  REQUIRE(cv::imwrite(folder / "labels.png", labels));
+  const Run run = folder.run("labels.png --labels -o out.png --overlay ov.png --contours c.json --stats s.json -q");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+  REQUIRE(out.type() == CV_16UC1);
+  CHECK(cv::countNonZero(out == 300) > 900);
+  CHECK(cv::countNonZero(out == 7) > 900);
+  CHECK(cv::countNonZero(out == 12) == 0);
+  CHECK(cv::countNonZero((out != 0) & (out != 7) & (out != 300)) == 0);
+  const nlohmann::json contours = nlohmann::json::parse(read_text(folder / "c.json"));
+  REQUIRE(contours["contours"].size() == 2);
+  CHECK(contours["contours"][0]["label"] == 7);
+  CHECK(contours["contours"][1]["label"] == 300);
+  const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
+  CHECK(stats["labels_in"] == 3);
+  CHECK(stats["labels_out"] == 2);
+  CHECK(cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED).type() == CV_8UC3);
+
+  REQUIRE(folder.run("labels.png --labels --background-label 7 -o bg7.png --contours c.geojson -q").status == 0);
+  const cv::Mat bg7 = cv::imread(folder / "bg7.png", cv::IMREAD_UNCHANGED);
+  CHECK(cv::countNonZero(bg7 == 0) > 900);  // 0 is a label now, and the square of 7 is background
+  const nlohmann::json geojson = nlohmann::json::parse(read_text(folder / "c.geojson"));
+  for (const nlohmann::json& feature : geojson["features"]) CHECK(feature["properties"]["label"] != 7);
+
+  // Without --labels the many-valued image is thresholded and smoothed as one mask, 8-bit 0/255.
+  REQUIRE(folder.run("labels.png -o mask.png" + kFast).status == 0);
+  CHECK(cv::imread(folder / "mask.png", cv::IMREAD_UNCHANGED).type() == CV_8UC1);
+
+  check_one_error_line(folder.run("labels.png -o x.png --background-label 3"), "--background-label");
+  cv::Mat colour(8, 8, CV_8UC3, cv::Scalar(1, 2, 3));
+  REQUIRE(cv::imwrite(folder / "colour.png", colour));
+  const Run bad = folder.run("colour.png --labels -o x.png");
+  CHECK(bad.status == 3);
+  check_one_error_line(bad, "colour.png");
 }

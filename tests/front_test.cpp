@@ -120,7 +120,8 @@ TEST_CASE("constant images are all background when zero and all foreground other
   CHECK(cv::countNonZero(threshold_image(cv::Mat(4, 5, CV_8UC1, cv::Scalar(255)), inverted)) == 0);
 }
 
-TEST_CASE("Otsu agrees with OpenCV on 8 bit and gives the same mask on the same image in 16 bit", "[front][threshold]") {
+TEST_CASE("Otsu agrees with OpenCV on 8 bit and gives the same mask on the same image in 16 bit",
+          "[front][threshold]") {
   cv::Mat image(64, 80, CV_8UC1);
   cv::randn(image, 70, 20);
   cv::Mat bright(image.size(), CV_8UC1);
@@ -142,7 +143,7 @@ TEST_CASE("fixed, adaptive, blurred and alpha thresholds find the shape", "[fron
   // Fixed: foreground strictly above the value.
   cv::Mat ramp(1, 4, CV_8UC1);
   ramp.at<unsigned char>(0, 0) = 10, ramp.at<unsigned char>(0, 1) = 50, ramp.at<unsigned char>(0, 2) = 51,
-  ramp.at<unsigned char>(0, 3) = 200;
+                            ramp.at<unsigned char>(0, 3) = 200;
   ThresholdOptions fixed;
   fixed.method = ThresholdMethod::Fixed;
   fixed.value = 50;
@@ -202,8 +203,8 @@ TEST_CASE("bad images and threshold options throw InvalidInput", "[front][thresh
 
 TEST_CASE("real masks from files round-trip exactly: psi0 is negative at exactly the foreground pixel centres",
           "[front][sign][end-to-end]") {
-  for (const char* name : {"cellmigration_voronoi_otsu_t00.png", "bbbc039_crop.png", "skimage_horse.png",
-                           "noisy_shape.png"}) {
+  for (const char* name :
+       {"cellmigration_voronoi_otsu_t00.png", "bbbc039_crop.png", "skimage_horse.png", "noisy_shape.png"}) {
     INFO(name);
     const cv::Mat image = cv::imread(kSamples + "/" + name, cv::IMREAD_UNCHANGED);
     REQUIRE(!image.empty());
@@ -301,7 +302,7 @@ TEST_CASE("the overlay puts a contour point (x, y) at OpenCV's (x - 0.5, y - 0.5
   const Contour other{{{4, 4}, {8, 4}, {8, 8}, {4, 8}}, false, -1};
   const cv::Mat both = draw_overlay(grey16, {other}, {square});
   const cv::Vec3b input_pixel = both.at<cv::Vec3b>(6, 3);  // on the left edge x = 4 of `other`
-  CHECK(input_pixel[2] > input_pixel[0]);                   // orange-red: red over blue
+  CHECK(input_pixel[2] > input_pixel[0]);                  // orange-red: red over blue
   CHECK(both.at<cv::Vec3b>(2, 2) == cv::Vec3b(255, 255, 255));
   CHECK(both.at<cv::Vec3b>(2, 30) == cv::Vec3b(0, 0, 0));
   OverlayStyle big;

@@ -248,8 +248,8 @@ Outcome run_job(const Job& job, const Settings& settings) {
       files.push_back({job.overlay.string(), encode_png_or_other(job.overlay, overlay)});
     }
     if (!job.contours.empty())
-      files.push_back({job.contours.string(), curvesmooth::format_contours(result.contours, mask.cols, mask.rows,
-                                                                           job.contour_format)});
+      files.push_back({job.contours.string(),
+                       curvesmooth::format_contours(result.contours, mask.cols, mask.rows, job.contour_format)});
     if (!job.stats.empty()) {
       nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::stats_to_json(result));
       stats["input"] = job.input;
@@ -259,7 +259,9 @@ Outcome run_job(const Job& job, const Settings& settings) {
       stats["contour_vertices"] = vertex_count(result.contours);
       stats["foreground_pixels_in"] = cv::countNonZero(mask);
       stats["foreground_pixels_out"] = cv::countNonZero(result.mask);
-      files.push_back({job.stats.string(), stats.dump(2) + "\n"});
+      // replace: a file name that is not UTF-8 must not make the statistics unwritable
+      const auto replace = nlohmann::ordered_json::error_handler_t::replace;
+      files.push_back({job.stats.string(), stats.dump(2, ' ', false, replace) + "\n"});
     }
     try {
       curvesmooth::write_files_atomically(files);
@@ -297,7 +299,8 @@ void check_image_output(const std::string& option, const fs::path& path) {
 void check_parent_folder(const std::string& option, const fs::path& path) {
   std::error_code error;
   const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  require(fs::is_directory(parent, error), option + " " + path.string() + ": folder " + parent.string() + " does not exist");
+  require(fs::is_directory(parent, error),
+          option + " " + path.string() + ": folder " + parent.string() + " does not exist");
 }
 
 bool same_file(const fs::path& a, const fs::path& b) {
@@ -307,9 +310,9 @@ bool same_file(const fs::path& a, const fs::path& b) {
 }
 
 bool is_image_name(const fs::path& path) {
-  static const char* const kExtensions[] = {".png", ".jpg",  ".jpeg", ".jpe", ".tif", ".tiff", ".bmp", ".dib",
-                                            ".pbm", ".pgm",  ".ppm",  ".pnm", ".pxm", ".webp", ".jp2", ".exr",
-                                            ".hdr", ".pic", ".sr",   ".ras"};
+  static const char* const kExtensions[] = {".png", ".jpg", ".jpeg", ".jpe", ".tif", ".tiff", ".bmp",
+                                            ".dib", ".pbm", ".pgm",  ".ppm", ".pnm", ".pxm",  ".webp",
+                                            ".jp2", ".exr", ".hdr",  ".pic", ".sr",  ".ras"};
   const std::string extension = lower(path.extension().string());
   return std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return extension == e; });
 }
@@ -403,12 +406,11 @@ void parse_threshold(const std::string& text, curvesmooth::ThresholdOptions& thr
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{
-      "curvesmooth " CURVESMOOTH_VERSION
-      ": smooths the boundaries of a binary mask (or a thresholded image) with the adaptive\n"
-      "variational level-set method of Wang, Song, Tan and Wang (2009). Blobs thinner than about\n"
-      "--radius pixels vanish; larger shapes keep their place and lose their jagged edges.",
-      "curvesmooth"};
+  CLI::App app{"curvesmooth " CURVESMOOTH_VERSION
+               ": smooths the boundaries of a binary mask (or a thresholded image) with the adaptive\n"
+               "variational level-set method of Wang, Song, Tan and Wang (2009). Blobs thinner than about\n"
+               "--radius pixels vanish; larger shapes keep their place and lose their jagged edges.",
+               "curvesmooth"};
   app.footer(
       "INPUT may be a folder: then -o, --overlay, --contours and --stats name folders (created if\n"
       "missing), outputs are NAME.png, NAME.overlay.png, NAME.contours.EXT and NAME.stats.json, files\n"
@@ -422,11 +424,13 @@ int run(int argc, char** argv) {
   double lambda = 0.0, radius = 0.0, h = 0.0, simplify = 0.0, blur = 0.0;
   int jobs = 0, overlay_scale = 1;
   bool invert = false, quiet = false;
+  bool corners = false;
   app.add_option("INPUT", input, "input image or mask (any format OpenCV reads), or a folder of them")->required();
   app.add_option("-o,--output", output, "smoothed mask, 8-bit 0/255, same size as the input (a folder in folder mode)")
       ->required();
   app.add_option("--overlay", overlay, "image with the input boundary (orange) and the smoothed one (cyan)");
-  app.add_option("--overlay-scale", overlay_scale, "draw the overlay N times larger (close-ups)")->capture_default_str();
+  app.add_option("--overlay-scale", overlay_scale, "draw the overlay N times larger (close-ups)")
+      ->capture_default_str();
   app.add_option("--contours", contours, "smoothed contours in pixel coordinates: FILE.svg, FILE.json or FILE.geojson");
   app.add_option("--contours-format", contours_format, "folder mode: format of the contour files")
       ->check(CLI::IsMember({"json", "svg", "geojson"}));
@@ -438,18 +442,24 @@ int run(int argc, char** argv) {
       "smoothing scale in pixels: blobs thinner than about R px vanish; lambda = 2 / (R * pixel size) (default " +
           number(curvesmooth::Options{}.radius_px) + ")");
   lambda_option->excludes(radius_option);
-  app.add_option("--threshold", threshold, "otsu, adaptive or a fixed VALUE (foreground where intensity > VALUE); "
-                                           "two-valued images are used as masks as they are")
+  app.add_option("--threshold", threshold,
+                 "otsu, adaptive or a fixed VALUE (foreground where intensity > VALUE; use 0 for label images); "
+                 "two-valued images are used as masks as they are")
       ->capture_default_str();
+  app.add_flag("--corners", corners,
+               "keep corners: after a first solve, raise lambda towards each detected corner (issue 6)");
   app.add_flag("--invert", invert, "swap foreground and background after thresholding");
   app.add_option("--blur", blur, "Gaussian pre-blur (sigma, pixels) of grey-level images before thresholding");
-  app.add_option("--mesh", mesh, "adaptive or uniform")->check(CLI::IsMember({"adaptive", "uniform"}))->capture_default_str();
+  app.add_option("--mesh", mesh, "adaptive or uniform")
+      ->check(CLI::IsMember({"adaptive", "uniform"}))
+      ->capture_default_str();
   app.add_option("--h", h, "mesh size, normalized units: the uniform mesh's size, or the adaptive loop's first size");
   app.add_option("--scheme", scheme, "fast (semi-implicit) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))
       ->capture_default_str();
   app.add_option("--simplify", simplify, "reduce contour vertices, at most PX pixels off, keeping the geometry valid");
-  app.add_option("--jobs", jobs, "parallel files (folder mode) or threads (one file); 0 = all cores")->capture_default_str();
+  app.add_option("--jobs", jobs, "parallel files (folder mode) or threads (one file); 0 = all cores")
+      ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
   bool labels = false;
   int background_label = 0;
@@ -478,7 +488,8 @@ int run(int argc, char** argv) {
             "--radius " + number(radius) + ": must be a finite number > 0");
     require(app.count("--h") == 0 || (std::isfinite(h) && h > 0.0 && h <= 1.0),
             "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
-    require(std::isfinite(simplify) && simplify >= 0.0, "--simplify " + number(simplify) + ": must be a finite number >= 0");
+    require(std::isfinite(simplify) && simplify >= 0.0,
+            "--simplify " + number(simplify) + ": must be a finite number >= 0");
     require(std::isfinite(blur) && blur >= 0.0, "--blur " + number(blur) + ": must be a finite number >= 0");
     require(overlay_scale >= 1 && overlay_scale <= 16,
             "--overlay-scale " + std::to_string(overlay_scale) + ": must be in [1, 16]");
@@ -488,6 +499,7 @@ int run(int argc, char** argv) {
     curvesmooth::Options& options = settings.options;
     if (lambda_option->count() > 0) options.lambda = lambda;
     if (radius_option->count() > 0) options.radius_px = radius;
+    options.corners = corners;
     options.mesh = mesh == "uniform" ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
     options.scheme = scheme == "paper" ? curvesmooth::Scheme::Paper : curvesmooth::Scheme::Fast;
     if (app.count("--h") > 0) {

@@ -118,7 +118,8 @@ cv::Mat threshold_image(const cv::Mat& image, const ThresholdOptions& options) {
     mask = value == hi;  // two-valued: a mask already
   } else {
     if (options.blur_sigma_px > 0.0) {
-      cv::GaussianBlur(value, value, cv::Size(0, 0), options.blur_sigma_px, options.blur_sigma_px, cv::BORDER_REPLICATE);
+      cv::GaussianBlur(value, value, cv::Size(0, 0), options.blur_sigma_px, options.blur_sigma_px,
+                       cv::BORDER_REPLICATE);
       cv::minMaxLoc(value, &lo, &hi);
     }
     switch (options.method) {

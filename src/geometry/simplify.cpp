@@ -148,8 +148,11 @@ struct RingSet {
 class Simplifier {
  public:
   Simplifier(const std::vector<Contour>& contours, double tolerance)
-      : set_(contours), tolerance_(tolerance), segments_(set_.point, set_.point.size()),
-        vertices_(set_.point, set_.point.size()), kept_(contours.size()) {
+      : set_(contours),
+        tolerance_(tolerance),
+        segments_(set_.point, set_.point.size()),
+        vertices_(set_.point, set_.point.size()),
+        kept_(contours.size()) {
     for (std::size_t g = 0; g < set_.point.size(); ++g) {
       segments_.insert_segment(set_.point[g], set_.point[set_.next[g]], static_cast<int>(g));
       vertices_.insert_point(set_.point[g], static_cast<int>(g));
@@ -300,10 +303,13 @@ std::string validity_problem(const std::vector<Contour>& contours) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) return name + " has a non-finite point";
     const double area = signed_area(c.points);
     if (area == 0.0) return name + " has zero area";
-    if ((area < 0.0) != c.hole) return name + (c.hole ? " is a hole with positive area" : " is outer with negative area");
-    if (c.parent < -1 || c.parent >= count || c.parent == r) return name + " has a bad parent " + std::to_string(c.parent);
+    if ((area < 0.0) != c.hole)
+      return name + (c.hole ? " is a hole with positive area" : " is outer with negative area");
+    if (c.parent < -1 || c.parent >= count || c.parent == r)
+      return name + " has a bad parent " + std::to_string(c.parent);
     if (c.hole && (c.parent < 0 || contours[c.parent].hole)) return name + " is a hole outside any outer ring";
-    if (!c.hole && c.parent >= 0 && !contours[c.parent].hole) return name + " is an outer ring whose parent is not a hole";
+    if (!c.hole && c.parent >= 0 && !contours[c.parent].hole)
+      return name + " is an outer ring whose parent is not a hole";
     if (c.parent >= 0) {
       const Point2 probe{0.5 * (c.points[0].x + c.points[1].x), 0.5 * (c.points[0].y + c.points[1].y)};
       if (!point_in_ring(probe, contours[c.parent].points))
@@ -317,7 +323,8 @@ std::string validity_problem(const std::vector<Contour>& contours) {
   std::vector<int> candidates;
   for (std::size_t g = 0; g < set.point.size(); ++g) {
     const Point2 &a = set.point[g], &b = set.point[set.next[g]];
-    if (a.x == b.x && a.y == b.y) return "ring " + std::to_string(set.ring_of[g]) + " repeats the point " + format_point(a);
+    if (a.x == b.x && a.y == b.y)
+      return "ring " + std::to_string(set.ring_of[g]) + " repeats the point " + format_point(a);
     if (folds_back(set.point[set.prev[g]], a, b))
       return "ring " + std::to_string(set.ring_of[g]) + " folds back on itself at " + format_point(a);
     grid.collect(a, b, 0.0, candidates);

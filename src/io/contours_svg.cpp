@@ -30,8 +30,8 @@ void append_ring(std::string& out, const Ring& ring) {
 std::string contours_to_svg(const std::vector<Contour>& contours, int width, int height) {
   const std::string w = std::to_string(width), h = std::to_string(height);
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w +
-         " " + h + "\">\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " +
+         h + "\">\n";
   out += "<g fill=\"black\" fill-rule=\"evenodd\" stroke=\"none\">\n";
   // One path per outer ring together with its holes, so each object stays one element.
   std::vector<std::vector<std::size_t>> holes(contours.size());
