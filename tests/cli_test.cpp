@@ -439,52 +439,7 @@ TEST_CASE("shapes on the border, thousands of components, 16-bit and colour inpu
   CHECK(inverted.at<unsigned char>(2, 2) == 255);
 }
 
-TEST_CASE("--labels smooths a 16-bit label image label by label; without it the image is thresholded",
-          "[cli][labels]") {
-  Folder folder("labels");
-  // Two touching squares (ids 300 and 7) and a 3 x 3 label (id 12) below the 4 px smoothing scale.
-  cv::Mat labels(64, 96, CV_16UC1, cv::Scalar(0));
-  labels(cv::Rect(12, 12, 32, 36)).setTo(300);
-  labels(cv::Rect(44, 12, 32, 36)).setTo(7);
-  labels(cv::Rect(84, 54, 3, 3)).setTo(12);
-  REQUIRE(cv::imwrite(folder / "labels.png", labels));
-  const Run run = folder.run("labels.png --labels -o out.png --overlay ov.png --contours c.json --stats s.json -q");
-  INFO(run.err);
-  REQUIRE(run.status == 0);
-  const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
-  REQUIRE(out.type() == CV_16UC1);
-  CHECK(cv::countNonZero(out == 300) > 900);
-  CHECK(cv::countNonZero(out == 7) > 900);
-  CHECK(cv::countNonZero(out == 12) == 0);
-  CHECK(cv::countNonZero((out != 0) & (out != 7) & (out != 300)) == 0);
-  const nlohmann::json contours = nlohmann::json::parse(read_text(folder / "c.json"));
-  REQUIRE(contours["contours"].size() == 2);
-  CHECK(contours["contours"][0]["label"] == 7);
-  CHECK(contours["contours"][1]["label"] == 300);
-  const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
-  CHECK(stats["labels_in"] == 3);
-  CHECK(stats["labels_out"] == 2);
-  CHECK(cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED).type() == CV_8UC3);
-
-  REQUIRE(folder.run("labels.png --labels --background-label 7 -o bg7.png --contours c.geojson -q").status == 0);
-  const cv::Mat bg7 = cv::imread(folder / "bg7.png", cv::IMREAD_UNCHANGED);
-  CHECK(cv::countNonZero(bg7 == 0) > 900);  // 0 is a label now, and the square of 7 is background
-  const nlohmann::json geojson = nlohmann::json::parse(read_text(folder / "c.geojson"));
-  for (const nlohmann::json& feature : geojson["features"]) CHECK(feature["properties"]["label"] != 7);
-
-  // Without --labels the many-valued image is thresholded and smoothed as one mask, 8-bit 0/255.
-  REQUIRE(folder.run("labels.png -o mask.png" + kFast).status == 0);
-  CHECK(cv::imread(folder / "mask.png", cv::IMREAD_UNCHANGED).type() == CV_8UC1);
-
-  check_one_error_line(folder.run("labels.png -o x.png --background-label 3"), "--background-label");
-  cv::Mat colour(8, 8, CV_8UC3, cv::Scalar(1, 2, 3));
-  REQUIRE(cv::imwrite(folder / "colour.png", colour));
-  const Run bad = folder.run("colour.png --labels -o x.png");
-  CHECK(bad.status == 3);
-  check_one_error_line(bad, "colour.png");
-}
-
-TEST_CASE("--labels smooths a 16-bit label image label by label; without it the image is thresholded",
+TEST_CASE("label mode (--labels) smooths a 16-bit label image label by label; without it the image is thresholded",
           "[cli][labels]") {
   Folder folder("labels");
   // Two touching squares (ids 300 and 7) and a 3 x 3 label (id 12) below the 4 px smoothing scale.
