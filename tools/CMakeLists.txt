@@ -6,6 +6,11 @@ add_executable(bench_adaptive bench_adaptive.cpp)
 target_link_libraries(bench_adaptive PRIVATE curvesmooth_synthetic)
 target_compile_options(bench_adaptive PRIVATE -Wall -Wextra -Wpedantic)
 
+# Label images (issue 7): time against total boundary length (a figure for BENCHMARKS.md, not a test).
+add_executable(bench_labels bench_labels.cpp)
+target_link_libraries(bench_labels PRIVATE curvesmooth)
+target_compile_options(bench_labels PRIVATE -Wall -Wextra -Wpedantic)
+
 # The command-line tool (installed as `curvesmooth`).
 include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
