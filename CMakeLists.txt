@@ -35,6 +35,9 @@ add_library(curvesmooth
   src/level_set/lagged_flow.cpp
   src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
+  src/corners/detect_corners.cpp
+  src/corners/corner_lambda.cpp
+  src/corners/corner_solve.cpp
   src/front/threshold.cpp
   src/render/rasterize_contours.cpp
   src/render/overlay.cpp
@@ -65,7 +68,7 @@ target_compile_options(curvesmooth PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(curvesmooth PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # Synthetic noisy shapes for the tests and benchmarks (not installed).
-add_library(curvesmooth_synthetic STATIC src/synthetic/noisy_shapes.cpp)
+add_library(curvesmooth_synthetic STATIC src/synthetic/noisy_shapes.cpp src/synthetic/corner_shapes.cpp)
 target_link_libraries(curvesmooth_synthetic PUBLIC curvesmooth)
 target_include_directories(curvesmooth_synthetic PUBLIC ${PROJECT_SOURCE_DIR}/src)
 

@@ -1,5 +1,8 @@
+#include "corners/corner_solve.hpp"
+#include "corners/corners.hpp"
 #include "level_set/energy.hpp"
 #include "level_set/transfer.hpp"
+#include "level_set/zero_contour.hpp"
 #include "mesh/refine.hpp"
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
@@ -55,29 +58,52 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
 
   SmoothReport& report = solution.report;
   report.stop = StopReason::MaxCycles;
-  for (int cycle = 0; cycle < options.max_cycles; ++cycle) {
-    const std::vector<double> lambda_field(solution.mesh.vertex_count(), lambda);
+  // Corner keeping (issue 6, src/corners): the loop first runs at the constant lambda; when it stops,
+  // corners are detected on its zero level set, and a second phase of max_cycles cycles runs with
+  // lambda raised towards each tip and the mesh refined there. phase_start = first cycle of the phase.
+  // The corner phase stops on energy or after kCornerCycles (measured: its energy settles within 0.5 %
+  // by its second cycle, and the solver's own tolerance keeps it from meeting energy_rel_tol).
+  constexpr int kCornerCycles = 3;
+  std::vector<Corner> corners;
+  bool corners_pending = options.corners;
+  int phase_start = 0;
+  auto start_corner_phase = [&](int cycle) {
+    if (!corners_pending) return false;
+    corners_pending = false;
+    corners = detect_corners(zero_contour(solution.mesh, solution.phi), pixel, lambda);
+    if (corners.empty()) return false;
+    phase_start = cycle + 1;
+    report.stop = StopReason::MaxCycles;
+    return true;
+  };
+  auto phase_end = [&] { return phase_start + (corners.empty() ? options.max_cycles : kCornerCycles); };
+  for (int cycle = 0; cycle < phase_end(); ++cycle) {
+    const std::vector<double> lambda_field =
+        corners.empty() ? std::vector<double>(solution.mesh.vertex_count(), lambda)
+                        : corner_lambda(solution.mesh.point, corners, lambda, pixel);  // issue 6
     CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options);
     stats.remesh_seconds = remesh_seconds;
     report.cycles.push_back(stats);
-    if (cycle > 0) {
+    if (cycle > phase_start) {
       const double previous = report.cycles[cycle - 1].energy;
       if (std::abs(stats.energy - previous) < options.energy_rel_tol * std::abs(previous)) {
         report.stop = StopReason::Converged;
-        break;
+        if (!start_corner_phase(cycle)) break;
       }
     }
-    if (cycle + 1 == options.max_cycles) break;
+    if (cycle + 1 == phase_end() && !start_corner_phase(cycle)) break;
 
     // SIZING and MODIFY on the current mesh.
     clock = std::chrono::steady_clock::now();
     std::vector<double> size(solution.mesh.vertex_count());
     for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
       size[v->info().index] = v->info().size;
-    if (halve_sizes_in_band(size, solution.phi, options.band_factor, min_size) <= 1.01 * min_size) {
+    if (halve_sizes_in_band(size, solution.phi, options.band_factor, min_size) <= 1.01 * min_size &&
+        corners.empty() && !start_corner_phase(cycle)) {  // issue 6: the corner phase has its own cycle cap
       report.stop = StopReason::MinSize;  // the band is already at the smallest size allowed
       break;
     }
+    if (!corners.empty()) halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size);
     limit_gradation(solution.mesh, size, options.gradation);
     for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
       v->info().size = size[v->info().index];
@@ -86,8 +112,9 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     const FlatMesh previous_mesh = std::move(solution.mesh);
     const RefineStats refined = refine_to_sizes(triangulation, width, height);
     if (refined.splits == 0 && refined.removals == 0) {
-      report.stop = StopReason::MinSize;  // the sizes asked for are within sqrt(2) of the mesh: nothing to do
       solution.mesh = previous_mesh;
+      if (cycle + 1 == phase_start || start_corner_phase(cycle)) continue;  // issue 6: solve with the corner field
+      report.stop = StopReason::MinSize;  // the sizes asked for are within sqrt(2) of the mesh: nothing to do
       break;
     }
     solution.mesh = flatten(triangulation, width, height);
@@ -105,7 +132,9 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
   const SignedDistance psi(curves);
   if (options.mesh == MeshMode::Uniform) {
     const double h = options.h > 0 ? options.h : pixel;
-    return solve_uniform(psi, width, height, h, lambda, options);
+    LevelSetSolution solution = solve_uniform(psi, width, height, h, lambda, options);
+    if (options.corners) solve_again_with_corners(solution, pixel, lambda, options);  // issue 6
+    return solution;
   }
   return solve_adaptive(psi, width, height, pixel, lambda, options);
 }

@@ -11,6 +11,7 @@ add_executable(curvesmooth_tests
   zero_contour_test.cpp
   flow_test.cpp
   front_test.cpp
+  corners_test.cpp
   labels_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)

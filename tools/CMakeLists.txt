@@ -11,6 +11,11 @@ add_executable(bench_labels bench_labels.cpp)
 target_link_libraries(bench_labels PRIVATE curvesmooth)
 target_compile_options(bench_labels PRIVATE -Wall -Wextra -Wpedantic)
 
+# Corner keeping (issue 6): figures and gallery overlays of corners off / on.
+add_executable(corners_gallery corners_gallery.cpp)
+target_link_libraries(corners_gallery PRIVATE curvesmooth_synthetic opencv_imgcodecs)
+target_compile_options(corners_gallery PRIVATE -Wall -Wextra -Wpedantic)
+
 # The command-line tool (installed as `curvesmooth`).
 include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
