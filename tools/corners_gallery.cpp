@@ -4,7 +4,7 @@
 // (left: corners off, right: corners on; input boundary orange-red, smoothed cyan) and 4x close-ups
 // of one corner, <folder>/corners_<shape>_r<R>_zoom.png. "side max" is the largest distance to the clean
 // polygon of output points farther than 5 px (15 px) from every corner.
-//   corners_gallery [folder] [radius,radius,...]
+//   corners_gallery [folder] [radius,radius,...]   (noise amplitude: CORNERS_GALLERY_NOISE px, default 1.5 as in tests/corners_test.cpp)
 #include "synthetic/corner_shapes.hpp"
 
 #include <curvesmooth/render.hpp>
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     std::stringstream list(argv[2]);
     for (std::string item; std::getline(list, item, ',');) radii.push_back(std::stod(item));
   }
-  const double noise = std::getenv("CORNERS_GALLERY_NOISE") ? std::atof(std::getenv("CORNERS_GALLERY_NOISE")) : 2.0;
+  const double noise = std::getenv("CORNERS_GALLERY_NOISE") ? std::atof(std::getenv("CORNERS_GALLERY_NOISE")) : 1.5;
   const std::vector<synthetic::CornerShape> shapes{synthetic::noisy_square(512, noise), synthetic::noisy_triangle(512, noise),
                                                    synthetic::noisy_l_shape(512, noise), synthetic::noisy_circle(512, noise)};
   std::printf("| shape | radius px | corners | corner distances px | side max px (> 5 px / > 15 px from corners) | mean px | max px | vertices | s |\n");
