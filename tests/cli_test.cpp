@@ -439,7 +439,8 @@ TEST_CASE("shapes on the border, thousands of components, 16-bit and colour inpu
   CHECK(inverted.at<unsigned char>(2, 2) == 255);
 }
 
-TEST_CASE("label mode (--labels) smooths a 16-bit label image label by label; without it the image is thresholded",
+TEST_CASE("label mode (--labels) smooths a 16-bit label image label by label, and without it the image is "
+          "thresholded",
           "[cli][labels]") {
   Folder folder("labels");
   // Two touching squares (ids 300 and 7) and a 3 x 3 label (id 12) below the 4 px smoothing scale.
