@@ -98,7 +98,8 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     std::vector<double> size(solution.mesh.vertex_count());
     for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
       size[v->info().index] = v->info().size;
-    if (halve_sizes_in_band(size, solution.phi, options.band_factor, min_size) <= 1.01 * min_size &&
+    const std::vector<double> band_distance = distance_to_zero_set(solution.mesh, solution.phi);
+    if (halve_sizes_in_band(size, band_distance, options.band_factor, min_size) <= 1.01 * min_size &&
         corners.empty() && !start_corner_phase(cycle)) {  // issue 6: the corner phase has its own cycle cap
       report.stop = StopReason::MinSize;  // the band is already at the smallest size allowed
       break;

@@ -52,4 +52,7 @@ FlowResult solve_lagged(const FlowProblem& problem, std::vector<double>& phi, co
 /// Replaces phi by the signed distance to its own zero level set, keeping the sign of phi.
 void reinitialize(const FlatMesh& mesh, std::vector<double>& phi);
 
+/// Per vertex, the exact distance to the zero level set of phi (+infinity when there is none).
+std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector<double>& phi);
+
 }  // namespace curvesmooth
