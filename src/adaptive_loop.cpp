@@ -43,7 +43,10 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
                                 const Options& options) {
   auto clock = std::chrono::steady_clock::now();
   const double min_size = options.min_size_px * pixel;
-  Delaunay triangulation = uniform_triangulation(width, height, std::max(options.h0, min_size));
+  // Start at min_size times a power of two (the largest not above h0), so that halving in the band
+  // lands on min_size exactly instead of stalling within sqrt(2) of it.
+  const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));
+  Delaunay triangulation = uniform_triangulation(width, height, h0);
   LevelSetSolution solution;
   solution.mesh = flatten(triangulation, width, height);
   {

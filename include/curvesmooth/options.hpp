@@ -37,7 +37,7 @@ struct Options {
   double h = 0.0;                // uniform mode: mesh size; 0 = one pixel
   double h0 = 1.0 / 32.0;        // adaptive mode: size of the initial coarse mesh
   double band_factor = 3.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4)
-  double gradation = 1.4;        // largest size ratio allowed along an edge (H-correction)
+  double gradation = 1.5;        // largest size ratio allowed along an edge (H-correction)
   double min_size_px = 0.5;      // adaptive mode: never refine below this size (pixels)
   double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
   int max_cycles = 10;           // adaptive mode: cycle cap
