@@ -454,7 +454,11 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"adaptive", "uniform"}))
       ->capture_default_str();
   app.add_option("--h", h, "mesh size, normalized units: the uniform mesh's size, or the adaptive loop's first size");
-  app.add_option("--scheme", scheme, "fast (semi-implicit) or paper (the paper's explicit scheme, slow)")
+  double min_size = curvesmooth::Options{}.min_size_px;
+  app.add_option("--min-size", min_size,
+                 "adaptive mesh: smallest edge length near the curve, in pixels; vertices grow like 1/PX")
+      ->capture_default_str();
+  app.add_option("--scheme", scheme, "fast (primal-dual) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))
       ->capture_default_str();
   app.add_option("--simplify", simplify, "reduce contour vertices, at most PX pixels off, keeping the geometry valid");
@@ -488,6 +492,8 @@ int run(int argc, char** argv) {
             "--radius " + number(radius) + ": must be a finite number > 0");
     require(app.count("--h") == 0 || (std::isfinite(h) && h > 0.0 && h <= 1.0),
             "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
+    require(std::isfinite(min_size) && min_size > 0.0 && min_size <= 64.0,
+            "--min-size " + number(min_size) + ": must be a number in (0, 64] (pixels)");
     require(std::isfinite(simplify) && simplify >= 0.0,
             "--simplify " + number(simplify) + ": must be a finite number >= 0");
     require(std::isfinite(blur) && blur >= 0.0, "--blur " + number(blur) + ": must be a finite number >= 0");
@@ -500,6 +506,7 @@ int run(int argc, char** argv) {
     if (lambda_option->count() > 0) options.lambda = lambda;
     if (radius_option->count() > 0) options.radius_px = radius;
     options.corners = corners;
+    options.min_size_px = min_size;
     options.mesh = mesh == "uniform" ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
     options.scheme = scheme == "paper" ? curvesmooth::Scheme::Paper : curvesmooth::Scheme::Fast;
     if (app.count("--h") > 0) {
