@@ -1,36 +1,16 @@
 #include "render/sample_phi.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include "render/pixel_centres.hpp"
+
 #include <limits>
 
 namespace curvesmooth {
 
 cv::Mat sample_phi(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height, double pixel) {
-  // NaN marks a centre no triangle claimed; the mesh covers the rectangle, so none stays NaN
-  // except through round-off at a shared edge, which the tolerance below closes.
+  // NaN marks a centre no triangle claimed; the mesh covers the rectangle, so none stays NaN.
   cv::Mat values(height, width, CV_64FC1, cv::Scalar(std::numeric_limits<double>::quiet_NaN()));
-  const double tolerance = 1e-12;
-  for (int t = 0; t < mesh.triangle_count(); ++t) {
-    const TriangleVertices& v = mesh.triangle[t];
-    const Vec2 a = mesh.point[v[0]] / pixel, b = mesh.point[v[1]] / pixel, c = mesh.point[v[2]] / pixel;
-    const int c0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
-    const int c1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}) - 0.5)));
-    const int r0 = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}) - 0.5)));
-    const int r1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}) - 0.5)));
-    const double twice_area = cross(b - a, c - a);
-    for (int r = r0; r <= r1; ++r) {
-      double* row = values.ptr<double>(r);
-      for (int col = c0; col <= c1; ++col) {
-        const Vec2 p{col + 0.5, r + 0.5};
-        const double wa = cross(b - p, c - p) / twice_area;
-        const double wb = cross(c - p, a - p) / twice_area;
-        const double wc = 1.0 - wa - wb;
-        if (wa < -tolerance || wb < -tolerance || wc < -tolerance) continue;
-        row[col] = wa * phi[v[0]] + wb * phi[v[1]] + wc * phi[v[2]];
-      }
-    }
-  }
+  for_each_pixel_centre(mesh, phi, width, height, pixel,
+                        [&](int r, int c, double value) { values.at<double>(r, c) = value; });
   return values;
 }
 

@@ -1,0 +1,40 @@
+#pragma once
+#include "mesh/flat_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace curvesmooth {
+
+/// Calls visit(row, column, value) for every pixel centre ((c + 0.5) * pixel, (r + 0.5) * pixel) with
+/// the P1 interpolant of phi there: one pass over the triangles, each visiting the centres it covers.
+/// A centre on an edge shared by two triangles is visited by both with the same value up to
+/// round-off; the small tolerance makes sure none falls between them.
+template <class Visit>
+void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height,
+                           double pixel, Visit visit) {
+  const double tolerance = 1e-12;
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const TriangleVertices& v = mesh.triangle[t];
+    const Vec2 a = mesh.point[v[0]] / pixel, b = mesh.point[v[1]] / pixel, c = mesh.point[v[2]] / pixel;
+    const int c0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
+    const int c1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}) - 0.5)));
+    const int r0 = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}) - 0.5)));
+    const int r1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}) - 0.5)));
+    const double twice_area = cross(b - a, c - a);
+    for (int r = r0; r <= r1; ++r) {
+      for (int col = c0; col <= c1; ++col) {
+        const Vec2 p{col + 0.5, r + 0.5};
+        // Barycentric coordinates of the pixel centre.
+        const double wa = cross(b - p, c - p) / twice_area;
+        const double wb = cross(c - p, a - p) / twice_area;
+        const double wc = 1.0 - wa - wb;
+        if (wa < -tolerance || wb < -tolerance || wc < -tolerance) continue;
+        visit(r, col, wa * phi[v[0]] + wb * phi[v[1]] + wc * phi[v[2]]);
+      }
+    }
+  }
+}
+
+}  // namespace curvesmooth
