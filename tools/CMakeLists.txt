@@ -32,3 +32,8 @@ add_executable(bench_paper bench_paper.cpp)
 target_link_libraries(bench_paper PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs OpenMP::OpenMP_CXX)
 target_compile_definitions(bench_paper PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_paper PRIVATE -Wall -Wextra -Wpedantic)
+
+# Accuracy against peers (issue 8): synthetic shapes with ground truth, four noise models, peers swept.
+add_executable(bench_accuracy bench_accuracy.cpp)
+target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic)
+target_compile_options(bench_accuracy PRIVATE -Wall -Wextra -Wpedantic)
