@@ -22,6 +22,7 @@ add_library(curvesmooth
   src/front/mask_boundary.cpp
   src/render/rasterize_mesh.cpp
   src/geometry/rings.cpp
+  src/geometry/subcritical_rings.cpp
   src/mesh/flat_mesh.cpp
   src/mesh/triangulation.cpp
   src/mesh/sizing.cpp

@@ -3,6 +3,7 @@
 
 #include "front/mask_boundary.hpp"
 #include "geometry/rings.hpp"
+#include "geometry/subcritical_rings.hpp"
 #include "level_set/zero_contour.hpp"
 #include "level_set_solver.hpp"
 #include "render/rasterize_mesh.hpp"
@@ -43,6 +44,10 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   Result result;
   result.mask = rasterize_phi(solution.mesh, solution.phi, width, height, pixel);
   result.contours = nest_rings(zero_contour(solution.mesh, solution.phi), 1.0 / pixel);
+  // The largest lambda in play sets the smallest component a minimizer may keep: the base lambda,
+  // or with corner keeping the field's cap near a tip (3 / d with d floored at one pixel).
+  const double lambda_max = options.corners ? std::max(lambda, 3.0 / pixel) : lambda;
+  drop_subcritical_rings(result.contours, result.mask, 2.0 / (lambda_max * pixel));
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

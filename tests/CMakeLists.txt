@@ -11,6 +11,7 @@ add_executable(curvesmooth_tests
   zero_contour_test.cpp
   flow_test.cpp
   front_test.cpp
+  subcritical_rings_test.cpp
   corners_test.cpp
   labels_test.cpp
 )

@@ -1,0 +1,53 @@
+#include "geometry/subcritical_rings.hpp"
+
+#include "geometry/rings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace curvesmooth {
+
+void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px) {
+  const double w = mask.cols, h = mask.rows;
+  const double disk = M_PI * critical_radius_px * critical_radius_px;
+  const int count = static_cast<int>(contours.size());
+  std::vector<char> doomed(count, 0);
+  for (int i = 0; i < count; ++i) {
+    const Ring& ring = contours[i].points;
+    const bool on_border = std::any_of(ring.begin(), ring.end(), [&](const Point2& p) {
+      return p.x <= 1e-9 || p.y <= 1e-9 || p.x >= w - 1e-9 || p.y >= h - 1e-9;
+    });
+    doomed[i] = std::abs(signed_area(ring)) < (on_border ? 0.25 * disk : disk);
+  }
+  // A ring inside a removed one goes too (it is smaller still); only the outermost removed ring
+  // needs its pixels changed, since everything inside it takes its outside's value.
+  auto removed_ancestor = [&](int i) {
+    for (int p = contours[i].parent; p >= 0; p = contours[p].parent)
+      if (doomed[p]) return true;
+    return false;
+  };
+  std::vector<char> remove(count, 0);
+  for (int i = 0; i < count; ++i) remove[i] = doomed[i] || removed_ancestor(i);
+  for (int i = 0; i < count; ++i) {
+    if (!doomed[i] || removed_ancestor(i)) continue;
+    Polyline ring;
+    double x0 = w, y0 = h, x1 = 0, y1 = 0;
+    for (const Point2& p : contours[i].points) {
+      ring.push_back({p.x, p.y});
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+    const unsigned char outside = contours[i].hole ? 255 : 0;
+    for (int r = std::max(0, static_cast<int>(y0)); r <= std::min(mask.rows - 1, static_cast<int>(y1)); ++r)
+      for (int c = std::max(0, static_cast<int>(x0)); c <= std::min(mask.cols - 1, static_cast<int>(x1)); ++c)
+        if (point_in_ring({c + 0.5, r + 0.5}, ring)) mask.at<unsigned char>(r, c) = outside;
+  }
+  std::vector<int> new_index(count, -1);
+  std::vector<Contour> kept;
+  for (int i = 0; i < count; ++i)
+    if (!remove[i]) new_index[i] = static_cast<int>(kept.size()), kept.push_back(std::move(contours[i]));
+  for (Contour& c : kept)
+    if (c.parent >= 0) c.parent = new_index[c.parent];
+  contours = std::move(kept);
+}
+
+}  // namespace curvesmooth
