@@ -1,6 +1,7 @@
 #include "corners/corner_solve.hpp"
 #include "corners/corners.hpp"
 #include "level_set/energy.hpp"
+#include "level_set/polish.hpp"
 #include "level_set/transfer.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/refine.hpp"
@@ -134,13 +135,18 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
                                  double lambda, const Options& options) {
   const SignedDistance psi(curves);
+  LevelSetSolution solution;
   if (options.mesh == MeshMode::Uniform) {
     const double h = options.h > 0 ? options.h : pixel;
-    LevelSetSolution solution = solve_uniform(psi, width, height, h, lambda, options);
+    solution = solve_uniform(psi, width, height, h, lambda, options);
     if (options.corners) solve_again_with_corners(solution, pixel, lambda, options);  // issue 6
-    return solution;
+  } else {
+    solution = solve_adaptive(psi, width, height, pixel, lambda, options);
   }
-  return solve_adaptive(psi, width, height, pixel, lambda, options);
+  // Issue 8 (opt-in, off by default): heat-step polish of the final level set, before rasterization
+  // and contour extraction.
+  if (options.polish_px > 0.0) polish_level_set(solution.mesh, solution.phi, options.polish_px * pixel);
+  return solution;
 }
 
 }  // namespace curvesmooth

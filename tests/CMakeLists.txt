@@ -14,6 +14,7 @@ add_executable(curvesmooth_tests
   subcritical_rings_test.cpp
   corners_test.cpp
   labels_test.cpp
+  polish_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)

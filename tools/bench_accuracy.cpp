@@ -435,6 +435,24 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ours %s: %.1f s\n", setting.c_str(), seconds_since(t0));
   }
 
+  // Opt-in mesh-native polish (Options::polish_px): the default solve, then one implicit heat step of the
+  // signed distance with Gaussian scale sigma, before rasterization and contour extraction.
+  for (double sigma : {2.0, 3.0}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string setting = setting_text("sigma %g px", sigma);
+    Run on_mask{"ours + polish, mask", setting, {}}, on_contour{"ours + polish, sub-pixel contour", setting, {}};
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      Options options;
+      options.polish_px = sigma;
+      const Result result = smooth(cases[k].mask, options);
+      on_mask.per_case.push_back(score_mask(result.mask, refs[k]));
+      on_contour.per_case.push_back(score_curves(contour_curves(result), result.mask, refs[k]));
+    }
+    runs.push_back(std::move(on_mask));
+    runs.push_back(std::move(on_contour));
+    std::fprintf(stderr, "ours + polish %s: %.1f s\n", setting.c_str(), seconds_since(t0));
+  }
+
   // A cheap two-scale candidate (not level set, a measurement only): ours at the default removes topology noise,
   // then a light Gaussian blur + threshold of its mask evens out the wiggle that TV-L1 leaves.
   for (double sigma : {2.0, 3.0, 4.0}) {

@@ -41,6 +41,10 @@ struct Options {
   double min_size_px = 0.5;      // adaptive mode: never refine below this size (pixels)
   double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
   int max_cycles = 10;           // adaptive mode: cycle cap
+
+  // --- polish (issue 8, experimental) ---
+  double polish_px = 0.0;  // after the solve, one implicit heat step of phi's signed distance with Gaussian
+                           // scale sigma = polish_px pixels (src/level_set/polish.hpp); 0 = off
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,
