@@ -146,6 +146,7 @@ TEST_CASE("bad usage and bad values exit 2 with one line naming the problem", "[
       {"in.png -o out.png --h 0", "--h"},
       {"in.png -o out.png --min-size 0", "--min-size"},
       {"in.png -o out.png --min-size nan", "--min-size"},
+      {"in.png -o out.png --polish -1", "--polish"},
       {"in.png -o out.png --mesh triangles", "--mesh"},
       {"in.png -o out.png --scheme slow", "--scheme"},
       {"in.png -o out.png --threshold bright", "--threshold"},

@@ -458,6 +458,11 @@ int run(int argc, char** argv) {
   app.add_option("--min-size", min_size,
                  "adaptive mesh: smallest edge length near the curve, in pixels; vertices grow like 1/PX")
       ->capture_default_str();
+  double polish = 0.0;
+  app.add_option("--polish", polish,
+                 "after smoothing, blur the result's signed distance by SIGMA px on the mesh (one heat step): "
+                 "less wiggle, slightly rounder tips; 0 = off (issue 8)")
+      ->capture_default_str();
   app.add_option("--scheme", scheme, "fast (primal-dual) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))
       ->capture_default_str();
@@ -494,6 +499,7 @@ int run(int argc, char** argv) {
             "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
     require(std::isfinite(min_size) && min_size > 0.0 && min_size <= 64.0,
             "--min-size " + number(min_size) + ": must be a number in (0, 64] (pixels)");
+    require(std::isfinite(polish) && polish >= 0.0, "--polish " + number(polish) + ": must be a finite number >= 0");
     require(std::isfinite(simplify) && simplify >= 0.0,
             "--simplify " + number(simplify) + ": must be a finite number >= 0");
     require(std::isfinite(blur) && blur >= 0.0, "--blur " + number(blur) + ": must be a finite number >= 0");
@@ -507,6 +513,7 @@ int run(int argc, char** argv) {
     if (radius_option->count() > 0) options.radius_px = radius;
     options.corners = corners;
     options.min_size_px = min_size;
+    options.polish_px = polish;
     options.mesh = mesh == "uniform" ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
     options.scheme = scheme == "paper" ? curvesmooth::Scheme::Paper : curvesmooth::Scheme::Fast;
     if (app.count("--h") > 0) {
