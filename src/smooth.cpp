@@ -1,6 +1,7 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/smooth.hpp>
 
+#include "corners/corners.hpp"
 #include "front/mask_boundary.hpp"
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
@@ -31,8 +32,7 @@ Result trivial_result(const cv::Mat& binary, double lambda, bool full) {
   return result;
 }
 
-Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int height, const Options& options,
-                         const cv::Mat* binary) {
+Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int height, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   const double lambda = effective_lambda(options, width, height);
   const double pixel = 1.0 / std::max(width, height);
@@ -45,13 +45,14 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   result.mask = rasterize_phi(solution.mesh, solution.phi, width, height, pixel);
   result.contours = nest_rings(zero_contour(solution.mesh, solution.phi), 1.0 / pixel);
   // The largest lambda in play sets the smallest component a minimizer may keep: the base lambda,
-  // or with corner keeping the field's cap near a tip (3 / d with d floored at one pixel).
-  const double lambda_max = options.corners ? std::max(lambda, 3.0 / pixel) : lambda;
+  // or with corner keeping the field's cap near a tip (strength / d, d floored, see corner_lambda).
+  const CornerSettings corner;
+  const double lambda_max =
+      options.corners ? std::max(lambda, corner.strength / (corner.tip_floor_px * pixel)) : lambda;
   drop_subcritical_rings(result.contours, result.mask, 2.0 / (lambda_max * pixel));
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  (void)binary;
   return result;
 }
 
@@ -69,7 +70,7 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   const int foreground = cv::countNonZero(binary);
   if (foreground == 0) return trivial_result(binary, lambda, false);
   if (foreground == mask.cols * mask.rows) return trivial_result(binary, lambda, true);
-  return smooth_normalized(mask_boundary(binary), mask.cols, mask.rows, options, &binary);
+  return smooth_normalized(mask_boundary(binary), mask.cols, mask.rows, options);
 }
 
 Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
@@ -90,7 +91,7 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
     cv::Mat empty(height, width, CV_8UC1, cv::Scalar(0));
     return trivial_result(empty, effective_lambda(options, width, height), false);
   }
-  return smooth_normalized(curves, width, height, options, nullptr);
+  return smooth_normalized(curves, width, height, options);
 }
 
 }  // namespace curvesmooth
