@@ -113,6 +113,7 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
 // Moves each interior vertex part of the way to the centroid of its neighbours (Laplacian smoothing),
 // a move Delaunay keeps valid; side vertices stay where they are.
 int smooth_points(Delaunay& triangulation, const Side& side, int iterations) {
+  if (iterations <= 0) return 0;  // the default: skip the pass that collects the changed vertices
   // Only where the mesh changed: new vertices (psi0 unknown) and their neighbours. The rest was
   // smoothed when it was made, and moving it again would cost a full pass and new psi0 values.
   std::vector<VertexHandle> active;
