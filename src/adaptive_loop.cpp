@@ -143,9 +143,19 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
   } else {
     solution = solve_adaptive(psi, width, height, pixel, lambda, options);
   }
-  // Issue 8 (opt-in, off by default): heat-step polish of the final level set, before rasterization
-  // and contour extraction.
-  if (options.polish_px > 0.0) polish_level_set(solution.mesh, solution.phi, options.polish_px * pixel);
+  // Issue 8: heat-flow polish of the final level set, before rasterization and contour extraction,
+  // held off near the corners of the solved curve so that tips stay sharp.
+  if (options.model == Model::Polished && options.polish_px > 0.0) {
+    const auto clock = std::chrono::steady_clock::now();
+    // Never smoother than the model's own scale 2 / lambda (the radius): what a small radius keeps, the polish keeps.
+    const double sigma = std::min(options.polish_px * pixel, 2.0 / lambda);
+    const std::vector<Corner> tips = detect_corners(zero_contour(solution.mesh, solution.phi), pixel, lambda);
+    polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
+                     corner_guard(solution.mesh.point, tips, kPolishCornerGuard * sigma));
+    solution.report.polish_px = sigma / pixel;
+    solution.report.polish_corners = static_cast<int>(tips.size());
+    solution.report.polish_seconds = seconds_since(clock);
+  }
   return solution;
 }
 

@@ -35,7 +35,10 @@ void validate(const Options& o) {
   require(std::isfinite(o.min_size_px) && o.min_size_px > 0.0, "min_size_px", "finite and > 0", o.min_size_px);
   require(std::isfinite(o.energy_rel_tol) && o.energy_rel_tol > 0.0, "energy_rel_tol", "finite and > 0", o.energy_rel_tol);
   require(o.max_cycles >= 1, "max_cycles", ">= 1", o.max_cycles);
-  require(std::isfinite(o.polish_px) && o.polish_px >= 0.0, "polish_px", "finite and >= 0 (0 = off)", o.polish_px);
+  require(o.model == Model::Polished || o.model == Model::Paper, "model", "Polished or Paper",
+          static_cast<double>(o.model));
+  require(std::isfinite(o.polish_px) && o.polish_px >= 0.0 && o.polish_px <= 64.0, "polish_px",
+          "in [0, 64] (0 = no polish)", o.polish_px);
 }
 
 double effective_lambda(const Options& options, int width, int height) {

@@ -5,6 +5,7 @@
 #include "front/mask_boundary.hpp"
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
+#include "level_set/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "level_set_solver.hpp"
 #include "render/rasterize_mesh.hpp"
@@ -49,7 +50,9 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   const CornerSettings corner;
   const double lambda_max =
       options.corners ? std::max(lambda, corner.strength / (corner.tip_floor_px * pixel)) : lambda;
-  drop_subcritical_rings(result.contours, result.mask, 2.0 / (lambda_max * pixel));
+  // The polish (issue 8) then moved the curve by at most its max shift: a critical disk shrinks by that much.
+  const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
+  drop_subcritical_rings(result.contours, result.mask, std::max(0.0, 2.0 / (lambda_max * pixel) - polish_shift_px));
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -147,6 +147,9 @@ TEST_CASE("bad usage and bad values exit 2 with one line naming the problem", "[
       {"in.png -o out.png --min-size 0", "--min-size"},
       {"in.png -o out.png --min-size nan", "--min-size"},
       {"in.png -o out.png --polish -1", "--polish"},
+      {"in.png -o out.png --polish 100", "--polish"},
+      {"in.png -o out.png --model tvl2", "--model"},
+      {"in.png -o out.png --model paper --polish 2", "--polish"},
       {"in.png -o out.png --mesh triangles", "--mesh"},
       {"in.png -o out.png --scheme slow", "--scheme"},
       {"in.png -o out.png --threshold bright", "--threshold"},
@@ -352,6 +355,9 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   CHECK(stats["vertices"].get<int>() > 0);
   REQUIRE(!stats["cycles"].empty());
   CHECK(stats["cycles"][0]["triangles"].get<int>() > 0);
+  CHECK(stats["model"] == "polished");  // the default model (issue 8)
+  CHECK(stats["polish_px"].get<double>() == curvesmooth::Options{}.polish_px);
+  CHECK(stats["polish_corners"].get<int>() >= 0);
 
   const cv::Mat overlay = cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED);
   CHECK(overlay.size() == in.size());

@@ -106,14 +106,10 @@ TEST_CASE("with corners, each corner of a noisy polygon is kept within 2 px, and
         CHECK(off.corner[k] > on.corner[k] + 3.0);
       }
     }
-    // Straight sides. The issue's bar is < 1 px; measured (BENCHMARKS.md, "Corner keeping") the sides
-    // come out 1.00 px off at most for the square and the L, 1.1 px (radius 30) and 1.65 px (radius 4)
-    // for the triangle, with or without corners: the base smoother keeps one-pixel steps of the
-    // rasterized noise, and the triangle's slanted sides are staircases. So the bar is reported, not
-    // enforced; enforced: corners do not make the sides worse than the plain smoother at the default
-    // strength (where its rounding stays inside the 5 px exclusion), and never by more than the noise.
-    CHECK_NOFAIL(on.side_max < 1.0);
-    CHECK(on.side_max < kNoisePx + 0.5);
+    // Straight sides: the issue's bar is < 1 px. TV-L1 alone keeps one-pixel steps of the rasterized
+    // noise (1.0 to 1.65 px, BENCHMARKS.md "Corner keeping"); the default model's polish (issue 8)
+    // evens them out while its corner guard leaves the tips alone.
+    CHECK(on.side_max < 1.0);
     if (radius == Options{}.radius_px) CHECK(on.side_max <= off.side_max + 0.1);
   }
 }

@@ -1,3 +1,4 @@
+#include "corners/corners.hpp"
 #include "level_set/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangulation.hpp"
@@ -5,9 +6,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 using namespace curvesmooth;
+
+namespace {
+const double kNoClamp = std::numeric_limits<double>::infinity();  // the plain heat flow
+}  // namespace
 
 // Issue 8 polish: one implicit heat step (M + t K) phi = M d of the signed distance d, t = sigma^2 / 2.
 // To first order the zero level set moves by curvature * t (curve-shortening flow for time t), so a
@@ -23,7 +29,7 @@ TEST_CASE("polish: a disk shrinks by t / r and a straight edge stays", "[polish]
     const double r = 0.25;
     std::vector<double> phi(mesh.vertex_count());
     for (int i = 0; i < mesh.vertex_count(); ++i) phi[i] = distance(mesh.point[i], c) - r;
-    polish_level_set(mesh, phi, sigma);
+    polish_level_set(mesh, phi, sigma, kNoClamp);
     const ZeroSegments zero = zero_segments(mesh, phi);
     REQUIRE(!zero.a.empty());
     double sum = 0.0, lo = 1.0, hi = 0.0;
@@ -42,7 +48,7 @@ TEST_CASE("polish: a disk shrinks by t / r and a straight edge stays", "[polish]
     const double x0 = 0.4 + 0.3 * h;  // off the mesh's rows and off-centre
     std::vector<double> phi(mesh.vertex_count());
     for (int i = 0; i < mesh.vertex_count(); ++i) phi[i] = mesh.point[i].x - x0;
-    polish_level_set(mesh, phi, sigma);
+    polish_level_set(mesh, phi, sigma, kNoClamp);
     const ZeroSegments zero = zero_segments(mesh, phi);
     REQUIRE(!zero.a.empty());
     double worst = 0.0;
@@ -56,7 +62,102 @@ TEST_CASE("polish: a disk shrinks by t / r and a straight edge stays", "[polish]
     std::vector<double> phi(mesh.vertex_count(), 1.0);
     phi[0] = -1.0;
     const std::vector<double> before = phi;
-    polish_level_set(mesh, phi, 0.0);
+    polish_level_set(mesh, phi, 0.0, kNoClamp);
     CHECK(phi == before);
   }
+}
+
+namespace {
+
+// Least-squares amplitude A of y = y0 + A cos(k x) through the zero set's segment end points.
+double cosine_amplitude(const ZeroSegments& zero, double y0, double k) {
+  double num = 0.0, den = 0.0;
+  for (const std::vector<Vec2>* ends : {&zero.a, &zero.b})
+    for (const Vec2& p : *ends) num += (p.y - y0) * std::cos(k * p.x), den += std::cos(k * p.x) * std::cos(k * p.x);
+  return num / den;
+}
+
+}  // namespace
+
+// n implicit steps of t / n damp the mode cos(k x) of a nearly straight curve by (1 + t k^2 / n)^-n
+// (the heat equation's symbol; the Gaussian is the limit exp(-t k^2)). Here t k^2 = 1.
+TEST_CASE("polish: n implicit steps damp a wiggle by (1 + t k^2 / n)^-n", "[polish]") {
+  const double h = 1.0 / 256.0;
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+  const double k = 2.0 * M_PI * 4.0;      // wavelength 64 h; cos(k x) meets the Neumann sides at x = 0, 1
+  const double amplitude = 0.5 * h;       // slope a k = 0.05: the signed distance is y - f(x) to 0.1 %
+  const double y0 = 0.5 + 0.3 * h;
+  const double sigma = std::sqrt(2.0) / k;  // t = sigma^2 / 2 = 1 / k^2
+  std::vector<double> start(mesh.vertex_count());
+  for (int i = 0; i < mesh.vertex_count(); ++i)
+    start[i] = mesh.point[i].y - y0 - amplitude * std::cos(k * mesh.point[i].x);
+  for (const int steps : {1, 2, 4}) {
+    std::vector<double> phi = start;
+    polish_level_set(mesh, phi, sigma, kNoClamp, {}, steps);
+    const double ratio = cosine_amplitude(zero_segments(mesh, phi), y0, k) / amplitude;
+    const double expected = std::pow(1.0 + 1.0 / steps, -steps);  // 0.5, 0.444, 0.410
+    INFO(steps << " steps: amplitude ratio " << ratio << ", expected " << expected);
+    // P1 on a mesh of 64 h per wavelength: the discrete symbol is k^2 (1 + O(k^2 h^2)), k^2 h^2 = 0.01;
+    // the zero set is linear per triangle, chord error ~ a (k h)^2 / 8. Both move the ratio by < 0.001.
+    CHECK(ratio == Approx(expected).margin(0.003));
+  }
+}
+
+// Zero diffusivity near a corner keeps the corner where the plain heat flow rounds it.
+TEST_CASE("polish: the corner guard keeps a square's tips sharp", "[polish][corners]") {
+  const double h = 1.0 / 256.0;
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+  const double half = 0.25 + 0.3 * h, sigma = 8.0 * h;
+  std::vector<double> box(mesh.vertex_count());
+  for (int i = 0; i < mesh.vertex_count(); ++i) {  // exact signed distance of the square
+    const double qx = std::abs(mesh.point[i].x - 0.5) - half, qy = std::abs(mesh.point[i].y - 0.5) - half;
+    box[i] = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
+  }
+  const std::vector<Vec2> tips{{0.5 + half, 0.5 + half}, {0.5 - half, 0.5 + half}, {0.5 - half, 0.5 - half},
+                               {0.5 + half, 0.5 - half}};
+  auto tip_gap = [&](const std::vector<double>& phi) {  // largest distance from a tip to the zero set
+    const ZeroSegments zero = zero_segments(mesh, phi);
+    double worst = 0.0;
+    for (const Vec2& tip : tips) {
+      double nearest = 1.0;
+      for (const Vec2& p : zero.a) nearest = std::min(nearest, distance(p, tip));
+      worst = std::max(worst, nearest);
+    }
+    return worst;
+  };
+  std::vector<double> plain = box, guarded = box;
+  polish_level_set(mesh, plain, sigma, kNoClamp);
+  std::vector<Corner> corners;
+  for (const Vec2& tip : tips) corners.push_back({tip, M_PI / 2, tip});  // the tip is on the curve: peak = tip
+  polish_level_set(mesh, guarded, sigma, kNoClamp, corner_guard(mesh.point, corners, 2.0 * sigma));
+  INFO("tip to curve: plain " << tip_gap(plain) / h << " h, guarded " << tip_gap(guarded) / h << " h");
+  // Unguarded, curvature flow for time t cuts a right-angle tip at a depth ~ sqrt(t) = 5.7 h. With
+  // w = (d / r)^2 a point at d ~ h from the tip diffuses for t (h / r)^2 only: depth ~ sqrt(t) h / r < h.
+  CHECK(tip_gap(plain) > 3.0 * h);
+  CHECK(tip_gap(guarded) < 1.0 * h);
+  // Away from the corners the guard does nothing: the middle of a side is where the plain flow puts it.
+  CHECK(corner_guard({{0.5, 0.5 + half}}, corners, 2.0 * sigma)[0] == 1.0);
+}
+
+// The clamp: the zero set moves by at most max_shift, so a strip thicker than 2 max_shift survives a
+// polish that would remove it. Unclamped, heat flow of the strip's distance |x - c| - a lifts its
+// minimum to E|sigma Z| - a = 0.80 sigma - a > 0: the strip vanishes.
+TEST_CASE("polish: the clamp keeps the zero set within max_shift and thin parts alive", "[polish]") {
+  const double h = 1.0 / 256.0;
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+  const double c = 0.5 + 0.3 * h, a = 3.0 * h, sigma = 8.0 * h, max_shift = 2.0 * h;
+  std::vector<double> strip(mesh.vertex_count());
+  for (int i = 0; i < mesh.vertex_count(); ++i) strip[i] = std::abs(mesh.point[i].x - c) - a;
+  std::vector<double> plain = strip, clamped = strip;
+  polish_level_set(mesh, plain, sigma, kNoClamp);
+  polish_level_set(mesh, clamped, sigma, max_shift);
+  CHECK(zero_segments(mesh, plain).a.empty());  // 0.80 sigma = 6.4 h > a = 3 h
+  const ZeroSegments zero = zero_segments(mesh, clamped);
+  REQUIRE(!zero.a.empty());
+  double worst = 0.0;
+  for (const std::vector<Vec2>* ends : {&zero.a, &zero.b})
+    for (const Vec2& p : *ends) worst = std::max(worst, std::abs(std::abs(p.x - c) - a));
+  INFO("largest move of the strip's sides: " << worst / h << " h");
+  CHECK(worst <= max_shift + 1e-9);
+  CHECK(worst > 0.5 * max_shift);  // the clamp binds: the flow did try to move the sides
 }

@@ -35,5 +35,5 @@ target_compile_options(bench_paper PRIVATE -Wall -Wextra -Wpedantic)
 
 # Accuracy against peers (issue 8): synthetic shapes with ground truth, four noise models, peers swept.
 add_executable(bench_accuracy bench_accuracy.cpp)
-target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic)
+target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs)
 target_compile_options(bench_accuracy PRIVATE -Wall -Wextra -Wpedantic)

@@ -20,7 +20,7 @@
 // Every method is scored on its output mask (pixel edges). Ours is also scored on its sub-pixel contours.
 // A method whose output is empty gets a distance of kMissingPx.
 //
-//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep]
+//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR]
 //   Default: all 36 cases; about 3 minutes on 2 cores.
 #include "baselines/curve_distance.hpp"
 #include "baselines/mask_filters.hpp"
@@ -30,6 +30,7 @@
 
 #include <curvesmooth/smooth.hpp>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -355,22 +356,32 @@ int main(int argc, char** argv) {
   int shape_count = 9;
   std::vector<std::string> noises = kNoises;
   bool ours_sweep = true;
+  std::vector<double> polish_sigmas = {3.0};
+  std::string write_cases;  // folder: the noisy and clean masks are written there as PNG, then nothing is run
+  auto split_list = [](const std::string& list) {
+    std::vector<std::string> items;
+    for (std::size_t start = 0; start <= list.size();) {
+      const std::size_t end = std::min(list.find(',', start), list.size());
+      items.push_back(list.substr(start, end - start));
+      start = end + 1;
+    }
+    return items;
+  };
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--shapes" && i + 1 < argc) {
       shape_count = std::atoi(argv[++i]);
     } else if (arg == "--noise" && i + 1 < argc) {
-      noises.clear();
-      std::string list = argv[++i];
-      for (std::size_t start = 0; start <= list.size();) {
-        const std::size_t end = std::min(list.find(',', start), list.size());
-        noises.push_back(list.substr(start, end - start));
-        start = end + 1;
-      }
+      noises = split_list(argv[++i]);
+    } else if (arg == "--polish" && i + 1 < argc) {
+      polish_sigmas.clear();
+      for (const std::string& item : split_list(argv[++i])) polish_sigmas.push_back(std::atof(item.c_str()));
+    } else if (arg == "--write-cases" && i + 1 < argc) {
+      write_cases = argv[++i];
     } else if (arg == "--no-ours-sweep") {
       ours_sweep = false;
     } else {
-      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep]\n");
+      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR]\n");
       return 2;
     }
   }
@@ -382,6 +393,16 @@ int main(int argc, char** argv) {
     for (std::size_t n = 0; n < kNoises.size(); ++n)
       if (std::find(noises.begin(), noises.end(), kNoises[n]) != noises.end())
         cases.push_back(make_case(all_shapes[s], s, kNoises[n], static_cast<int>(n)));
+  if (!write_cases.empty()) {  // for running single cases through the CLI
+    for (const Case& c : cases) {
+      const std::string name = write_cases + "/" + c.shape + "_" + c.noise;
+      if (!cv::imwrite(name + ".png", c.mask) || !cv::imwrite(name + ".clean.png", c.clean_mask)) {
+        std::fprintf(stderr, "bench_accuracy: cannot write %s.png\n", name.c_str());
+        return 1;
+      }
+    }
+    return 0;
+  }
   std::vector<Reference> refs;
   for (const Case& c : cases) {
     refs.push_back({c.clean, segments_of(c.clean), 0.0, topology(c.clean_mask)});
@@ -411,51 +432,57 @@ int main(int argc, char** argv) {
              [](const cv::Mat& m, double v) { return baselines::open_close(m, static_cast<int>(v)); });
   std::fprintf(stderr, "peers done: %zu cases, %.1f s\n", cases.size(), seconds_since(start));
 
-  // Ours: default, corners, and a radius sweep; each scored on its mask and on its sub-pixel contours.
-  std::vector<cv::Mat> default_masks;  // ours at the default, for the post-pass candidate below
-  std::vector<std::pair<double, bool>> ours_settings = {{4.0, false}, {4.0, true}};
+  // Ours through smooth(), each scored on its mask and on its sub-pixel contours: the default model
+  // (TV-L1 + polish), the paper's model (TV-L1 alone), both with corners, a radius sweep of both, and a
+  // sweep of the polish's sigma. "ours default" masks feed the post-pass candidate below.
+  struct Setting {
+    std::string method, text;
+    Options options;
+  };
+  std::vector<Setting> ours;
+  auto add = [&](Model model, double radius, bool corners, double polish) {
+    Options o;
+    o.model = model;
+    o.radius_px = radius;
+    o.corners = corners;
+    o.polish_px = polish;
+    const bool paper = model == Model::Paper;
+    const Options d;
+    const bool is_default = !paper && radius == d.radius_px && !corners && polish == d.polish_px;
+    std::string text = setting_text("radius %g px", radius) + (corners ? ", corners" : "");
+    if (!paper) text += setting_text(", polish %g px", polish);
+    if (is_default) text += " (default)";
+    ours.push_back({paper ? "ours, paper model" : "ours", text, o});
+  };
+  const double polish = Options{}.polish_px;
+  add(Model::Polished, 4.0, false, polish);
+  add(Model::Paper, 4.0, false, 0.0);
+  add(Model::Polished, 4.0, true, polish);
+  add(Model::Paper, 4.0, true, 0.0);
+  for (double sigma : polish_sigmas)
+    if (sigma != polish) add(Model::Polished, 4.0, false, sigma);
   if (ours_sweep)
-    for (double r : {2.0, 6.0, 8.0, 12.0, 16.0}) ours_settings.push_back({r, false});
-  for (const auto& [radius, corners] : ours_settings) {
+    for (double r : {2.0, 6.0, 8.0, 12.0}) add(Model::Polished, r, false, polish), add(Model::Paper, r, false, 0.0);
+  std::vector<cv::Mat> default_masks;
+  for (const Setting& setting : ours) {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string setting = setting_text("radius %g px", radius) + (corners ? ", corners" : "") +
-                                (radius == Options{}.radius_px && !corners ? " (default)" : "");
-    Run on_mask{"ours, mask", setting, {}}, on_contour{"ours, sub-pixel contour", setting, {}};
+    Run on_mask{setting.method + ", mask", setting.text, {}};
+    Run on_contour{setting.method + ", sub-pixel contour", setting.text, {}};
+    const bool is_default = setting.text.find("(default)") != std::string::npos;
     for (std::size_t k = 0; k < cases.size(); ++k) {
-      Options options;
-      options.radius_px = radius;
-      options.corners = corners;
-      const Result result = smooth(cases[k].mask, options);
+      const Result result = smooth(cases[k].mask, setting.options);
       on_mask.per_case.push_back(score_mask(result.mask, refs[k]));
-      if (radius == Options{}.radius_px && !corners) default_masks.push_back(result.mask);
+      if (is_default) default_masks.push_back(result.mask);
       on_contour.per_case.push_back(score_curves(contour_curves(result), result.mask, refs[k]));
     }
     runs.push_back(std::move(on_mask));
     runs.push_back(std::move(on_contour));
-    std::fprintf(stderr, "ours %s: %.1f s\n", setting.c_str(), seconds_since(t0));
+    std::fprintf(stderr, "%s %s: %.1f s\n", setting.method.c_str(), setting.text.c_str(), seconds_since(t0));
   }
 
-  // Opt-in mesh-native polish (Options::polish_px): the default solve, then one implicit heat step of the
-  // signed distance with Gaussian scale sigma, before rasterization and contour extraction.
+  // A cheap two-scale candidate (not level set, a measurement only): ours at the default, then a light
+  // Gaussian blur + threshold of its mask.
   for (double sigma : {2.0, 3.0}) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::string setting = setting_text("sigma %g px", sigma);
-    Run on_mask{"ours + polish, mask", setting, {}}, on_contour{"ours + polish, sub-pixel contour", setting, {}};
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-      Options options;
-      options.polish_px = sigma;
-      const Result result = smooth(cases[k].mask, options);
-      on_mask.per_case.push_back(score_mask(result.mask, refs[k]));
-      on_contour.per_case.push_back(score_curves(contour_curves(result), result.mask, refs[k]));
-    }
-    runs.push_back(std::move(on_mask));
-    runs.push_back(std::move(on_contour));
-    std::fprintf(stderr, "ours + polish %s: %.1f s\n", setting.c_str(), seconds_since(t0));
-  }
-
-  // A cheap two-scale candidate (not level set, a measurement only): ours at the default removes topology noise,
-  // then a light Gaussian blur + threshold of its mask evens out the wiggle that TV-L1 leaves.
-  for (double sigma : {2.0, 3.0, 4.0}) {
     Run run{"ours default + blur post-pass", setting_text("sigma %g px", sigma), {}};
     for (std::size_t k = 0; k < cases.size(); ++k)
       run.per_case.push_back(score_mask(baselines::blur_threshold(default_masks[k], sigma), refs[k]));
@@ -483,14 +510,16 @@ int main(int argc, char** argv) {
     else if (summarize(run.per_case, every).mean < summarize(best[key]->per_case, every).mean) best[key] = &run;
   };
   for (const Run& run : runs) {
-    const bool level_set = run.method == "ours, mask" || run.method == "ours, sub-pixel contour";
+    const bool level_set = run.method.rfind("ours", 0) == 0 && run.method.find("post-pass") == std::string::npos;
     if (!level_set) {
       consider(run.method, run);
     } else if (run.setting.find("corners") != std::string::npos) {
       consider(run.method + " + corners", run);
     } else {
-      if (run.setting.find("default") != std::string::npos) consider(run.method + ", default", run);
-      consider(run.method + ", best single radius", run);
+      if (run.setting.find("(default)") != std::string::npos) consider(run.method + ", default", run);
+      if (run.setting.find("radius 4 px") != std::string::npos && run.method.find("paper") != std::string::npos)
+        consider(run.method + ", radius 4 px", run);
+      consider(run.method + ", best single setting", run);
     }
   }
   std::printf("\n## Single best setting per method (lowest mean over all cases), ours also at the default; per noise model: mean px / p95 px\n\n");

@@ -458,11 +458,16 @@ int run(int argc, char** argv) {
   app.add_option("--min-size", min_size,
                  "adaptive mesh: smallest edge length near the curve, in pixels; vertices grow like 1/PX")
       ->capture_default_str();
-  double polish = 0.0;
-  app.add_option("--polish", polish,
-                 "after smoothing, blur the result's signed distance by SIGMA px on the mesh (one heat step): "
-                 "less wiggle, slightly rounder tips; 0 = off (issue 8)")
+  std::string model = "polished";
+  app.add_option("--model", model,
+                 "polished (the paper's TV-L1 model, then a heat-flow polish that removes the pixel-scale wiggle "
+                 "it leaves, held off at corners) or paper (the paper's model alone)")
+      ->check(CLI::IsMember({"polished", "paper"}))
       ->capture_default_str();
+  double polish = curvesmooth::Options{}.polish_px;
+  CLI::Option* polish_option = app.add_option(
+      "--polish", polish, "polished model: Gaussian scale SIGMA (px) of the polish; 0 = none, the paper's model");
+  polish_option->capture_default_str();
   app.add_option("--scheme", scheme, "fast (primal-dual) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))
       ->capture_default_str();
@@ -499,7 +504,9 @@ int run(int argc, char** argv) {
             "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
     require(std::isfinite(min_size) && min_size > 0.0 && min_size <= 64.0,
             "--min-size " + number(min_size) + ": must be a number in (0, 64] (pixels)");
-    require(std::isfinite(polish) && polish >= 0.0, "--polish " + number(polish) + ": must be a finite number >= 0");
+    require(std::isfinite(polish) && polish >= 0.0 && polish <= 64.0,
+            "--polish " + number(polish) + ": must be a number in [0, 64] (pixels)");
+    require(model != "paper" || polish_option->count() == 0, "--polish needs --model polished");
     require(std::isfinite(simplify) && simplify >= 0.0,
             "--simplify " + number(simplify) + ": must be a finite number >= 0");
     require(std::isfinite(blur) && blur >= 0.0, "--blur " + number(blur) + ": must be a finite number >= 0");
@@ -513,6 +520,7 @@ int run(int argc, char** argv) {
     if (radius_option->count() > 0) options.radius_px = radius;
     options.corners = corners;
     options.min_size_px = min_size;
+    options.model = model == "paper" ? curvesmooth::Model::Paper : curvesmooth::Model::Polished;
     options.polish_px = polish;
     options.mesh = mesh == "uniform" ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
     options.scheme = scheme == "paper" ? curvesmooth::Scheme::Paper : curvesmooth::Scheme::Fast;

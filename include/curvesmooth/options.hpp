@@ -14,6 +14,13 @@ enum class MeshMode {
   Uniform,   // one near-uniform mesh of size `h`, as in the paper's uniform tables
 };
 
+/// Which model the smoother minimizes (issue 8; SPEC.md section 2 for the paper's).
+enum class Model {
+  Polished,  // the paper's TV-L1 model, then a heat-flow polish of its signed distance (sigma polish_px), held
+             // off at detected corners: removes the pixel-scale wiggle TV-L1 leaves; our default
+  Paper,     // the paper's TV-L1 model alone (polish_px is ignored)
+};
+
 /// Every knob of the smoother. Lengths are normalized (longer image side = 1, SPEC.md section 2)
 /// unless the name ends in _px.
 struct Options {
@@ -42,9 +49,11 @@ struct Options {
   double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
   int max_cycles = 10;           // adaptive mode: cycle cap
 
-  // --- polish (issue 8, experimental) ---
-  double polish_px = 0.0;  // after the solve, one implicit heat step of phi's signed distance with Gaussian
-                           // scale sigma = polish_px pixels (src/level_set/polish.hpp); 0 = off
+  // --- model (issue 8) ---
+  Model model = Model::Polished;
+  double polish_px = 4.0;  // Model::Polished: after the solve, phi's signed distance is smoothed by a heat flow of
+                           // Gaussian scale sigma = min(polish_px, radius) pixels (src/level_set/polish.hpp);
+                           // 0 = no polish
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,

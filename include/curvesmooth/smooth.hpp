@@ -36,6 +36,9 @@ struct SmoothReport {
   double seconds = 0.0;  // wall time of the whole smoothing
   int vertices = 0;      // vertices of the final mesh
   std::vector<CycleStats> cycles;
+  double polish_px = 0.0;       // sigma of the polish applied, pixels (0: none, as with Model::Paper)
+  int polish_corners = 0;       // corners the polish was held off at
+  double polish_seconds = 0.0;  // time of the polish (corner detection and heat flow)
 };
 
 struct Result {

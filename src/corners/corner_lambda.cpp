@@ -12,6 +12,12 @@ double distance_to_tips(Vec2 p, const std::vector<Corner>& corners) {
   for (const Corner& c : corners) d = std::min(d, distance(p, c.tip));
   return d;
 }
+
+double distance_to_peaks(Vec2 p, const std::vector<Corner>& corners) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Corner& c : corners) d = std::min(d, distance(p, c.peak));
+  return d;
+}
 }  // namespace
 
 std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double lambda,
@@ -23,6 +29,16 @@ std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::ve
     field[i] = std::max(field[i], settings.strength / std::max(d, floor));
   }
   return field;
+}
+
+std::vector<double> corner_guard(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double radius) {
+  std::vector<double> weight(points.size(), 1.0);
+  if (corners.empty()) return weight;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double ratio = distance_to_peaks(points[i], corners) / radius;
+    weight[i] = std::min(1.0, ratio * ratio);
+  }
+  return weight;
 }
 
 int halve_sizes_near_corners(const std::vector<Vec2>& points, std::vector<double>& size,

@@ -25,6 +25,7 @@ struct CornerSettings {
 struct Corner {
   Vec2 tip;
   double turn = 0.0;
+  Vec2 peak;  // the point of the curve where its turn peaks (the rounded tip, inside `tip`)
 };
 
 /// Corners of closed rings (normalized units). The rings should already be smooth at the scale
@@ -46,6 +47,12 @@ std::vector<Corner> detect_corners(const std::vector<Polyline>& rings, double pi
 /// With no corners it is elsewhere * lambda everywhere.
 std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double lambda,
                                   double pixel, const CornerSettings& settings = {});
+
+/// Diffusivity of the polish near corners (issue 8, level_set/polish.hpp), per point:
+/// w(x) = min(1, (d(x) / radius)^2), d(x) = distance to the nearest peak (the rounded tip on the curve), so the heat flow that evens out
+/// the wiggle stops at a tip, where it would round the corner, and has its full strength `radius` away.
+/// 1 everywhere without corners.
+std::vector<double> corner_guard(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double radius);
 
 /// Curvature-based refinement at corners: halves `size` (per point) within the refine radius of
 /// every tip, never below min_size. Returns how many sizes changed.

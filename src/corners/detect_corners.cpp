@@ -93,7 +93,7 @@ std::vector<Corner> detect_corners(const std::vector<Polyline>& rings, double pi
       const int next = peak.size() > 1 ? peak[(q + 1) % peak.size()] : i + n;
       const int before = ((i - previous) % n + n) % n == 0 ? n : ((i - previous) % n + n) % n;
       const int after = ((next - i) % n + n) % n == 0 ? n : ((next - i) % n + n) % n;
-      Corner corner{at(i), turn[i]};
+      Corner corner{at(i), turn[i], at(i)};
       // The straight sides: from one window off the peak to half-way to the next corner (at most 6 windows).
       const int reach_before = std::min(before / 2, 7 * k), reach_after = std::min(after / 2, 7 * k);
       if (reach_before >= 2 * k && reach_after >= 2 * k) {

@@ -55,6 +55,10 @@ std::string stats_to_json(const Result& result) {
       {"pixel_size", pixel},
       {"radius_px", report.lambda > 0 && pixel > 0 ? 2.0 / (report.lambda * pixel) : 0.0},
       {"contours", result.contours.size()},
+      {"model", report.polish_px > 0 ? "polished" : "paper"},
+      {"polish_px", report.polish_px},
+      {"polish_corners", report.polish_corners},
+      {"polish_seconds", report.polish_seconds},
       {"cycles", std::move(cycles)},
   };
   return document.dump(2) + "\n";

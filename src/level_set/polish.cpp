@@ -14,44 +14,59 @@
 
 namespace curvesmooth {
 
-void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma) {
-  if (!(sigma > 0.0) || phi.empty()) return;
+void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma, double max_shift,
+                      const std::vector<double>& diffusivity, int steps) {
+  if (!(sigma > 0.0) || phi.empty() || steps < 1) return;
   const std::vector<double> d = distance_to_zero_set(mesh, phi);
   if (std::isinf(d[0])) return;  // no interface: nothing to smooth
   const int n = mesh.vertex_count();
-  const double t = 0.5 * sigma * sigma;
+  const double step_time = 0.5 * sigma * sigma / steps;
 
-  // M + t K, assembled per triangle (lower triangle only is read by the solver).
+  // M + (t / steps) K_w, assembled per triangle.
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(9 * mesh.triangle.size() + n);
   for (int tri = 0; tri < mesh.triangle_count(); ++tri) {
     const TriangleVertices& v = mesh.triangle[tri];
     const HatGradients& g = mesh.grad_hat[tri];
-    const double w = t * mesh.area[tri];
+    const double w = diffusivity.empty()
+                         ? 1.0
+                         : (diffusivity[v[0]] + diffusivity[v[1]] + diffusivity[v[2]]) / 3.0;
+    const double scale = step_time * w * mesh.area[tri];
+    if (scale == 0.0) continue;
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) entries.emplace_back(v[a], v[b], w * dot(g[a], g[b]));
+      for (int b = 0; b < 3; ++b) entries.emplace_back(v[a], v[b], scale * dot(g[a], g[b]));
   }
-  Eigen::VectorXd rhs(n), guess(n);
+  Eigen::VectorXd u(n), mass(n);
   for (int i = 0; i < n; ++i) {
     entries.emplace_back(i, i, mesh.dual_area[i]);
-    guess[i] = phi[i] < 0.0 ? -d[i] : d[i];
-    rhs[i] = mesh.dual_area[i] * guess[i];
+    mass[i] = mesh.dual_area[i];
+    u[i] = phi[i] < 0.0 ? -d[i] : d[i];
   }
   Eigen::SparseMatrix<double> matrix(n, n);
   matrix.setFromTriplets(entries.begin(), entries.end());
 
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> cg;  // Lower: no OpenMP threads
+  // CG with the previous step as the guess (Lower: reads one triangle, runs without OpenMP threads);
+  // a sparse Cholesky factorization when CG does not converge.
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> cg;
   cg.setTolerance(1e-10);
   cg.setMaxIterations(std::max(500, n));
   cg.compute(matrix);
-  Eigen::VectorXd result = cg.solveWithGuess(rhs, guess);
-  if (cg.info() != Eigen::Success) {
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(matrix);
-    if (ldlt.info() != Eigen::Success)
-      throw SolverError("polish: heat step failed on " + std::to_string(n) + " vertices");
-    result = ldlt.solve(rhs);
+  for (int j = 0; j < steps; ++j) {
+    const Eigen::VectorXd rhs = mass.cwiseProduct(u);
+    Eigen::VectorXd next = cg.solveWithGuess(rhs, u);
+    if (cg.info() != Eigen::Success) {
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(matrix);
+      if (ldlt.info() != Eigen::Success)
+        throw SolverError("polish: heat step failed on " + std::to_string(n) + " vertices");
+      next = ldlt.solve(rhs);
+    }
+    u = std::move(next);
   }
-  for (int i = 0; i < n; ++i) phi[i] = result[i];
+  // Where |d| > max_shift the sign of d is kept, so the zero set stays within max_shift of the old one.
+  for (int i = 0; i < n; ++i) {
+    const double signed_d = phi[i] < 0.0 ? -d[i] : d[i];
+    phi[i] = std::clamp(u[i], signed_d - max_shift, signed_d + max_shift);
+  }
 }
 
 }  // namespace curvesmooth

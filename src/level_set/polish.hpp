@@ -5,13 +5,30 @@
 
 namespace curvesmooth {
 
-/// Opt-in polish after the TV-L1 solve (issue 8, Options::polish_px): phi is replaced by one implicit
-/// P1 heat step of its own signed distance d (sign from phi, distance exact to the zero level set),
-///   (M + t K) phi = M d,  t = sigma^2 / 2,
-/// with M the lumped mass (dual areas) and K the P1 stiffness, natural (Neumann) boundary. Heat flow on a
-/// signed distance is a Gaussian smoothing of it: the zero level set moves by about curvature * t and
-/// wiggles well below sigma are removed. sigma in normalized units; sigma <= 0 or no zero level set: no-op.
+/// Implicit steps of the polish (issue 8). One implicit Euler step damps a wiggle of wavenumber k by
+/// 1 / (1 + t k^2), far less than the Gaussian's exp(-t k^2); n steps of t / n give (1 + t k^2 / n)^-n,
+/// within a few per cent of the Gaussian on the wiggles that matter, for n solves.
+inline constexpr int kPolishSteps = 4;
+
+/// The default polish's guards, in units of its sigma, chosen by tools/bench_accuracy (BENCHMARKS.md,
+/// issue 8): the diffusivity rises from 0 at a detected corner to 1 at kPolishCornerGuard sigma from it,
+/// and the zero set moves by at most kPolishMaxShift sigma.
+inline constexpr double kPolishCornerGuard = 3.0;
+inline constexpr double kPolishMaxShift = 0.5;
+
+/// The polish after the TV-L1 solve (issue 8, Options::polish_px): phi is replaced by a heat flow of
+/// its own signed distance d (sign from phi, distance exact to the zero level set) for time
+/// t = sigma^2 / 2, in `steps` implicit steps
+///   (M + (t / steps) K_w) u_{j+1} = M u_j,  u_0 = d,
+/// with M the lumped mass (dual areas) and K_w the P1 stiffness with diffusivity w per triangle (the
+/// mean of `diffusivity` at its vertices; empty = 1 everywhere), natural (Neumann) boundary. Heat flow
+/// on a signed distance is a Gaussian smoothing of it: the zero level set moves by about
+/// curvature * t * w and wiggles well below sigma are removed; w = 0 near a corner keeps it sharp.
+/// The result is clamped to [d - max_shift, d + max_shift], so the zero level set moves by at most
+/// max_shift: parts thinner than 2 max_shift may vanish, thicker ones never do, and no tip is cut deeper.
+/// sigma and max_shift in normalized units; sigma <= 0 or no zero level set: no-op.
 /// \throw SolverError when the linear solve fails.
-void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma);
+void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma, double max_shift,
+                      const std::vector<double>& diffusivity = {}, int steps = kPolishSteps);
 
 }  // namespace curvesmooth
