@@ -37,6 +37,7 @@ add_library(curvesmooth
   src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
   src/level_set/polish.cpp
+  src/level_set/clear_subcritical.cpp
   src/corners/detect_corners.cpp
   src/corners/corner_lambda.cpp
   src/corners/corner_solve.cpp

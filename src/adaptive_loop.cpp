@@ -1,5 +1,6 @@
 #include "corners/corner_solve.hpp"
 #include "corners/corners.hpp"
+#include "level_set/clear_subcritical.hpp"
 #include "level_set/energy.hpp"
 #include "level_set/polish.hpp"
 #include "level_set/transfer.hpp"
@@ -129,6 +130,7 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   }
   report.energy = report.cycles.back().energy;
   report.vertices = solution.mesh.vertex_count();
+  solution.corners = std::move(corners);
   return solution;
 }
 
@@ -149,6 +151,9 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
     const auto clock = std::chrono::steady_clock::now();
     // Never smoother than the model's own scale 2 / lambda (the radius): what a small radius keeps, the polish keeps.
     const double sigma = std::min(options.polish_px * pixel, 2.0 / lambda);
+    clear_subcritical_regions(solution.mesh, solution.phi, width, height, [&](const Polyline& ring) {
+      return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
+    });
     const std::vector<Corner> tips = detect_corners(zero_contour(solution.mesh, solution.phi), pixel, lambda);
     polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
                      corner_guard(solution.mesh.point, tips, kPolishCornerGuard * sigma));

@@ -1,4 +1,5 @@
 #pragma once
+#include "corners/corners.hpp"
 #include "level_set/signed_distance.hpp"
 #include "mesh/flat_mesh.hpp"
 
@@ -15,6 +16,7 @@ struct LevelSetSolution {
   std::vector<double> phi;   // per vertex
   std::vector<double> psi0;  // per vertex
   SmoothReport report;
+  std::vector<Corner> corners;  // issue 6: the tips the corner lambda field was built on (none without corners)
 };
 
 /// Runs the smoothing of closed curves (normalized units) in [0, width] x [0, height]:

@@ -45,14 +45,16 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   Result result;
   result.mask = rasterize_phi(solution.mesh, solution.phi, width, height, pixel);
   result.contours = nest_rings(zero_contour(solution.mesh, solution.phi), 1.0 / pixel);
-  // The largest lambda in play sets the smallest component a minimizer may keep: the base lambda,
-  // or with corner keeping the field's cap near a tip (strength / d, d floored, see corner_lambda).
-  const CornerSettings corner;
-  const double lambda_max =
-      options.corners ? std::max(lambda, corner.strength / (corner.tip_floor_px * pixel)) : lambda;
-  // The polish (issue 8) then moved the curve by at most its max shift: a critical disk shrinks by that much.
+  // The largest lambda a ring sits in sets the smallest area a minimizer may give it: the base lambda,
+  // or with corner keeping the field near a tip. The polish (issue 8) then moved the curve by at most its
+  // max shift, so a critical disk may have shrunk by that much.
   const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
-  drop_subcritical_rings(result.contours, result.mask, std::max(0.0, 2.0 / (lambda_max * pixel) - polish_shift_px));
+  drop_subcritical_rings(result.contours, result.mask, [&](const Ring& ring_px) {
+    Polyline ring;
+    for (const Point2& p : ring_px) ring.push_back({p.x * pixel, p.y * pixel});
+    const double radius_px = 2.0 / (ring_lambda(ring, solution.corners, lambda, pixel) * pixel);
+    return std::max(0.0, radius_px - polish_shift_px);
+  });
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

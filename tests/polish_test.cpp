@@ -1,4 +1,5 @@
 #include "corners/corners.hpp"
+#include "level_set/clear_subcritical.hpp"
 #include "level_set/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangulation.hpp"
@@ -160,4 +161,46 @@ TEST_CASE("polish: the clamp keeps the zero set within max_shift and thin parts 
   INFO("largest move of the strip's sides: " << worst / h << " h");
   CHECK(worst <= max_shift + 1e-9);
   CHECK(worst > 0.5 * max_shift);  // the clamp binds: the flow did try to move the sides
+}
+
+// A vertex with phi exactly 0 inside the set bounds a ring of zero area: the polish must read it as on
+// the curve (signed distance 0), not as outside at the far distance, which planted a hole there.
+TEST_CASE("polish: an isolated zero vertex inside the set does not become a hole", "[polish]") {
+  const double h = 1.0 / 128.0;
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+  const Vec2 c{0.5, 0.5};
+  std::vector<double> phi(mesh.vertex_count());
+  int zero_vertex = -1;
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    phi[i] = distance(mesh.point[i], c) - 0.3;
+    if (zero_vertex < 0 && distance(mesh.point[i], {0.45, 0.5}) < 0.75 * h) zero_vertex = i;
+  }
+  REQUIRE(zero_vertex >= 0);
+  phi[zero_vertex] = 0.0;
+  REQUIRE(zero_contour(mesh, phi).size() == 1);  // the zero vertex makes no ring of its own
+  polish_level_set(mesh, phi, 4.0 * h, 2.0 * h);
+  CHECK(zero_contour(mesh, phi).size() == 1);
+  CHECK(phi[zero_vertex] < 0.0);
+}
+
+// Sub-critical rings are cleared from phi before the polish: a disk below the critical radius goes,
+// one above stays, and a hole inside a cleared disk goes with it.
+TEST_CASE("clear_subcritical_regions removes the rings below the critical disk from phi", "[polish][subcritical]") {
+  const double h = 1.0 / 256.0;
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+  const double critical = 0.05;
+  std::vector<double> phi(mesh.vertex_count());
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    const Vec2 p = mesh.point[i];
+    const double big = distance(p, {0.3, 0.5}) - 0.1;                // radius 2 r_c: kept
+    const double small = distance(p, {0.75, 0.5}) - 0.04;            // radius 0.8 r_c: cleared
+    const double hole = 0.015 - distance(p, {0.75 + 0.01, 0.5});     // a hole in the small disk
+    phi[i] = std::min(big, std::max(small, hole));
+  }
+  REQUIRE(zero_contour(mesh, phi).size() == 3);
+  const int cleared = clear_subcritical_regions(mesh, phi, 1.0, 1.0, [&](const Polyline&) { return critical; });
+  CHECK(cleared == 2);
+  const std::vector<Polyline> rings = zero_contour(mesh, phi);
+  REQUIRE(rings.size() == 1);
+  CHECK(rings[0][0].x < 0.5);  // the big disk
 }

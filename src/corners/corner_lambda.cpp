@@ -31,6 +31,14 @@ std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::ve
   return field;
 }
 
+double ring_lambda(const Polyline& ring, const std::vector<Corner>& corners, double lambda, double pixel,
+                   const CornerSettings& settings) {
+  if (corners.empty()) return lambda;
+  double largest = 0.0;
+  for (const double l : corner_lambda(ring, corners, lambda, pixel, settings)) largest = std::max(largest, l);
+  return largest;
+}
+
 std::vector<double> corner_guard(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double radius) {
   std::vector<double> weight(points.size(), 1.0);
   if (corners.empty()) return weight;

@@ -9,6 +9,7 @@ namespace curvesmooth {
 void solve_again_with_corners(LevelSetSolution& solution, double pixel, double lambda, const Options& options) {
   const std::vector<Corner> corners = detect_corners(zero_contour(solution.mesh, solution.phi), pixel, lambda);
   if (corners.empty()) return;
+  solution.corners = corners;
   const std::vector<double> field = corner_lambda(solution.mesh.point, corners, lambda, pixel);
   const CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, field, solution.phi, options);
   solution.report.cycles.push_back(stats);

@@ -48,6 +48,11 @@ std::vector<Corner> detect_corners(const std::vector<Polyline>& rings, double pi
 std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double lambda,
                                   double pixel, const CornerSettings& settings = {});
 
+/// The largest corner lambda (corner_lambda) on a ring's points: the lambda that sets the smallest
+/// area the ring may have (geometry/subcritical_rings.hpp). The base lambda without corners.
+double ring_lambda(const Polyline& ring, const std::vector<Corner>& corners, double lambda, double pixel,
+                   const CornerSettings& settings = {});
+
 /// Diffusivity of the polish near corners (issue 8, level_set/polish.hpp), per point:
 /// w(x) = min(1, (d(x) / radius)^2), d(x) = distance to the nearest peak (the rounded tip on the curve), so the heat flow that evens out
 /// the wiggle stops at a tip, where it would round the corner, and has its full strength `radius` away.

@@ -7,17 +7,28 @@
 
 namespace curvesmooth {
 
+bool is_subcritical(const Polyline& ring, double width, double height, double critical_radius) {
+  const double disk = M_PI * critical_radius * critical_radius;
+  const double tolerance = 1e-9 * std::max(width, height);
+  const bool on_border = std::any_of(ring.begin(), ring.end(), [&](const Vec2& p) {
+    return p.x <= tolerance || p.y <= tolerance || p.x >= width - tolerance || p.y >= height - tolerance;
+  });
+  return std::abs(0.5 * twice_signed_area(ring)) < (on_border ? 0.25 * disk : disk);
+}
+
 void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px) {
+  drop_subcritical_rings(contours, mask, [=](const Ring&) { return critical_radius_px; });
+}
+
+void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask,
+                            const std::function<double(const Ring&)>& critical_radius_px) {
   const double w = mask.cols, h = mask.rows;
-  const double disk = M_PI * critical_radius_px * critical_radius_px;
   const int count = static_cast<int>(contours.size());
   std::vector<char> doomed(count, 0);
   for (int i = 0; i < count; ++i) {
-    const Ring& ring = contours[i].points;
-    const bool on_border = std::any_of(ring.begin(), ring.end(), [&](const Point2& p) {
-      return p.x <= 1e-9 || p.y <= 1e-9 || p.x >= w - 1e-9 || p.y >= h - 1e-9;
-    });
-    doomed[i] = std::abs(signed_area(ring)) < (on_border ? 0.25 * disk : disk);
+    Polyline ring;
+    for (const Point2& p : contours[i].points) ring.push_back({p.x, p.y});
+    doomed[i] = is_subcritical(ring, w, h, critical_radius_px(contours[i].points));
   }
   // A ring inside a removed one goes too (it is smaller still); only the outermost removed ring
   // needs its pixels changed, since everything inside it takes its outside's value.

@@ -1,11 +1,18 @@
 #pragma once
 #include <curvesmooth/geometry.hpp>
 
+#include "level_set/signed_distance.hpp"
+
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace curvesmooth {
+
+/// Whether a closed ring is below the critical area: |area| < pi r_c^2, or a quarter of it when the
+/// ring touches the border of [0, width] x [0, height] (see drop_subcritical_rings for why).
+bool is_subcritical(const Polyline& ring, double width, double height, double critical_radius);
 
 /// Removes the components and holes that no minimizer of Per(S) + lambda |S symdiff S0| can have,
 /// and clears them from the mask. Keeping a component C pays its perimeter and gains at most
@@ -15,8 +22,13 @@ namespace curvesmooth {
 /// border, where it costs nothing; the quarter disk bound, pi (2 / lambda)^2 / 4, covers it.
 /// What the discrete solution can leave below these areas (sub-pixel remnants of a blob that sat
 /// at the critical scale) is an artefact, not an answer.
-/// \param critical_radius_px 2 / (lambda * pixel size): the critical radius in pixels.
+/// \param critical_radius_px per ring (pixel coordinates): 2 / (lambda * pixel size) in pixels, with
+/// the largest lambda the ring sits in.
 /// Descendants of a removed ring go with it; parents are renumbered.
+void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask,
+                            const std::function<double(const Ring&)>& critical_radius_px);
+
+/// The same with one critical radius (pixels) for every ring.
 void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px);
 
 }  // namespace curvesmooth

@@ -40,7 +40,7 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
   for (int i = 0; i < n; ++i) {
     entries.emplace_back(i, i, mesh.dual_area[i]);
     mass[i] = mesh.dual_area[i];
-    u[i] = phi[i] < 0.0 ? -d[i] : d[i];
+    u[i] = signed_distance_at(phi[i], d[i]);
   }
   Eigen::SparseMatrix<double> matrix(n, n);
   matrix.setFromTriplets(entries.begin(), entries.end());
@@ -64,7 +64,7 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
   }
   // Where |d| > max_shift the sign of d is kept, so the zero set stays within max_shift of the old one.
   for (int i = 0; i < n; ++i) {
-    const double signed_d = phi[i] < 0.0 ? -d[i] : d[i];
+    const double signed_d = signed_distance_at(phi[i], d[i]);
     phi[i] = std::clamp(u[i], signed_d - max_shift, signed_d + max_shift);
   }
 }

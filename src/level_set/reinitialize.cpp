@@ -22,7 +22,7 @@ void reinitialize(const FlatMesh& mesh, std::vector<double>& phi) {
   // The sign of phi is kept, so the zero level set does not move.
   const std::vector<double> d = distance_to_zero_set(mesh, phi);
   if (!d.empty() && std::isinf(d[0])) return;  // no interface: nothing to measure a distance to
-  for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = phi[i] < 0.0 ? -d[i] : d[i];
+  for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = signed_distance_at(phi[i], d[i]);
 }
 
 }  // namespace curvesmooth
