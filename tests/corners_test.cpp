@@ -54,6 +54,23 @@ TEST_CASE("corner detection finds the tips of a rounded square where its sides m
   CHECK(detect_corners({circle}, pixel, 2.0 / (4 * pixel)).empty());
 }
 
+// A speck merged into a round shape leaves a bump: the chords around it turn sharply, but the sides on
+// either side are arcs of one circle that meet nearly in line, so it is no corner.
+TEST_CASE("corner detection ignores a bump on a circle", "[corners][detect]") {
+  const double pixel = 1.0 / 512, lambda = 2.0 / (4 * pixel);
+  for (const double height_px : {2.0, 4.0, 6.0}) {
+    Polyline ring;
+    const double r = 150 * pixel;
+    for (int k = 0; k < 4000; ++k) {
+      const double angle = 2 * M_PI * k / 4000, arc_px = (angle - M_PI / 3) * r / pixel;
+      const double bump = height_px * pixel * std::exp(-arc_px * arc_px / (2 * 3.0 * 3.0));
+      ring.push_back(Vec2{0.5, 0.5} + (r + bump) * Vec2{std::cos(angle), std::sin(angle)});
+    }
+    INFO("bump of " << height_px << " px");
+    CHECK(detect_corners({ring}, pixel, lambda).empty());
+  }
+}
+
 TEST_CASE("the corner lambda is the base lambda far from tips and c / d near them", "[corners][lambda]") {
   const double pixel = 1.0 / 512, lambda = 64.0;
   const CornerSettings settings;

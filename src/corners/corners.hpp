@@ -33,7 +33,9 @@ struct Corner {
 /// chord directions over a window L before and after it differ by more than settings.angle_deg,
 /// while the turn a window further on either side is less than half of it (a corner, not a bend of a
 /// round shape). The tip is the intersection of lines fitted to the straight sides next to it, so a
-/// corner rounded off by the first solve is still placed at its true tip.
+/// corner rounded off by the first solve is still placed at its true tip; when the sides can be fitted,
+/// they must meet at more than settings.angle_deg too (a bend of a circle, or a bump a speck left on it,
+/// turns the chords sharply while the sides around it stay nearly in line).
 /// \param pixel the pixel size (normalized), \param lambda the base lambda (normalized).
 std::vector<Corner> detect_corners(const std::vector<Polyline>& rings, double pixel, double lambda,
                                    const CornerSettings& settings = {});

@@ -112,6 +112,9 @@ std::vector<Corner> detect_corners(const std::vector<Polyline>& rings, double pi
           }
         }
       }
+      // A bend of a round shape or a bump of noise can turn the chords by more than the threshold over
+      // the windows while the sides on either side of it meet at a shallow angle: not a corner.
+      if (std::abs(corner.turn) <= threshold) continue;
       corners.push_back(corner);
     }
   }
