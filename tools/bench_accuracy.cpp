@@ -20,7 +20,7 @@
 // Every method is scored on its output mask (pixel edges). Ours is also scored on its sub-pixel contours.
 // A method whose output is empty gets a distance of kMissingPx.
 //
-//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR]
+//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX]
 //   Default: all 36 cases; about 3 minutes on 2 cores.
 #include "baselines/curve_distance.hpp"
 #include "baselines/mask_filters.hpp"
@@ -48,7 +48,7 @@ using namespace curvesmooth;
 
 namespace {
 
-constexpr int kImage = 512;
+int kImage = 512;  // image side in px (--size); the shapes are drawn for 512 px and scaled, the noise is not
 constexpr double kMissingPx = 50.0;  // distance charged for an empty output (clean shapes are never empty)
 
 // Pixel (c, r) is foreground when its centre is inside the curves (even-odd rule), curves in pixel units.
@@ -113,6 +113,10 @@ std::vector<Shape> shapes() {
                  {synthetic::circle({130, 130}, 70, 440), synthetic::circle({380, 140}, 50, 314),
                   synthetic::circle({140, 380}, 35, 220), synthetic::circle({390, 390}, 80, 503),
                   rectangle_px({260, 260}, 40, 40, 0.3)}});
+  const double scale = kImage / 512.0;
+  for (Shape& shape : all)
+    for (Polyline& ring : shape.clean)
+      for (Vec2& p : ring) p = scale * p;
   return all;
 }
 
@@ -376,12 +380,18 @@ int main(int argc, char** argv) {
     } else if (arg == "--polish" && i + 1 < argc) {
       polish_sigmas.clear();
       for (const std::string& item : split_list(argv[++i])) polish_sigmas.push_back(std::atof(item.c_str()));
+    } else if (arg == "--size" && i + 1 < argc) {
+      kImage = std::atoi(argv[++i]);
+      if (kImage < 128 || kImage > 4096) {
+        std::fprintf(stderr, "bench_accuracy: --size must be in [128, 4096]\n");
+        return 2;
+      }
     } else if (arg == "--write-cases" && i + 1 < argc) {
       write_cases = argv[++i];
     } else if (arg == "--no-ours-sweep") {
       ours_sweep = false;
     } else {
-      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR]\n");
+      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX]\n");
       return 2;
     }
   }

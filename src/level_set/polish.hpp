@@ -14,7 +14,7 @@ inline constexpr int kPolishSteps = 4;
 /// issue 8): the diffusivity rises from 0 at a detected corner to 1 at kPolishCornerGuard sigma from it,
 /// and the zero set moves by at most kPolishMaxShift sigma.
 inline constexpr double kPolishCornerGuard = 3.0;
-inline constexpr double kPolishMaxShift = 0.5;
+inline constexpr double kPolishMaxShift = 0.3;
 
 /// The polish after the TV-L1 solve (issue 8, Options::polish_px): phi is replaced by a heat flow of
 /// its own signed distance d (sign from phi, distance exact to the zero level set) for time
