@@ -40,6 +40,8 @@ add_library(curvesmooth
   src/level_set/clear_subcritical.cpp
   src/corners/detect_corners.cpp
   src/corners/corner_lambda.cpp
+  src/corners/chord_turns.cpp
+  src/corners/polish_guard.cpp
   src/corners/corner_solve.cpp
   src/front/threshold.cpp
   src/render/rasterize_contours.cpp

@@ -146,7 +146,7 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
     solution = solve_adaptive(psi, width, height, pixel, lambda, options);
   }
   // Issue 8: heat-flow polish of the final level set, before rasterization and contour extraction,
-  // held off near the corners of the solved curve so that tips stay sharp.
+  // held off where the solved curve turns sharply (tips, corners, ends of thin parts).
   if (options.model == Model::Polished && options.polish_px > 0.0) {
     const auto clock = std::chrono::steady_clock::now();
     // Never smoother than the model's own scale 2 / lambda (the radius): what a small radius keeps, the polish keeps.
@@ -154,11 +154,19 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
     clear_subcritical_regions(solution.mesh, solution.phi, width, height, [&](const Polyline& ring) {
       return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
     });
-    const std::vector<Corner> tips = detect_corners(zero_contour(solution.mesh, solution.phi), pixel, lambda);
+    // Where the polish holds off. With corner keeping, at the corners the corner field made sharp (the
+    // rest of the curve is smoothed fully); without, at every sharp turn, short features included.
+    const std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
+    std::vector<Vec2> guarded;
+    if (options.corners)
+      for (const Corner& corner : detect_corners(rings, pixel, lambda)) guarded.push_back(corner.peak);
+    else
+      guarded = sharp_turn_points(rings, pixel, lambda);
+    const double guard_radius = (options.corners ? kPolishCornerGuardRadius : kPolishGuardRadius) * sigma;
     polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
-                     corner_guard(solution.mesh.point, tips, kPolishCornerGuard * sigma));
+                     distance_guard(solution.mesh.point, guarded, guard_radius));
     solution.report.polish_px = sigma / pixel;
-    solution.report.polish_corners = static_cast<int>(tips.size());
+    solution.report.polish_guard_points = static_cast<int>(guarded.size());
     solution.report.polish_seconds = seconds_since(clock);
   }
   return solution;

@@ -357,7 +357,7 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   CHECK(stats["cycles"][0]["triangles"].get<int>() > 0);
   CHECK(stats["model"] == "polished");  // the default model (issue 8)
   CHECK(stats["polish_px"].get<double>() == curvesmooth::Options{}.polish_px);
-  CHECK(stats["polish_corners"].get<int>() >= 0);
+  CHECK(stats["polish_guard_points"].get<int>() >= 0);
 
   const cv::Mat overlay = cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED);
   CHECK(overlay.size() == in.size());

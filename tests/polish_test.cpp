@@ -3,6 +3,7 @@
 #include "level_set/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangulation.hpp"
+#include "synthetic/noisy_shapes.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -105,7 +106,7 @@ TEST_CASE("polish: n implicit steps damp a wiggle by (1 + t k^2 / n)^-n", "[poli
 }
 
 // Zero diffusivity near a corner keeps the corner where the plain heat flow rounds it.
-TEST_CASE("polish: the corner guard keeps a square's tips sharp", "[polish][corners]") {
+TEST_CASE("polish: the sharp-turn guard keeps a square's tips sharp", "[polish][corners]") {
   const double h = 1.0 / 256.0;
   const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
   const double half = 0.25 + 0.3 * h, sigma = 8.0 * h;
@@ -128,16 +129,35 @@ TEST_CASE("polish: the corner guard keeps a square's tips sharp", "[polish][corn
   };
   std::vector<double> plain = box, guarded = box;
   polish_level_set(mesh, plain, sigma, kNoClamp);
-  std::vector<Corner> corners;
-  for (const Vec2& tip : tips) corners.push_back({tip, M_PI / 2, tip});  // the tip is on the curve: peak = tip
-  polish_level_set(mesh, guarded, sigma, kNoClamp, corner_guard(mesh.point, corners, 2.0 * sigma));
+  // The guard the default polish uses: sharp turns of the curve itself (here h plays the pixel).
+  const std::vector<Vec2> sharp = sharp_turn_points(zero_contour(mesh, box), h, 2.0 / (4.0 * h));
+  const std::vector<double> guard = distance_guard(mesh.point, sharp, 2.0 * sigma);
+  polish_level_set(mesh, guarded, sigma, kNoClamp, guard);
   INFO("tip to curve: plain " << tip_gap(plain) / h << " h, guarded " << tip_gap(guarded) / h << " h");
-  // Unguarded, curvature flow for time t cuts a right-angle tip at a depth ~ sqrt(t) = 5.7 h. With
-  // w = (d / r)^2 a point at d ~ h from the tip diffuses for t (h / r)^2 only: depth ~ sqrt(t) h / r < h.
+  // Unguarded, curvature flow for time t cuts a right-angle tip at a depth ~ sqrt(t) = 5.7 h. Guarded,
+  // the tip sits in a region of zero diffusivity (the sharp turns reach several h along each side).
   CHECK(tip_gap(plain) > 3.0 * h);
-  CHECK(tip_gap(guarded) < 1.0 * h);
-  // Away from the corners the guard does nothing: the middle of a side is where the plain flow puts it.
-  CHECK(corner_guard({{0.5, 0.5 + half}}, corners, 2.0 * sigma)[0] == 1.0);
+  CHECK(tip_gap(guarded) < 0.5 * h);
+  // Away from the corners the guard does nothing: the middle of a side has the full diffusivity.
+  CHECK(distance_guard({{0.5, 0.5 + half}}, sharp, 2.0 * sigma)[0] == 1.0);
+}
+
+// Sharp turns over a 10 px window: both ends of a thin bar (180 degrees within one window), none on
+// its long sides, and none on a disk of radius 35 px (the chords turn by 2 * 10 / 35 rad = 33 degrees).
+TEST_CASE("sharp_turn_points finds the ends of a thin bar and nothing on a round blob", "[polish][corners]") {
+  const double pixel = 1.0 / 512, lambda = 2.0 / (4.0 * pixel);
+  const Polyline bar{{0.3, 0.5}, {0.3 + 200 * pixel, 0.5}, {0.3 + 200 * pixel, 0.5 + 16 * pixel}, {0.3, 0.5 + 16 * pixel}};
+  const std::vector<Vec2> sharp = sharp_turn_points({bar}, pixel, lambda);
+  REQUIRE(!sharp.empty());
+  bool left = false, right = false;
+  for (const Vec2& p : sharp) {
+    const double x_px = (p.x - 0.3) / pixel;
+    CHECK((x_px < 20.0 || x_px > 180.0));  // within two windows of an end
+    left = left || x_px < 20.0, right = right || x_px > 180.0;
+  }
+  CHECK(left);
+  CHECK(right);
+  CHECK(sharp_turn_points({synthetic::circle({0.5, 0.5}, 35 * pixel, 400)}, pixel, lambda).empty());
 }
 
 // The clamp: the zero set moves by at most max_shift, so a strip thicker than 2 max_shift survives a

@@ -17,7 +17,7 @@ enum class MeshMode {
 /// Which model the smoother minimizes (issue 8; SPEC.md section 2 for the paper's).
 enum class Model {
   Polished,  // the paper's TV-L1 model, then a heat-flow polish of its signed distance (sigma polish_px), held
-             // off at detected corners: removes the pixel-scale wiggle TV-L1 leaves; our default
+             // off at sharp turns: removes the pixel-scale wiggle TV-L1 leaves; our default
   Paper,     // the paper's TV-L1 model alone (polish_px is ignored)
 };
 

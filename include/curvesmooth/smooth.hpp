@@ -37,7 +37,8 @@ struct SmoothReport {
   int vertices = 0;      // vertices of the final mesh
   std::vector<CycleStats> cycles;
   double polish_px = 0.0;       // sigma of the polish applied, pixels (0: none, as with Model::Paper)
-  int polish_corners = 0;       // corners the polish was held off at
+  int polish_guard_points = 0;  // where the polish was held off: curve samples (every 0.5 px) at sharp turns,
+                                // or with corners the detected corners
   double polish_seconds = 0.0;  // time of the polish (corner detection and heat flow)
 };
 

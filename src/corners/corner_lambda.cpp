@@ -13,11 +13,7 @@ double distance_to_tips(Vec2 p, const std::vector<Corner>& corners) {
   return d;
 }
 
-double distance_to_peaks(Vec2 p, const std::vector<Corner>& corners) {
-  double d = std::numeric_limits<double>::infinity();
-  for (const Corner& c : corners) d = std::min(d, distance(p, c.peak));
-  return d;
-}
+
 }  // namespace
 
 std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double lambda,
@@ -37,16 +33,6 @@ double ring_lambda(const Polyline& ring, const std::vector<Corner>& corners, dou
   double largest = 0.0;
   for (const double l : corner_lambda(ring, corners, lambda, pixel, settings)) largest = std::max(largest, l);
   return largest;
-}
-
-std::vector<double> corner_guard(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double radius) {
-  std::vector<double> weight(points.size(), 1.0);
-  if (corners.empty()) return weight;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const double ratio = distance_to_peaks(points[i], corners) / radius;
-    weight[i] = std::min(1.0, ratio * ratio);
-  }
-  return weight;
 }
 
 int halve_sizes_near_corners(const std::vector<Vec2>& points, std::vector<double>& size,

@@ -1,4 +1,5 @@
 #include "corners/corners.hpp"
+#include "corners/chord_turns.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,33 +7,6 @@
 namespace curvesmooth {
 
 namespace {
-
-// The closed ring resampled at arc-length spacing `step` (the last sample is not repeated).
-std::vector<Vec2> resample(const Polyline& ring, double step) {
-  std::vector<Vec2> out;
-  const std::size_t n = ring.size();
-  double length = 0.0;
-  for (std::size_t k = 0; k < n; ++k) length += distance(ring[k], ring[(k + 1) % n]);
-  const int count = static_cast<int>(std::floor(length / step));
-  if (count < 3) return out;
-  const double spacing = length / count;
-  std::size_t k = 0;
-  double start = 0.0;  // arc length at ring[k]
-  for (int s = 0; s < count; ++s) {
-    const double at = s * spacing;
-    while (true) {
-      const double edge = distance(ring[k], ring[(k + 1) % n]);
-      if (at <= start + edge || k + 1 == n) {
-        const double t = edge > 0 ? std::clamp((at - start) / edge, 0.0, 1.0) : 0.0;
-        out.push_back(ring[k] + t * (ring[(k + 1) % n] - ring[k]));
-        break;
-      }
-      start += edge;
-      ++k;
-    }
-  }
-  return out;
-}
 
 struct Line {
   Vec2 point, direction;  // through point, unit direction
@@ -64,16 +38,11 @@ std::vector<Corner> detect_corners(const std::vector<Polyline>& rings, double pi
   const int k = std::max(2, static_cast<int>(std::lround(window / step)));
   const double threshold = settings.angle_deg * M_PI / 180.0;
   for (const Polyline& ring : rings) {
-    const std::vector<Vec2> p = resample(ring, step);
+    const std::vector<Vec2> p = resample_ring(ring, step);
     const int n = static_cast<int>(p.size());
     if (n < 8 * k) continue;  // too short to have straight sides around a corner
     auto at = [&](int i) { return p[((i % n) + n) % n]; };
-    // Signed turn between the chords over the window before and after each sample.
-    std::vector<double> turn(n);
-    for (int i = 0; i < n; ++i) {
-      const Vec2 a = at(i) - at(i - k), b = at(i + k) - at(i);
-      turn[i] = std::atan2(cross(a, b), dot(a, b));
-    }
+    const std::vector<double> turn = chord_turns(p, k);
     auto turn_at = [&](int i) { return turn[((i % n) + n) % n]; };
     // Peaks: local maxima of |turn| above the threshold, with the curve straighter two windows away.
     std::vector<int> peak;

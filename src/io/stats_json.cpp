@@ -57,7 +57,7 @@ std::string stats_to_json(const Result& result) {
       {"contours", result.contours.size()},
       {"model", report.polish_px > 0 ? "polished" : "paper"},
       {"polish_px", report.polish_px},
-      {"polish_corners", report.polish_corners},
+      {"polish_guard_points", report.polish_guard_points},
       {"polish_seconds", report.polish_seconds},
       {"cycles", std::move(cycles)},
   };

@@ -10,10 +10,13 @@ namespace curvesmooth {
 /// within a few per cent of the Gaussian on the wiggles that matter, for n solves.
 inline constexpr int kPolishSteps = 4;
 
-/// The default polish's guards, in units of its sigma, chosen by tools/bench_accuracy (BENCHMARKS.md,
-/// issue 8): the diffusivity rises from 0 at a detected corner to 1 at kPolishCornerGuard sigma from it,
-/// and the zero set moves by at most kPolishMaxShift sigma.
-inline constexpr double kPolishCornerGuard = 3.0;
+/// The default polish's guards, in units of its sigma, chosen by tools/bench_accuracy and the corner
+/// tests (BENCHMARKS.md, issues 6 and 8): the diffusivity rises from 0 at a sharp turn of the curve
+/// (corners/corners.hpp, sharp_turn_points) to 1 at kPolishGuardRadius sigma from it, or with corner
+/// keeping from 0 at a detected corner's peak to 1 at kPolishCornerGuardRadius sigma; the zero set
+/// moves by at most kPolishMaxShift sigma.
+inline constexpr double kPolishGuardRadius = 2.0;
+inline constexpr double kPolishCornerGuardRadius = 3.0;
 inline constexpr double kPolishMaxShift = 0.3;
 
 /// The polish after the TV-L1 solve (issue 8, Options::polish_px): phi is replaced by a heat flow of
