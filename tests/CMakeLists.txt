@@ -15,6 +15,7 @@ add_executable(curvesmooth_tests
   corners_test.cpp
   labels_test.cpp
   polish_test.cpp
+  model_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,0 +1,52 @@
+// The two models (issue 8): Model::Paper is the paper's TV-L1 alone, Model::Polished (the default)
+// adds the heat-flow polish. Identities between the options, and what the polish does on noise whose
+// spectrum is known.
+#include "synthetic/corner_shapes.hpp"
+
+#include <curvesmooth/smooth.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <opencv2/core.hpp>
+
+using namespace curvesmooth;
+
+TEST_CASE("Model::Paper ignores the polish, and a polish of 0 is the paper's model", "[model]") {
+  const synthetic::CornerShape shape = synthetic::noisy_circle(256, 1.5);
+  Options paper;
+  paper.model = Model::Paper;
+  paper.polish_px = 4.0;  // ignored by the paper's model
+  Options zero;
+  zero.polish_px = 0.0;
+  const Result a = smooth(shape.mask, paper), b = smooth(shape.mask, zero), polished = smooth(shape.mask);
+  CHECK(a.report.polish_px == 0.0);
+  CHECK(a.report.polish_guard_points == 0);
+  CHECK(b.report.polish_px == 0.0);
+  CHECK(polished.report.polish_px == Options{}.polish_px);  // the default polishes, at min(polish, radius)
+  // Same model, same answer: the two runs differ at most by the refinement's run-to-run noise
+  // (BENCHMARKS.md: the adaptive mesh is not bit-for-bit repeatable), far below a pixel.
+  REQUIRE(a.contours.size() == b.contours.size());
+  CHECK(cv::countNonZero(a.mask != b.mask) <= 4);
+}
+
+// The noisy circle's outline is sampled every 2 px and each sample moved by uniform noise in
+// [-1.5, 1.5] px: the noise's energy lies at wavelengths of 4 to 8 px and below. TV-L1 at radius 4 px
+// keeps what curves less than lambda = 1/2 px^-1, that is most of it; the polish (sigma 4 px, t = 8 px^2,
+// 4 implicit steps) damps a wavelength of 8 px by (1 + t k^2 / 4)^-4 = 0.04 and shorter ones more. What is
+// left is the noise's long-wavelength part, which no smoother at this scale can tell from the shape, and
+// the t / r = 0.05 px shrinkage of the circle.
+TEST_CASE("the polish removes the wiggle TV-L1 keeps on a noisy circle", "[model]") {
+  const synthetic::CornerShape shape = synthetic::noisy_circle(512, 1.5);
+  Options paper;
+  paper.model = Model::Paper;
+  const synthetic::ShapeDeviation tv = synthetic::measure(shape, smooth(shape.mask, paper).contours, 0.0);
+  const synthetic::ShapeDeviation polished = synthetic::measure(shape, smooth(shape.mask).contours, 0.0);
+  INFO("mean distance to the clean circle: paper " << tv.mean << " px, polished " << polished.mean << " px");
+  INFO("largest: paper " << tv.max << " px, polished " << polished.max << " px");
+  // The input's own error is about half the noise amplitude, 0.75 px mean; TV-L1 keeps most of it.
+  CHECK(tv.mean > 0.4);
+  // The polish removes most of what TV-L1 kept: at least a third of the mean error goes, and the
+  // largest deviation stays below one pixel.
+  CHECK(polished.mean < 0.67 * tv.mean);
+  CHECK(polished.max < 1.0);
+}
