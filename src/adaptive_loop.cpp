@@ -164,7 +164,7 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
       guarded = sharp_turn_points(rings, pixel, lambda);
     const double guard_radius = (options.corners ? kPolishCornerGuardRadius : kPolishGuardRadius) * sigma;
     polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
-                     distance_guard(solution.mesh.point, guarded, guard_radius));
+                     distance_guard(solution.mesh.point, guarded, guard_radius), kPolishTruncate * sigma);
     solution.report.polish_px = sigma / pixel;
     solution.report.polish_guard_points = static_cast<int>(guarded.size());
     solution.report.polish_seconds = seconds_since(clock);

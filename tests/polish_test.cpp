@@ -95,7 +95,7 @@ TEST_CASE("polish: n implicit steps damp a wiggle by (1 + t k^2 / n)^-n", "[poli
     start[i] = mesh.point[i].y - y0 - amplitude * std::cos(k * mesh.point[i].x);
   for (const int steps : {1, 2, 4}) {
     std::vector<double> phi = start;
-    polish_level_set(mesh, phi, sigma, kNoClamp, {}, steps);
+    polish_level_set(mesh, phi, sigma, kNoClamp, {}, kNoClamp, steps);
     const double ratio = cosine_amplitude(zero_segments(mesh, phi), y0, k) / amplitude;
     const double expected = std::pow(1.0 + 1.0 / steps, -steps);  // 0.5, 0.444, 0.410
     INFO(steps << " steps: amplitude ratio " << ratio << ", expected " << expected);
@@ -223,4 +223,31 @@ TEST_CASE("clear_subcritical_regions removes the rings below the critical disk f
   const std::vector<Polyline> rings = zero_contour(mesh, phi);
   REQUIRE(rings.size() == 1);
   CHECK(rings[0][0].x < 0.5);  // the big disk
+}
+
+// Truncating the signed distance first keeps a strip of half-width a ~ sigma from thinning: the heat flow
+// of |x - c| - a moves each side inwards (E|a + sigma Z| > a), that of the ramp truncated at +-sigma / 2
+// moves them only by what of the far side's ramp reaches across the strip (a Gaussian tail at 1.5 sigma).
+TEST_CASE("polish: truncating the distance keeps a thin strip's width", "[polish]") {
+  const double h = 1.0 / 256.0;
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+  const double c = 0.5 + 0.3 * h, sigma = 8.0 * h, a = 1.0 * sigma;
+  std::vector<double> strip(mesh.vertex_count());
+  for (int i = 0; i < mesh.vertex_count(); ++i) strip[i] = std::abs(mesh.point[i].x - c) - a;
+  auto half_width = [&](const std::vector<double>& phi) {
+    const ZeroSegments zero = zero_segments(mesh, phi);
+    double sum = 0.0;
+    for (const Vec2& p : zero.a) sum += std::abs(p.x - c);
+    return zero.a.empty() ? 0.0 : sum / static_cast<double>(zero.a.size());
+  };
+  std::vector<double> plain = strip, truncated = strip;
+  polish_level_set(mesh, plain, sigma, kNoClamp);
+  polish_level_set(mesh, truncated, sigma, kNoClamp, {}, 0.5 * sigma);
+  const double thinning_plain = a - half_width(plain), thinning_truncated = a - half_width(truncated);
+  INFO("thinning of each side: plain " << thinning_plain / h << " h, truncated " << thinning_truncated / h << " h");
+  // Continuum (the Gaussian of time t = sigma^2 / 2): the zero moves to the x with E|x + sigma Z| = a,
+  // x = 0.71 sigma at a = sigma, a thinning of 0.29 sigma = 2.3 h; 4 implicit steps come close to it.
+  // Truncated, what is left is the far side's ramp seen through the scheme's tails: below 0.1 sigma.
+  CHECK(thinning_plain == Approx(0.30 * sigma).margin(0.1 * sigma));
+  CHECK(std::abs(thinning_truncated) < 0.1 * sigma);
 }

@@ -15,7 +15,7 @@
 namespace curvesmooth {
 
 void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma, double max_shift,
-                      const std::vector<double>& diffusivity, int steps) {
+                      const std::vector<double>& diffusivity, double truncate, int steps) {
   if (!(sigma > 0.0) || phi.empty() || steps < 1) return;
   const std::vector<double> d = distance_to_zero_set(mesh, phi);
   if (std::isinf(d[0])) return;  // no interface: nothing to smooth
@@ -41,6 +41,7 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
     entries.emplace_back(i, i, mesh.dual_area[i]);
     mass[i] = mesh.dual_area[i];
     u[i] = signed_distance_at(phi[i], d[i]);
+    u[i] = std::clamp(u[i], -truncate, truncate);
   }
   Eigen::SparseMatrix<double> matrix(n, n);
   matrix.setFromTriplets(entries.begin(), entries.end());

@@ -1,6 +1,7 @@
 #pragma once
 #include "mesh/flat_mesh.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace curvesmooth {
@@ -11,12 +12,13 @@ namespace curvesmooth {
 inline constexpr int kPolishSteps = 4;
 
 /// The default polish's guards, in units of its sigma, chosen by tools/bench_accuracy and the corner
-/// tests (BENCHMARKS.md, issues 6 and 8): the diffusivity rises from 0 at a sharp turn of the curve
+/// tests (BENCHMARKS.md, issues 6 and 8; the truncation from the 256 px cases): the diffusivity rises from 0 at a sharp turn of the curve
 /// (corners/corners.hpp, sharp_turn_points) to 1 at kPolishGuardRadius sigma from it, or with corner
 /// keeping from 0 at a detected corner's peak to 1 at kPolishCornerGuardRadius sigma; the zero set
 /// moves by at most kPolishMaxShift sigma.
 inline constexpr double kPolishGuardRadius = 2.0;
 inline constexpr double kPolishCornerGuardRadius = 3.0;
+inline constexpr double kPolishTruncate = 0.5;  // the signed distance is truncated to +-0.5 sigma first
 inline constexpr double kPolishMaxShift = 0.3;
 
 /// The polish after the TV-L1 solve (issue 8, Options::polish_px): phi is replaced by a heat flow of
@@ -27,11 +29,16 @@ inline constexpr double kPolishMaxShift = 0.3;
 /// mean of `diffusivity` at its vertices; empty = 1 everywhere), natural (Neumann) boundary. Heat flow
 /// on a signed distance is a Gaussian smoothing of it: the zero level set moves by about
 /// curvature * t * w and wiggles well below sigma are removed; w = 0 near a corner keeps it sharp.
-/// The result is clamped to [d - max_shift, d + max_shift], so the zero level set moves by at most
-/// max_shift: parts thinner than 2 max_shift may vanish, thicker ones never do, and no tip is cut deeper.
-/// sigma and max_shift in normalized units; sigma <= 0 or no zero level set: no-op.
+/// The flow starts from d truncated to [-truncate, truncate]. Near a straight piece of curve that changes
+/// nothing (the truncated ramp is odd about it), but across a part thinner than the Gaussian the two
+/// sides no longer see each other's far distances: heat flow of |x| - a lifts the middle of a strip by
+/// 0.8 sigma and thins it, of the truncated ramp by far less. The result is clamped to
+/// [d - max_shift, d + max_shift], so the zero level set moves by at most max_shift: parts thinner than
+/// 2 max_shift may vanish, thicker ones never do, and no tip is cut deeper.
+/// sigma, max_shift and truncate in normalized units; sigma <= 0 or no zero level set: no-op.
 /// \throw SolverError when the linear solve fails.
 void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma, double max_shift,
-                      const std::vector<double>& diffusivity = {}, int steps = kPolishSteps);
+                      const std::vector<double>& diffusivity = {},
+                      double truncate = std::numeric_limits<double>::infinity(), int steps = kPolishSteps);
 
 }  // namespace curvesmooth
