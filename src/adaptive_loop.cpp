@@ -11,6 +11,7 @@
 #include "solve_cycle.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 
@@ -163,8 +164,12 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
     else
       guarded = sharp_turn_points(rings, pixel, lambda);
     const double guard_radius = (options.corners ? kPolishCornerGuardRadius : kPolishGuardRadius) * sigma;
+    // The truncation keeps thin parts from thinning (polish.hpp); with corner keeping it is left out, since
+    // it also leaves the largest steps of a staircase side in place (measured: a triangle's sides go from
+    // 0.96 to 1.01 px off straight, over the issue-6 bar).
+    const double truncate = options.corners ? std::numeric_limits<double>::infinity() : kPolishTruncate * sigma;
     polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
-                     distance_guard(solution.mesh.point, guarded, guard_radius), kPolishTruncate * sigma);
+                     distance_guard(solution.mesh.point, guarded, guard_radius), truncate);
     solution.report.polish_px = sigma / pixel;
     solution.report.polish_guard_points = static_cast<int>(guarded.size());
     solution.report.polish_seconds = seconds_since(clock);
