@@ -19,6 +19,7 @@ add_library(curvesmooth
   src/smooth.cpp
   src/adaptive_loop.cpp
   src/uniform_solve.cpp
+  src/polish_solution.cpp
   src/front/mask_boundary.cpp
   src/render/rasterize_mesh.cpp
   src/geometry/rings.cpp

@@ -1,8 +1,7 @@
 #include "corners/corner_solve.hpp"
 #include "corners/corners.hpp"
-#include "level_set/clear_subcritical.hpp"
 #include "level_set/energy.hpp"
-#include "level_set/polish.hpp"
+#include "polish_solution.hpp"
 #include "level_set/transfer.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/refine.hpp"
@@ -146,34 +145,9 @@ LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double wid
   } else {
     solution = solve_adaptive(psi, width, height, pixel, lambda, options);
   }
-  // Issue 8: heat-flow polish of the final level set, before rasterization and contour extraction,
-  // held off where the solved curve turns sharply (tips, corners, ends of thin parts).
-  if (options.model == Model::Polished && options.polish_px > 0.0) {
-    const auto clock = std::chrono::steady_clock::now();
-    // Never smoother than the model's own scale 2 / lambda (the radius): what a small radius keeps, the polish keeps.
-    const double sigma = std::min(options.polish_px * pixel, 2.0 / lambda);
-    clear_subcritical_regions(solution.mesh, solution.phi, width, height, [&](const Polyline& ring) {
-      return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
-    });
-    // Where the polish holds off. With corner keeping, at the corners the corner field made sharp (the
-    // rest of the curve is smoothed fully); without, at every sharp turn, short features included.
-    const std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
-    std::vector<Vec2> guarded;
-    if (options.corners)
-      for (const Corner& corner : detect_corners(rings, pixel, lambda)) guarded.push_back(corner.peak);
-    else
-      guarded = sharp_turn_points(rings, pixel, lambda);
-    const double guard_radius = (options.corners ? kPolishCornerGuardRadius : kPolishGuardRadius) * sigma;
-    // The truncation keeps thin parts from thinning (polish.hpp); with corner keeping it is left out, since
-    // it also leaves the largest steps of a staircase side in place (measured: a triangle's sides go from
-    // 0.96 to 1.01 px off straight, over the issue-6 bar).
-    const double truncate = options.corners ? std::numeric_limits<double>::infinity() : kPolishTruncate * sigma;
-    polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
-                     distance_guard(solution.mesh.point, guarded, guard_radius), truncate);
-    solution.report.polish_px = sigma / pixel;
-    solution.report.polish_guard_points = static_cast<int>(guarded.size());
-    solution.report.polish_seconds = seconds_since(clock);
-  }
+  // Issue 8: the default model polishes the result before rasterization and contour extraction.
+  if (options.model == Model::Polished && options.polish_px > 0.0)
+    polish_solution(solution, width, height, pixel, lambda, options);
   return solution;
 }
 

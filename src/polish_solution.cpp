@@ -1,0 +1,42 @@
+#include "polish_solution.hpp"
+
+#include "corners/corners.hpp"
+#include "level_set/clear_subcritical.hpp"
+#include "level_set/polish.hpp"
+#include "level_set/zero_contour.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace curvesmooth {
+
+void polish_solution(LevelSetSolution& solution, double width, double height, double pixel, double lambda,
+                     const Options& options) {
+  const auto clock = std::chrono::steady_clock::now();
+  // Never smoother than the model's own scale 2 / lambda (the radius): what a small radius keeps, the polish keeps.
+  const double sigma = std::min(options.polish_px * pixel, 2.0 / lambda);
+  clear_subcritical_regions(solution.mesh, solution.phi, width, height, [&](const Polyline& ring) {
+    return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
+  });
+  // Where the polish holds off. With corner keeping, at the corners the corner field made sharp (the
+  // rest of the curve is smoothed fully); without, at every sharp turn, short features included.
+  const std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
+  std::vector<Vec2> guarded;
+  if (options.corners)
+    for (const Corner& corner : detect_corners(rings, pixel, lambda)) guarded.push_back(corner.peak);
+  else
+    guarded = sharp_turn_points(rings, pixel, lambda);
+  const double guard_radius = (options.corners ? kPolishCornerGuardRadius : kPolishGuardRadius) * sigma;
+  // The truncation keeps thin parts from thinning (polish.hpp); with corner keeping it is left out, since
+  // it also leaves the largest steps of a staircase side in place (measured: a triangle's sides go from
+  // 0.96 to 1.01 px off straight, over the issue-6 bar).
+  const double truncate = options.corners ? std::numeric_limits<double>::infinity() : kPolishTruncate * sigma;
+  polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
+                   distance_guard(solution.mesh.point, guarded, guard_radius), truncate);
+  solution.report.polish_px = sigma / pixel;
+  solution.report.polish_guard_points = static_cast<int>(guarded.size());
+  solution.report.polish_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+}
+
+}  // namespace curvesmooth
