@@ -10,7 +10,6 @@
 #include "solve_cycle.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <chrono>
 #include <cmath>
 

@@ -20,7 +20,7 @@
 // Every method is scored on its output mask (pixel edges). Ours is also scored on its sub-pixel contours.
 // A method whose output is empty gets a distance of kMissingPx.
 //
-//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX]
+//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX] [--only-default]
 //   Default: all 36 cases; about 3 minutes on 2 cores.
 #include "baselines/curve_distance.hpp"
 #include "baselines/mask_filters.hpp"
@@ -360,6 +360,7 @@ int main(int argc, char** argv) {
   int shape_count = 9;
   std::vector<std::string> noises = kNoises;
   bool ours_sweep = true;
+  bool only_default = false;  // ours at the default (and --polish) only: no paper model, no corners
   std::vector<double> polish_sigmas = {3.0};
   std::string write_cases;  // folder: the noisy and clean masks are written there as PNG, then nothing is run
   auto split_list = [](const std::string& list) {
@@ -388,10 +389,12 @@ int main(int argc, char** argv) {
       }
     } else if (arg == "--write-cases" && i + 1 < argc) {
       write_cases = argv[++i];
+    } else if (arg == "--only-default") {
+      only_default = true, ours_sweep = false;
     } else if (arg == "--no-ours-sweep") {
       ours_sweep = false;
     } else {
-      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX]\n");
+      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX] [--only-default]\n");
       return 2;
     }
   }
@@ -466,9 +469,11 @@ int main(int argc, char** argv) {
   };
   const double polish = Options{}.polish_px;
   add(Model::Polished, 4.0, false, polish);
-  add(Model::Paper, 4.0, false, 0.0);
-  add(Model::Polished, 4.0, true, polish);
-  add(Model::Paper, 4.0, true, 0.0);
+  if (!only_default) {
+    add(Model::Paper, 4.0, false, 0.0);
+    add(Model::Polished, 4.0, true, polish);
+    add(Model::Paper, 4.0, true, 0.0);
+  }
   for (double sigma : polish_sigmas)
     if (sigma != polish) add(Model::Polished, 4.0, false, sigma);
   if (ours_sweep)
