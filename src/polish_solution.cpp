@@ -14,8 +14,12 @@ namespace curvesmooth {
 void polish_solution(LevelSetSolution& solution, double width, double height, double pixel, double lambda,
                      const Options& options) {
   const auto clock = std::chrono::steady_clock::now();
-  // Never smoother than the model's own scale 2 / lambda (the radius): what a small radius keeps, the polish keeps.
-  const double sigma = std::min(options.polish_px * pixel, 2.0 / lambda);
+  // polish_px pixels up to 512 px images, then the same fraction of the image: shapes grow with the image and the
+  // pixel noise does not, so a larger image affords more smoothing for the same shrinkage t kappa (measured at
+  // 1024 px, BENCHMARKS.md). Never more than kPolishRadiusCap times the model's own scale 2 / lambda: what a small
+  // radius keeps, the polish keeps.
+  const double sigma =
+      std::min(options.polish_px * std::max(pixel, 1.0 / kPolishReferenceSize), kPolishRadiusCap * 2.0 / lambda);
   clear_subcritical_regions(solution.mesh, solution.phi, width, height, [&](const Polyline& ring) {
     return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
   });

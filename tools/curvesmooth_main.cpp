@@ -466,7 +466,8 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   double polish = curvesmooth::Options{}.polish_px;
   CLI::Option* polish_option = app.add_option(
-      "--polish", polish, "polished model: Gaussian scale SIGMA (px) of the polish; 0 = none, the paper's model");
+      "--polish", polish, "polished model: Gaussian scale SIGMA (px) of the polish on images up to 512 px (larger images: the same "
+      "fraction of the image), at most 1.5 x the radius; 0 = none, the paper's model");
   polish_option->capture_default_str();
   app.add_option("--scheme", scheme, "fast (primal-dual) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))

@@ -52,8 +52,8 @@ struct Options {
   // --- model (issue 8) ---
   Model model = Model::Polished;
   double polish_px = 4.0;  // Model::Polished: after the solve, phi's signed distance is smoothed by a heat flow of
-                           // Gaussian scale sigma = min(polish_px, radius) pixels (src/level_set/polish.hpp);
-                           // 0 = no polish
+                           // Gaussian scale sigma = polish_px pixels on images up to 512 px, the same fraction
+                           // of the image above, at most 1.5 * radius (src/polish_solution.cpp); 0 = no polish
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,

@@ -19,6 +19,12 @@ inline constexpr int kPolishSteps = 4;
 inline constexpr double kPolishGuardRadius = 2.0;
 inline constexpr double kPolishCornerGuardRadius = 3.0;
 inline constexpr double kPolishTruncate = 0.5;  // the signed distance is truncated to +-0.5 sigma first
+
+/// The default polish's scale (src/polish_solution.cpp): Options::polish_px pixels on images up to
+/// kPolishReferenceSize px (longer side), the same fraction of the image above, and never more than
+/// kPolishRadiusCap times the radius 2 / lambda.
+inline constexpr double kPolishReferenceSize = 512.0;
+inline constexpr double kPolishRadiusCap = 1.5;
 inline constexpr double kPolishMaxShift = 0.3;
 
 /// The polish after the TV-L1 solve (issue 8, Options::polish_px): phi is replaced by a heat flow of
