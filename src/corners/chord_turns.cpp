@@ -5,7 +5,15 @@
 
 namespace curvesmooth {
 
-// The closed ring resampled at arc-length spacing `step` (the last sample is not repeated).
+ChordWindow chord_window(double pixel, double lambda, const CornerSettings& settings) {
+  ChordWindow w;
+  w.step = 0.5 * pixel;
+  w.window = std::max(settings.window_px * pixel, settings.window_radius / lambda);
+  w.k = std::max(2, static_cast<int>(std::lround(w.window / w.step)));
+  w.threshold = settings.angle_deg * M_PI / 180.0;
+  return w;
+}
+
 std::vector<Vec2> resample_ring(const Polyline& ring, double step) {
   std::vector<Vec2> out;
   const std::size_t n = ring.size();

@@ -1,9 +1,21 @@
 #pragma once
+#include "corners/corners.hpp"
 #include "level_set/signed_distance.hpp"
 
 #include <vector>
 
 namespace curvesmooth {
+
+/// The sampling and the window both the corner detector and the polish's guard read the turn over:
+/// samples every `step` (0.5 px), chords over `k` samples (the window L of CornerSettings, at least
+/// window_px and window_radius / lambda), and the turn above which a point is sharp (radians).
+struct ChordWindow {
+  double step = 0.0;
+  double window = 0.0;  // L, normalized
+  int k = 2;
+  double threshold = 0.0;
+};
+ChordWindow chord_window(double pixel, double lambda, const CornerSettings& settings);
 
 /// The closed ring resampled at arc-length spacing about `step` (the last sample is not repeated);
 /// empty when the ring is shorter than 3 steps.

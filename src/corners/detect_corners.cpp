@@ -33,10 +33,9 @@ Line fit_line(const std::vector<Vec2>& p, int first, int last) {
 std::vector<Corner> detect_corners(const std::vector<Polyline>& rings, double pixel, double lambda,
                                    const CornerSettings& settings) {
   std::vector<Corner> corners;
-  const double step = 0.5 * pixel;
-  const double window = std::max(settings.window_px * pixel, settings.window_radius / lambda);
-  const int k = std::max(2, static_cast<int>(std::lround(window / step)));
-  const double threshold = settings.angle_deg * M_PI / 180.0;
+  const ChordWindow w = chord_window(pixel, lambda, settings);
+  const double step = w.step, window = w.window, threshold = w.threshold;
+  const int k = w.k;
   for (const Polyline& ring : rings) {
     const std::vector<Vec2> p = resample_ring(ring, step);
     const int n = static_cast<int>(p.size());

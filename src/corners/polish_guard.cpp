@@ -33,16 +33,13 @@ std::vector<double> distance_guard(const std::vector<Vec2>& points, const std::v
 std::vector<Vec2> sharp_turn_points(const std::vector<Polyline>& rings, double pixel, double lambda,
                                     const CornerSettings& settings) {
   std::vector<Vec2> sharp;
-  const double step = 0.5 * pixel;
-  const double window = std::max(settings.window_px * pixel, settings.window_radius / lambda);
-  const int k = std::max(2, static_cast<int>(std::lround(window / step)));
-  const double threshold = settings.angle_deg * M_PI / 180.0;
+  const ChordWindow w = chord_window(pixel, lambda, settings);
   for (const Polyline& ring : rings) {
-    const std::vector<Vec2> p = resample_ring(ring, step);
-    if (static_cast<int>(p.size()) < 2 * k + 1) continue;  // shorter than two windows: a blob, no ends
-    const std::vector<double> turn = chord_turns(p, k);
+    const std::vector<Vec2> p = resample_ring(ring, w.step);
+    if (static_cast<int>(p.size()) < 2 * w.k + 1) continue;  // shorter than two windows: a blob, no ends
+    const std::vector<double> turn = chord_turns(p, w.k);
     for (std::size_t i = 0; i < p.size(); ++i)
-      if (std::abs(turn[i]) > threshold) sharp.push_back(p[i]);
+      if (std::abs(turn[i]) > w.threshold) sharp.push_back(p[i]);
   }
   return sharp;
 }
