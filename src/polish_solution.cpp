@@ -20,12 +20,14 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   // radius keeps, the polish keeps.
   const double sigma =
       std::min(options.polish_px * std::max(pixel, 1.0 / kPolishReferenceSize), kPolishRadiusCap * 2.0 / lambda);
-  clear_subcritical_regions(solution.mesh, solution.phi, width, height, [&](const Polyline& ring) {
-    return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
-  });
+  std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
+  const int cleared = clear_subcritical_regions(solution.mesh, rings, solution.phi, width, height,
+                                                [&](const Polyline& ring) {
+                                                  return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
+                                                });
+  if (cleared > 0) rings = zero_contour(solution.mesh, solution.phi);
   // Where the polish holds off. With corner keeping, at the corners the corner field made sharp (the
   // rest of the curve is smoothed fully); without, at every sharp turn, short features included.
-  const std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
   std::vector<Vec2> guarded;
   if (options.corners)
     for (const Corner& corner : detect_corners(rings, pixel, lambda)) guarded.push_back(corner.peak);

@@ -218,7 +218,8 @@ TEST_CASE("clear_subcritical_regions removes the rings below the critical disk f
     phi[i] = std::min(big, std::max(small, hole));
   }
   REQUIRE(zero_contour(mesh, phi).size() == 3);
-  const int cleared = clear_subcritical_regions(mesh, phi, 1.0, 1.0, [&](const Polyline&) { return critical; });
+  const int cleared =
+      clear_subcritical_regions(mesh, zero_contour(mesh, phi), phi, 1.0, 1.0, [&](const Polyline&) { return critical; });
   CHECK(cleared == 2);
   const std::vector<Polyline> rings = zero_contour(mesh, phi);
   REQUIRE(rings.size() == 1);

@@ -2,7 +2,6 @@
 
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
-#include "level_set/zero_contour.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,9 +9,8 @@
 
 namespace curvesmooth {
 
-int clear_subcritical_regions(const FlatMesh& mesh, std::vector<double>& phi, double width, double height,
-                              const RingCriticalRadius& critical_radius) {
-  std::vector<Polyline> rings = zero_contour(mesh, phi);
+int clear_subcritical_regions(const FlatMesh& mesh, const std::vector<Polyline>& rings, std::vector<double>& phi,
+                              double width, double height, const RingCriticalRadius& critical_radius) {
   std::vector<std::pair<double, int>> doomed;  // (|area|, ring)
   for (int r = 0; r < static_cast<int>(rings.size()); ++r)
     if (is_subcritical(rings[r], width, height, critical_radius(rings[r])))
