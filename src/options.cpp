@@ -1,21 +1,17 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/options.hpp>
 
+#include "format_number.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 namespace curvesmooth {
 
 namespace {
-std::string format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 void require(bool ok, const char* name, const char* rule, double value) {
-  if (!ok) throw InvalidInput(std::string(name) + " must be " + rule + ", got " + format(value));
+  if (!ok) throw InvalidInput(std::string(name) + " must be " + rule + ", got " + format_number(value));
 }
 }  // namespace
 

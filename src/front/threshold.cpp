@@ -1,23 +1,18 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/threshold.hpp>
 
+#include "format_number.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace curvesmooth {
 
 namespace {
-
-std::string format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 bool is_constant(const cv::Mat& channel) {
   double lo = 0.0, hi = 0.0;
@@ -91,14 +86,14 @@ double otsu_threshold(const cv::Mat& value, double lo, double hi, bool integer_b
 }  // namespace
 
 void validate(const ThresholdOptions& options) {
-  if (!std::isfinite(options.value)) throw InvalidInput("threshold value must be finite, got " + format(options.value));
+  if (!std::isfinite(options.value)) throw InvalidInput("threshold value must be finite, got " + format_number(options.value));
   if (options.adaptive_block_px != 0 && (options.adaptive_block_px < 3 || options.adaptive_block_px % 2 == 0))
     throw InvalidInput("adaptive block size must be odd and >= 3 (or 0 = automatic), got " +
                        std::to_string(options.adaptive_block_px));
   if (!std::isfinite(options.adaptive_offset))
-    throw InvalidInput("adaptive offset must be finite, got " + format(options.adaptive_offset));
+    throw InvalidInput("adaptive offset must be finite, got " + format_number(options.adaptive_offset));
   if (!std::isfinite(options.blur_sigma_px) || options.blur_sigma_px < 0.0)
-    throw InvalidInput("blur sigma must be finite and >= 0, got " + format(options.blur_sigma_px));
+    throw InvalidInput("blur sigma must be finite and >= 0, got " + format_number(options.blur_sigma_px));
 }
 
 cv::Mat threshold_image(const cv::Mat& image, const ThresholdOptions& options) {
