@@ -115,6 +115,19 @@ void check_one_error_line(const Run& run, const std::string& names) {
 
 const std::string kFast = " --mesh uniform --h 0.03125 -q";  // 32 triangles across the image
 
+// The "contours" of a contours JSON file (the CLI's --contours FILE.json), as the library's Contour.
+std::vector<curvesmooth::Contour> contours_of(const nlohmann::json& document) {
+  std::vector<curvesmooth::Contour> contours;
+  for (const nlohmann::json& c : document["contours"]) {
+    curvesmooth::Contour contour;
+    for (const nlohmann::json& p : c["points"]) contour.points.push_back({p[0].get<double>(), p[1].get<double>()});
+    contour.hole = c["hole"];
+    contour.parent = c["parent"];
+    contours.push_back(std::move(contour));
+  }
+  return contours;
+}
+
 }  // namespace
 
 TEST_CASE("the help and version flags exit 0 and print to stdout", "[cli][status]") {
@@ -336,14 +349,7 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   const nlohmann::json document = nlohmann::json::parse(read_text(folder / "c.json"));
   CHECK(document["width"] == in.cols);
   CHECK(document["height"] == in.rows);
-  std::vector<curvesmooth::Contour> contours;
-  for (const nlohmann::json& c : document["contours"]) {
-    curvesmooth::Contour contour;
-    for (const nlohmann::json& p : c["points"]) contour.points.push_back({p[0].get<double>(), p[1].get<double>()});
-    contour.hole = c["hole"];
-    contour.parent = c["parent"];
-    contours.push_back(std::move(contour));
-  }
+  const std::vector<curvesmooth::Contour> contours = contours_of(document);
   REQUIRE(!contours.empty());
   CHECK(curvesmooth::validity_problem(contours).empty());
   CHECK(mismatches(curvesmooth::rasterize(contours, in.size()), out) <= 2);
@@ -376,16 +382,7 @@ TEST_CASE("simplifying cuts vertices and keeps the geometry valid, in SVG and Ge
   REQUIRE(folder.run(quote(input) + " -o c.png --contours simple.geojson --simplify 1.5" + common).status == 0);
   REQUIRE(folder.run(quote(input) + " -o d.png --contours simple.svg --simplify 1.5" + common).status == 0);
   const auto load = [&](const std::string& name) {
-    std::vector<curvesmooth::Contour> contours;
-    const nlohmann::json document = nlohmann::json::parse(read_text(folder / name));
-    for (const nlohmann::json& c : document["contours"]) {
-      curvesmooth::Contour contour;
-      for (const nlohmann::json& p : c["points"]) contour.points.push_back({p[0].get<double>(), p[1].get<double>()});
-      contour.hole = c["hole"];
-      contour.parent = c["parent"];
-      contours.push_back(std::move(contour));
-    }
-    return contours;
+    return contours_of(nlohmann::json::parse(read_text(folder / name)));
   };
   const std::vector<curvesmooth::Contour> full = load("full.json"), simple = load("simple.json");
   REQUIRE(full.size() == simple.size());
