@@ -40,6 +40,18 @@ double kept_disk_tolerance(const FlatMesh& mesh, double r, double h) {
   return h_max * h_max / (2.0 * (r - h_max)) + 0.1 * h;
 }
 
+// The disk of radius r at kCentre, solved on `mesh`: kept (one ring, on the P1 circle within
+// kept_disk_tolerance) or removed (no ring).
+void check_disk_kept_or_removed(const FlatMesh& mesh, const std::vector<double>& phi, double r, double h, bool kept) {
+  const std::vector<Polyline> rings = zero_contour(mesh, phi);
+  if (!kept) {
+    CHECK(rings.empty());
+    return;
+  }
+  REQUIRE(rings.size() == 1);
+  for (const Vec2& p : rings[0]) CHECK(std::abs(distance(p, kCentre) - r) < kept_disk_tolerance(mesh, r, h));
+}
+
 // One problem on a uniform mesh of the unit square: psi0 exact at the vertices, lambda constant.
 struct Setup {
   FlatMesh mesh;
@@ -153,15 +165,7 @@ TEST_CASE("a lone disk above 2/lambda is kept and one below it is removed (fast 
     std::vector<double> phi = s.psi0;
     const FlowResult result = solve_lagged(s.problem(), phi, fast_settings());
     CHECK(result.steady);
-    const std::vector<Polyline> rings = zero_contour(s.mesh, phi);
-    if (factor > 1.0) {
-      REQUIRE(rings.size() == 1);
-      for (const Vec2& p : rings[0]) CHECK(std::abs(distance(p, kCentre) - r) < kept_disk_tolerance(s.mesh, r, h));
-    } else {
-      // No steady flag asked for here: once the curve is gone E is the fidelity alone, small and still
-      // drifting with phi's values, which the explicit scheme's E-based test need not call steady.
-      CHECK(rings.empty());
-    }
+    check_disk_kept_or_removed(s.mesh, phi, r, h, factor > 1.0);
   }
 }
 
@@ -175,16 +179,10 @@ TEST_CASE("a lone disk above 2/lambda is kept and one below it is removed (paper
     const Setup s({synthetic::circle(kCentre, r, 256)}, h, lambda);
     std::vector<double> phi = s.psi0;
     const FlowResult result = solve_explicit(s.problem(), phi, paper_settings(s.mesh, 1000));
-    const std::vector<Polyline> rings = zero_contour(s.mesh, phi);
-    if (factor > 1.0) {
-      CHECK(result.steady);
-      REQUIRE(rings.size() == 1);
-      for (const Vec2& p : rings[0]) CHECK(std::abs(distance(p, kCentre) - r) < kept_disk_tolerance(s.mesh, r, h));
-    } else {
-      // No steady flag asked for here: once the curve is gone E is the fidelity alone, small and still
-      // drifting with phi's values, which the explicit scheme's E-based test need not call steady.
-      CHECK(rings.empty());
-    }
+    // Steady is asked for only when the disk is kept: once the curve is gone E is the fidelity alone, small
+    // and still drifting with phi's values, which the explicit scheme's E-based test need not call steady.
+    if (factor > 1.0) CHECK(result.steady);
+    check_disk_kept_or_removed(s.mesh, phi, r, h, factor > 1.0);
   }
 }
 
