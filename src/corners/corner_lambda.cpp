@@ -12,8 +12,6 @@ double distance_to_tips(Vec2 p, const std::vector<Corner>& corners) {
   for (const Corner& c : corners) d = std::min(d, distance(p, c.tip));
   return d;
 }
-
-
 }  // namespace
 
 std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double lambda,
