@@ -88,7 +88,11 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options);
     stats.remesh_seconds = remesh_seconds;
     report.cycles.push_back(stats);
-    if (cycle > phase_start) {
+    // The energy test counts only once the band resolves the data, at a pixel or the finest size
+    // allowed: two coarse meshes can give the same energy by chance (a 1024 px mask stopped at a
+    // 14 px mesh that way, with a wedge across the background where one triangle spanned it).
+    const bool resolved = stats.min_size <= 1.01 * std::max(pixel, min_size);
+    if (cycle > phase_start && resolved) {
       const double previous = report.cycles[cycle - 1].energy;
       if (std::abs(stats.energy - previous) < options.energy_rel_tol * std::abs(previous)) {
         report.stop = StopReason::Converged;

@@ -109,6 +109,24 @@ TEST_CASE("the adaptive loop resolves the curve at the finest size and keeps psi
   CHECK(zero_contour(solution.mesh, solution.phi).size() == 1);
 }
 
+// Two coarse meshes can give nearly the same energy by chance; a 1024 px mask once stopped that way at a
+// 14 px mesh, with a straight wedge across the background where one triangle spanned a speck and the
+// shape. A tolerance so loose that the first two cycles always meet it must still not stop the loop
+// before the band is at a pixel.
+TEST_CASE("the energy test never stops the loop on a mesh coarser than a pixel", "[adaptive][loop]") {
+  const Vec2 centre{0.5, 0.5};
+  const SignedDistance psi({synthetic::circle(centre, 0.3, 300)});
+  Options options;
+  options.energy_rel_tol = 0.5;
+  const double pixel = 1.0 / 256.0;
+  const LevelSetSolution solution = solve_adaptive(psi, 1.0, 1.0, pixel, 2.0 / (4.0 * pixel), options);
+  const std::vector<CycleStats>& cycles = solution.report.cycles;
+  REQUIRE(cycles.size() >= 3);
+  CHECK(solution.report.stop == StopReason::Converged);
+  CHECK(cycles.back().min_size <= 1.01 * pixel);
+  CHECK(cycles[cycles.size() - 2].min_size > 1.01 * pixel);  // and it stops at the first such cycle
+}
+
 TEST_CASE("adaptive meshes reach the fine uniform energy with far fewer vertices", "[adaptive][convergence]") {
   const Vec2 centre{0.5, 0.5};
   struct Case {
