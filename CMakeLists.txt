@@ -20,7 +20,9 @@ add_library(curvesmooth
   src/adaptive_loop.cpp
   src/uniform_solve.cpp
   src/polish_solution.cpp
+  src/front/data_mask.cpp
   src/front/mask_boundary.cpp
+  src/render/diagonal_contacts.cpp
   src/render/rasterize_mesh.cpp
   src/geometry/rings.cpp
   src/geometry/subcritical_rings.cpp

@@ -35,6 +35,8 @@ void validate(const Options& o) {
           static_cast<double>(o.model));
   require(std::isfinite(o.polish_px) && o.polish_px >= 0.0 && o.polish_px <= 64.0, "polish_px",
           "in [0, 64] (0 = no polish)", o.polish_px);
+  require(std::isfinite(o.data_sigma_px) && o.data_sigma_px >= 0.0 && o.data_sigma_px <= 16.0, "data_sigma_px",
+          "in [0, 16] (0 = the raw mask)", o.data_sigma_px);
 }
 
 double effective_lambda(const Options& options, int width, int height) {

@@ -2,6 +2,7 @@
 #include <curvesmooth/smooth.hpp>
 
 #include "corners/corners.hpp"
+#include "front/data_mask.hpp"
 #include "front/mask_boundary.hpp"
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
@@ -72,10 +73,14 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   cv::Mat binary;
   cv::compare(mask, 0, binary, cv::CMP_NE);  // 255 where foreground
   const double lambda = effective_lambda(options, mask.cols, mask.rows);
+  const double data_sigma = data_sigma_applied(options, 2.0 * std::max(mask.cols, mask.rows) / lambda);
+  binary = data_mask(binary, data_sigma);
   const int foreground = cv::countNonZero(binary);
-  if (foreground == 0) return trivial_result(binary, lambda, false);
-  if (foreground == mask.cols * mask.rows) return trivial_result(binary, lambda, true);
-  return smooth_normalized(mask_boundary(binary), mask.cols, mask.rows, options);
+  Result result = foreground == 0                        ? trivial_result(binary, lambda, false)
+                  : foreground == mask.cols * mask.rows ? trivial_result(binary, lambda, true)
+                                                         : smooth_normalized(mask_boundary(binary), mask.cols, mask.rows, options);
+  result.report.data_sigma_px = data_sigma;
+  return result;
 }
 
 Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {

@@ -20,7 +20,7 @@
 // Every method is scored on its output mask (pixel edges). Ours is also scored on its sub-pixel contours.
 // A method whose output is empty gets a distance of kMissingPx.
 //
-//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX] [--only-default]
+//   bench_accuracy [--shapes N] [--noise NAME[,NAME]] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX] [--only-default] [--data-sigma SIGMA[,SIGMA]]
 //   Default: all 36 cases; about 3 minutes on 2 cores.
 #include "baselines/curve_distance.hpp"
 #include "baselines/mask_filters.hpp"
@@ -362,6 +362,7 @@ int main(int argc, char** argv) {
   bool ours_sweep = true;
   bool only_default = false;  // ours at the default (and --polish) only: no paper model, no corners
   std::vector<double> polish_sigmas = {3.0};
+  std::vector<double> data_sigmas = {0.0};  // extra rows of ours at these data sigmas (0 = the raw mask)
   std::string write_cases;  // folder: the noisy and clean masks are written there as PNG, then nothing is run
   auto split_list = [](const std::string& list) {
     std::vector<std::string> items;
@@ -381,6 +382,9 @@ int main(int argc, char** argv) {
     } else if (arg == "--polish" && i + 1 < argc) {
       polish_sigmas.clear();
       for (const std::string& item : split_list(argv[++i])) polish_sigmas.push_back(std::atof(item.c_str()));
+    } else if (arg == "--data-sigma" && i + 1 < argc) {
+      data_sigmas.clear();
+      for (const std::string& item : split_list(argv[++i])) data_sigmas.push_back(std::atof(item.c_str()));
     } else if (arg == "--size" && i + 1 < argc) {
       kImage = std::atoi(argv[++i]);
       if (kImage < 128 || kImage > 4096) {
@@ -394,7 +398,7 @@ int main(int argc, char** argv) {
     } else if (arg == "--no-ours-sweep") {
       ours_sweep = false;
     } else {
-      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX] [--only-default]\n");
+      std::fprintf(stderr, "usage: bench_accuracy [--shapes N] [--noise radial,zigzag,specks,mix] [--no-ours-sweep] [--polish SIGMA[,SIGMA]] [--write-cases DIR] [--size PX] [--only-default] [--data-sigma SIGMA[,SIGMA]]\n");
       return 2;
     }
   }
@@ -453,31 +457,37 @@ int main(int argc, char** argv) {
     Options options;
   };
   std::vector<Setting> ours;
-  auto add = [&](Model model, double radius, bool corners, double polish) {
+  const Options defaults;
+  auto add = [&](Model model, double radius, bool corners, double polish, double data_sigma) {
     Options o;
     o.model = model;
     o.radius_px = radius;
     o.corners = corners;
     o.polish_px = polish;
+    o.data_sigma_px = data_sigma;
     const bool paper = model == Model::Paper;
-    const Options d;
-    const bool is_default = !paper && radius == d.radius_px && !corners && polish == d.polish_px;
+    const bool is_default = !paper && radius == defaults.radius_px && !corners && polish == defaults.polish_px &&
+                            data_sigma == defaults.data_sigma_px;
     std::string text = setting_text("radius %g px", radius) + (corners ? ", corners" : "");
     if (!paper) text += setting_text(", polish %g px", polish);
+    if (!paper && data_sigma != defaults.data_sigma_px) text += setting_text(", data sigma %g px", data_sigma);
     if (is_default) text += " (default)";
     ours.push_back({paper ? "ours, paper model" : "ours", text, o});
   };
   const double polish = Options{}.polish_px;
-  add(Model::Polished, 4.0, false, polish);
+  const double data_sigma = defaults.data_sigma_px;
+  add(Model::Polished, 4.0, false, polish, data_sigma);
   if (!only_default) {
-    add(Model::Paper, 4.0, false, 0.0);
-    add(Model::Polished, 4.0, true, polish);
-    add(Model::Paper, 4.0, true, 0.0);
+    add(Model::Paper, 4.0, false, 0.0, 0.0);
+    add(Model::Polished, 4.0, true, polish, data_sigma);
+    add(Model::Paper, 4.0, true, 0.0, 0.0);
   }
   for (double sigma : polish_sigmas)
-    if (sigma != polish) add(Model::Polished, 4.0, false, sigma);
+    if (sigma != polish) add(Model::Polished, 4.0, false, sigma, data_sigma);
+  for (double sigma : data_sigmas)
+    if (sigma != defaults.data_sigma_px) add(Model::Polished, 4.0, false, polish, sigma);
   if (ours_sweep)
-    for (double r : {2.0, 6.0, 8.0, 12.0}) add(Model::Polished, r, false, polish), add(Model::Paper, r, false, 0.0);
+    for (double r : {2.0, 6.0, 8.0, 12.0}) add(Model::Polished, r, false, polish, data_sigma), add(Model::Paper, r, false, 0.0, 0.0);
   std::vector<cv::Mat> default_masks;
   for (const Setting& setting : ours) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -469,6 +469,11 @@ int run(int argc, char** argv) {
       "--polish", polish, "polished model: Gaussian scale SIGMA (px) of the polish on images up to 512 px (larger images: the same "
       "fraction of the image), at most 1.5 x the radius; 0 = none, the paper's model");
   polish_option->capture_default_str();
+  double data_sigma = curvesmooth::Options{}.data_sigma_px;
+  CLI::Option* data_sigma_option = app.add_option(
+      "--data-sigma", data_sigma, "polished model: the fit is to the input mask seen at this Gaussian scale (px), "
+      "so pixel-sized gaps, spurs and steps stop counting as boundary; 0 = the raw mask, the paper's model");
+  data_sigma_option->capture_default_str();
   app.add_option("--scheme", scheme, "fast (primal-dual) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))
       ->capture_default_str();
@@ -508,6 +513,9 @@ int run(int argc, char** argv) {
     require(std::isfinite(polish) && polish >= 0.0 && polish <= 64.0,
             "--polish " + number(polish) + ": must be a number in [0, 64] (pixels)");
     require(model != "paper" || polish_option->count() == 0, "--polish needs --model polished");
+    require(std::isfinite(data_sigma) && data_sigma >= 0.0 && data_sigma <= 16.0,
+            "--data-sigma " + number(data_sigma) + ": must be a number in [0, 16] (pixels)");
+    require(model != "paper" || data_sigma_option->count() == 0, "--data-sigma needs --model polished");
     require(std::isfinite(simplify) && simplify >= 0.0,
             "--simplify " + number(simplify) + ": must be a finite number >= 0");
     require(std::isfinite(blur) && blur >= 0.0, "--blur " + number(blur) + ": must be a finite number >= 0");
@@ -523,6 +531,7 @@ int run(int argc, char** argv) {
     options.min_size_px = min_size;
     options.model = model == "paper" ? curvesmooth::Model::Paper : curvesmooth::Model::Polished;
     options.polish_px = polish;
+    options.data_sigma_px = data_sigma;
     options.mesh = mesh == "uniform" ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
     options.scheme = scheme == "paper" ? curvesmooth::Scheme::Paper : curvesmooth::Scheme::Fast;
     if (app.count("--h") > 0) {

@@ -18,7 +18,7 @@ enum class MeshMode {
 enum class Model {
   Polished,  // the paper's TV-L1 model, then a heat-flow polish of its signed distance (sigma polish_px), held
              // off at sharp turns: removes the pixel-scale wiggle TV-L1 leaves; our default
-  Paper,     // the paper's TV-L1 model alone (polish_px is ignored)
+  Paper,     // the paper's TV-L1 model alone (polish_px and data_sigma_px are ignored)
 };
 
 /// Every knob of the smoother. Lengths are normalized (longer image side = 1, SPEC.md section 2)
@@ -54,6 +54,10 @@ struct Options {
   double polish_px = 4.0;  // Model::Polished: after the solve, phi's signed distance is smoothed by a heat flow of
                            // Gaussian scale sigma = polish_px pixels on images up to 512 px, the same fraction
                            // of the image above, at most 1.5 * radius (src/polish_solution.cpp); 0 = no polish
+  double data_sigma_px = 1.0;  // Model::Polished: the fidelity compares with the data mask seen at this Gaussian
+                               // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
+                               // (src/front/data_mask.cpp); 0 = the raw mask. Masks only: smooth_contours()
+                               // takes its curves as they are
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,

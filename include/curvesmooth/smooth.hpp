@@ -40,10 +40,12 @@ struct SmoothReport {
   int polish_guard_points = 0;  // where the polish was held off: curve samples (every 0.5 px) at sharp turns,
                                 // or with corners the detected corners
   double polish_seconds = 0.0;  // time of the polish (corner detection and heat flow)
+  double data_sigma_px = 0.0;   // Gaussian scale at which the data mask was compared, pixels (0: the raw mask)
 };
 
 struct Result {
-  cv::Mat mask;                   // CV_8UC1, 255 where phi < 0 at the pixel centre
+  cv::Mat mask;                   // CV_8UC1, 255 where phi < 0 at the pixel centre, except that two
+                                  // foreground pixels never touch only at a corner phi puts outside
   std::vector<Contour> contours;  // the smoothed zero level set, pixel coordinates
   SmoothReport report;
 };

@@ -1,5 +1,6 @@
 #include "labels/smooth_crop.hpp"
 
+#include "front/data_mask.hpp"
 #include "front/mask_boundary.hpp"
 #include "level_set_solver.hpp"
 #include "render/sample_phi.hpp"
@@ -10,10 +11,13 @@
 
 namespace curvesmooth {
 
-CropLevelSet smooth_crop(const cv::Mat& binary, double pixel, double lambda, const Options& options) {
+CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   CropLevelSet crop;
   crop.report.lambda = lambda;
+  const double data_sigma = data_sigma_applied(options, 2.0 / (lambda * pixel));
+  crop.report.data_sigma_px = data_sigma;
+  const cv::Mat binary = data_mask(label_mask, data_sigma);
   const int inside = cv::countNonZero(binary);
   if (inside == 0 || inside == binary.rows * binary.cols) {
     const double infinity = std::numeric_limits<double>::infinity();
@@ -31,6 +35,7 @@ CropLevelSet smooth_crop(const cv::Mat& binary, double pixel, double lambda, con
   crop.phi = sample_phi(solution.mesh, solution.phi, binary.cols, binary.rows, pixel);
   crop.report = std::move(solution.report);
   crop.report.lambda = lambda;
+  crop.report.data_sigma_px = data_sigma;
   crop.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return crop;
 }

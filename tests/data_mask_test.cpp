@@ -1,0 +1,67 @@
+#include "front/data_mask.hpp"
+
+#include <curvesmooth/smooth.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+using namespace curvesmooth;
+
+TEST_CASE("the data blur leaves straight edges and the image border where they are", "[data][identity]") {
+  // A vertical edge: the pixels either side have G * mask = 1/2 +- the same amount, so the threshold
+  // at 1/2 returns the mask exactly. The mirrored border keeps the edge straight up to the image's edge
+  // and keeps the quadrant's corner pixel (a background border would take it: Phi(0.5)^2 < 1/2).
+  cv::Mat mask(40, 50, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(0, 0, 23, 40)).setTo(255);
+  CHECK(cv::countNonZero(data_mask(mask, 1.0) != mask) == 0);
+  cv::Mat quadrant(40, 50, CV_8UC1, cv::Scalar(0));
+  quadrant(cv::Rect(0, 0, 20, 15)).setTo(255);
+  const cv::Mat smoothed = data_mask(quadrant, 1.0);
+  CHECK(smoothed.at<unsigned char>(0, 0) == 255);
+  CHECK(cv::countNonZero(smoothed != quadrant) == 1);  // only the inner corner (14, 19) is cut
+  CHECK(smoothed.at<unsigned char>(14, 19) == 0);
+}
+
+TEST_CASE("the data blur closes one-pixel gaps and drops one-pixel lines", "[data]") {
+  // At sigma 1 a line one pixel wide has G * mask = erf(1 / (2 sqrt 2)) = 0.38 on it: below 1/2.
+  cv::Mat mask(30, 30, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(5, 5, 20, 8)).setTo(255);
+  mask(cv::Rect(14, 5, 1, 8)).setTo(0);    // a one-pixel gap across the bar
+  mask(cv::Rect(5, 20, 20, 1)).setTo(255);  // a one-pixel line
+  const cv::Mat smoothed = data_mask(mask, 1.0);
+  CHECK(smoothed.at<unsigned char>(9, 14) == 255);
+  CHECK(cv::countNonZero(smoothed(cv::Rect(0, 17, 30, 7))) == 0);
+  CHECK(cv::countNonZero(data_mask(mask, 0.0) != mask) == 0);  // sigma 0: the mask itself
+}
+
+TEST_CASE("the data sigma applied: capped at a quarter radius, none for the paper's model or corners", "[data]") {
+  Options options;
+  CHECK(data_sigma_applied(options, 4.0) == options.data_sigma_px);
+  CHECK(data_sigma_applied(options, 2.0) == 0.5);
+  options.corners = true;
+  CHECK(data_sigma_applied(options, 4.0) == 0.0);
+  options.corners = false;
+  options.model = Model::Paper;
+  CHECK(data_sigma_applied(options, 4.0) == 0.0);
+}
+
+// A bar 8 px wide cut every 3 px by a one-pixel gap: fragments 2 px thin. TV-L1 at radius 4 px removes
+// it: keeping the bridged bar costs lambda * (gaps' area) + its perimeter = 0.5 * 320 + 256 px, removing
+// it lambda * (fragments' area) = 0.5 * 640 = 320 px. Seen at sigma 1 the gaps close (period 3 px: the
+// blur keeps exp(-(2 pi / 3)^2 / 2) = 11 % of the ripple around the mean 2/3), so the default keeps a bar.
+TEST_CASE("a bar broken by one-pixel gaps is kept by the default and removed by the paper's model", "[data][model]") {
+  cv::Mat mask(64, 160, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(20, 28, 120, 8)).setTo(255);
+  for (int x = 22; x < 140; x += 3) mask(cv::Rect(x, 28, 1, 8)).setTo(0);
+  Options paper;
+  paper.model = Model::Paper;
+  const Result tv = smooth(mask, paper), ours = smooth(mask);
+  CHECK(ours.report.data_sigma_px == 1.0);
+  CHECK(cv::countNonZero(tv.mask) < 50);
+  REQUIRE(ours.contours.size() == 1);
+  const cv::Rect box = cv::boundingRect(ours.mask);
+  CHECK(box.width > 110);
+  CHECK(box.height >= 6);
+  CHECK(box.height <= 9);
+}
