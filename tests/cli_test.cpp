@@ -163,6 +163,9 @@ TEST_CASE("bad usage and bad values exit 2 with one line naming the problem", "[
       {"in.png -o out.png --polish 100", "--polish"},
       {"in.png -o out.png --model tvl2", "--model"},
       {"in.png -o out.png --model paper --polish 2", "--polish"},
+      {"in.png -o out.png --data-sigma -0.5", "--data-sigma"},
+      {"in.png -o out.png --data-sigma 20", "--data-sigma"},
+      {"in.png -o out.png --model paper --data-sigma 1", "--data-sigma"},
       {"in.png -o out.png --mesh triangles", "--mesh"},
       {"in.png -o out.png --scheme slow", "--scheme"},
       {"in.png -o out.png --threshold bright", "--threshold"},
@@ -364,6 +367,7 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   CHECK(stats["model"] == "polished");  // the default model (issue 8)
   CHECK(stats["polish_px"].get<double>() == curvesmooth::Options{}.polish_px);
   CHECK(stats["polish_guard_points"].get<int>() >= 0);
+  CHECK(stats["data_sigma_px"].get<double>() == curvesmooth::Options{}.data_sigma_px);
 
   const cv::Mat overlay = cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED);
   CHECK(overlay.size() == in.size());
