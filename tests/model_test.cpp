@@ -28,10 +28,10 @@ TEST_CASE("Model::Paper ignores the polish and the data blur, and with both at 0
   CHECK(b.report.data_sigma_px == 0.0);
   CHECK(polished.report.data_sigma_px == Options{}.data_sigma_px);
   CHECK(polished.report.polish_px == Options{}.polish_px);  // the default polishes, at min(polish, radius)
-  // Same model, same answer: the two runs differ at most by the refinement's run-to-run noise
-  // (BENCHMARKS.md: the adaptive mesh is not bit-for-bit repeatable), far below a pixel.
+  // Same model, same answer, bit for bit (the mesh is repeatable: tests/determinism_test.cpp).
   REQUIRE(a.contours.size() == b.contours.size());
-  CHECK(cv::countNonZero(a.mask != b.mask) <= 4);
+  CHECK(cv::countNonZero(a.mask != b.mask) == 0);
+  CHECK(a.report.energy == b.report.energy);
 }
 
 // The noisy circle's outline is sampled every 2 px and each sample moved by uniform noise in

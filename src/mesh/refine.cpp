@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 namespace curvesmooth {
@@ -66,15 +67,26 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
   int index = 0;
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
     v->info().index = index++;
+  // Which vertex goes must not depend on CGAL's storage order (which face holds an edge, which edge
+  // comes first), so each edge is written with its lexicographically smaller end first, and edges are
+  // taken shortest first with ties broken by those coordinates.
+  auto before = [](VertexHandle a, VertexHandle b) {
+    return a->point().x() < b->point().x() || (a->point().x() == b->point().x() && a->point().y() < b->point().y());
+  };
   std::vector<std::pair<double, std::pair<VertexHandle, VertexHandle>>> short_edges;
   for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
-    const VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
-    const VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
+    VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
+    VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
+    if (before(b, a)) std::swap(a, b);
     const double length = normalized(a, b);
     if (length < 1.0 / std::sqrt(2.0)) short_edges.push_back({length, {a, b}});
   }
-  std::sort(short_edges.begin(), short_edges.end(),
-            [](const auto& x, const auto& y) { return x.first < y.first; });
+  auto key = [](const std::pair<double, std::pair<VertexHandle, VertexHandle>>& item) {
+    const CgalPoint& a = item.second.first->point();
+    const CgalPoint& b = item.second.second->point();
+    return std::make_tuple(item.first, a.x(), a.y(), b.x(), b.y());
+  };
+  std::sort(short_edges.begin(), short_edges.end(), [&](const auto& x, const auto& y) { return key(x) < key(y); });
   std::vector<char> touched(index, 0);
   std::vector<VertexHandle> doomed;
   for (const auto& item : short_edges) {

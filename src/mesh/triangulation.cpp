@@ -41,17 +41,31 @@ Delaunay uniform_triangulation(double width, double height, double h) {
 }
 
 FlatMesh flatten(Delaunay& triangulation, double width, double height) {
+  // CGAL's storage order is not a function of the triangulation: the same refinement gave the same
+  // triangles in another order on a process's first call. So the arrays get a canonical order,
+  // vertices by (x, y) and triangles by their vertex indices, and the same mesh always gives the same
+  // floating-point sums.
+  std::vector<Delaunay::Vertex_handle> vertices;
+  vertices.reserve(triangulation.number_of_vertices());
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+    vertices.push_back(v);
+  std::sort(vertices.begin(), vertices.end(), [](Delaunay::Vertex_handle a, Delaunay::Vertex_handle b) {
+    return a->point().x() < b->point().x() || (a->point().x() == b->point().x() && a->point().y() < b->point().y());
+  });
   std::vector<Vec2> point;
-  point.reserve(triangulation.number_of_vertices());
-  int next = 0;
-  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
-    v->info().index = next++;
-    point.push_back({v->point().x(), v->point().y()});
+  point.reserve(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    vertices[i]->info().index = static_cast<int>(i);
+    point.push_back({vertices[i]->point().x(), vertices[i]->point().y()});
   }
   std::vector<TriangleVertices> triangle;
   triangle.reserve(triangulation.number_of_faces());
-  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f)
-    triangle.push_back({f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index});
+  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f) {
+    TriangleVertices t{f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the orientation
+    triangle.push_back(t);
+  }
+  std::sort(triangle.begin(), triangle.end());
   return make_flat_mesh(width, height, std::move(point), std::move(triangle));
 }
 
