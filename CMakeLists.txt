@@ -24,6 +24,7 @@ add_library(curvesmooth
   src/front/mask_boundary.cpp
   src/render/diagonal_contacts.cpp
   src/render/rasterize_mesh.cpp
+  src/geometry/point_grid.cpp
   src/geometry/rings.cpp
   src/geometry/subcritical_rings.cpp
   src/mesh/flat_mesh.cpp
@@ -40,6 +41,7 @@ add_library(curvesmooth
   src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
   src/level_set/polish.cpp
+  src/level_set/keep_ring_areas.cpp
   src/level_set/clear_subcritical.cpp
   src/corners/detect_corners.cpp
   src/corners/corner_lambda.cpp

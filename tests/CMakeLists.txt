@@ -19,6 +19,7 @@ add_executable(curvesmooth_tests
   diagonal_contacts_test.cpp
   data_mask_test.cpp
   determinism_test.cpp
+  keep_ring_areas_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)

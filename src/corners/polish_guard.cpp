@@ -1,29 +1,19 @@
 #include "corners/chord_turns.hpp"
 #include "corners/corners.hpp"
+#include "geometry/point_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace curvesmooth {
 
 std::vector<double> distance_guard(const std::vector<Vec2>& points, const std::vector<Vec2>& centres, double radius) {
   std::vector<double> weight(points.size(), 1.0);
   if (centres.empty() || !(radius > 0.0)) return weight;
-  // Centres by grid cell of side `radius`: only the 3 x 3 cells around a point can be within radius.
-  auto cell_of = [&](double v) { return static_cast<long>(std::floor(v / radius)); };
-  auto key = [](long cx, long cy) { return (cx << 32) ^ (cy & 0xffffffffL); };
-  std::unordered_map<long, std::vector<Vec2>> cells;
-  for (const Vec2& c : centres) cells[key(cell_of(c.x), cell_of(c.y))].push_back(c);
+  const PointGrid grid(centres, radius);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const long cx = cell_of(points[i].x), cy = cell_of(points[i].y);
     double nearest = radius;
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -1; dy <= 1; ++dy) {
-        const auto found = cells.find(key(cx + dx, cy + dy));
-        if (found == cells.end()) continue;
-        for (const Vec2& c : found->second) nearest = std::min(nearest, distance(points[i], c));
-      }
+    grid.nearest(points[i], &nearest);
     const double ratio = nearest / radius;
     weight[i] = ratio * ratio;
   }

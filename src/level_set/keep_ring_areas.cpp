@@ -1,0 +1,103 @@
+#include "level_set/keep_ring_areas.hpp"
+
+#include "geometry/point_grid.hpp"
+#include "geometry/rings.hpp"
+#include "level_set/flow.hpp"
+#include "level_set/zero_contour.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace curvesmooth {
+
+namespace {
+
+// Every vertex of every ring, with the index of its ring.
+struct RingPoints {
+  std::vector<Vec2> point;
+  std::vector<int> ring;
+};
+
+RingPoints ring_points(const std::vector<Polyline>& rings) {
+  RingPoints all;
+  for (int r = 0; r < static_cast<int>(rings.size()); ++r)
+    for (const Vec2& p : rings[r]) all.point.push_back(p), all.ring.push_back(r);
+  return all;
+}
+
+// Length of a ring without its pieces along the image's sides.
+double free_length(const Polyline& ring, double width, double height) {
+  const double tolerance = 1e-12 * std::max(width, height);
+  auto on_same_side = [&](Vec2 a, Vec2 b) {
+    auto near = [&](double v, double side) { return std::abs(v - side) <= tolerance; };
+    return (near(a.x, 0.0) && near(b.x, 0.0)) || (near(a.x, width) && near(b.x, width)) ||
+           (near(a.y, 0.0) && near(b.y, 0.0)) || (near(a.y, height) && near(b.y, height));
+  };
+  double length = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    if (!on_same_side(a, b)) length += distance(a, b);
+  }
+  return length;
+}
+
+// The ring of `before` that most of `ring`'s points (up to 64 of them, evenly spaced) lie nearest to,
+// within the grid's reach; -1 when fewer than half of them find one.
+int matching_ring(const Polyline& ring, const PointGrid& before_grid, const RingPoints& before) {
+  const int samples = std::min<int>(64, static_cast<int>(ring.size()));
+  std::map<int, int> votes;
+  for (int s = 0; s < samples; ++s) {
+    const int nearest = before_grid.nearest(ring[s * ring.size() / samples]);
+    if (nearest >= 0) ++votes[before.ring[nearest]];
+  }
+  int best = -1, best_votes = 0;
+  for (const auto& [candidate, count] : votes)
+    if (count > best_votes) best = candidate, best_votes = count;
+  return 2 * best_votes >= samples ? best : -1;
+}
+
+}  // namespace
+
+int keep_ring_areas(const FlatMesh& mesh, std::vector<double>& phi, const std::vector<Polyline>& before,
+                    double width, double height, double band, double max_offset) {
+  const std::vector<Polyline> after = zero_contour(mesh, phi);
+  if (after.empty() || before.empty() || !(band > 0.0)) return 0;
+  const RingPoints before_points = ring_points(before);
+  const PointGrid before_grid(before_points.point, band);
+  std::vector<int> match(after.size());
+  std::vector<int> claims(before.size(), 0);
+  for (std::size_t j = 0; j < after.size(); ++j) {
+    match[j] = matching_ring(after[j], before_grid, before_points);
+    if (match[j] >= 0) ++claims[match[j]];
+  }
+  std::vector<double> delta(after.size(), 0.0);
+  int moved = 0;
+  for (std::size_t j = 0; j < after.size(); ++j) {
+    if (match[j] < 0 || claims[match[j]] != 1) continue;  // no match, or a split: leave it
+    const double length = free_length(after[j], width, height);
+    if (!(length > 0.0)) continue;
+    const double gap = 0.5 * (twice_signed_area(before[match[j]]) - twice_signed_area(after[j]));
+    delta[j] = std::clamp(gap / length, -max_offset, max_offset);
+    moved += delta[j] != 0.0;
+  }
+  if (moved == 0) return 0;
+
+  // phi -> signed distance, less delta of the nearest ring within the band (phi < 0 inside, so the
+  // curve moves outwards by delta). Beyond the band |phi| > band > delta: no new zero crossing there.
+  const std::vector<double> d = distance_to_zero_set(mesh, phi);
+  const RingPoints after_points = ring_points(after);
+  const PointGrid after_grid(after_points.point, band);
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    const double signed_d = signed_distance_at(phi[i], d[i]);
+    double shift = 0.0;
+    if (std::abs(signed_d) < band) {
+      const int nearest = after_grid.nearest(mesh.point[i]);
+      if (nearest >= 0) shift = delta[after_points.ring[nearest]];
+    }
+    phi[i] = signed_d - shift;
+  }
+  return moved;
+}
+
+}  // namespace curvesmooth
