@@ -41,9 +41,9 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   const double truncate = options.corners ? std::numeric_limits<double>::infinity() : kPolishTruncate * sigma;
   polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
                    distance_guard(solution.mesh.point, guarded, guard_radius), truncate);
-  // The heat flow's k t shrinkage, undone ring by ring (measured at 512 px: contour on specks
-  // 0.137 -> 0.124 px, and every noise model a little better).
-  keep_ring_areas(solution.mesh, solution.phi, rings, width, height, sigma, kPolishMaxShift * sigma);
+  // The heat flow's k t shrinkage, undone ring by ring where the flow ran (BENCHMARKS.md, "Ring areas").
+  keep_ring_areas(solution.mesh, solution.phi, rings, width, height, sigma, kPolishMaxShift * sigma, guarded,
+                  guard_radius);
   solution.report.polish_px = sigma / pixel;
   solution.report.polish_guard_points = static_cast<int>(guarded.size());
   solution.report.polish_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();

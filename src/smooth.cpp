@@ -9,6 +9,8 @@
 #include "level_set/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "level_set_solver.hpp"
+#include "mesh/triangle_locator.hpp"
+#include "render/diagonal_contacts.hpp"
 #include "render/rasterize_mesh.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace curvesmooth {
@@ -55,6 +58,12 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
     for (const Point2& p : ring_px) ring.push_back({p.x * pixel, p.y * pixel});
     const double radius_px = 2.0 / (ring_lambda(ring, solution.corners, lambda, pixel) * pixel);
     return std::max(0.0, radius_px - polish_shift_px);
+  });
+  // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.
+  std::optional<TriangleLocator> locator;
+  clear_diagonal_contacts(result.mask, [&](double x, double y) {
+    if (!locator) locator.emplace(solution.mesh);
+    return locator->interpolate({x * pixel, y * pixel}, solution.phi);
   });
   result.report = std::move(solution.report);
   result.report.lambda = lambda;

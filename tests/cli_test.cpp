@@ -166,6 +166,7 @@ TEST_CASE("bad usage and bad values exit 2 with one line naming the problem", "[
       {"in.png -o out.png --data-sigma -0.5", "--data-sigma"},
       {"in.png -o out.png --data-sigma 20", "--data-sigma"},
       {"in.png -o out.png --model paper --data-sigma 1", "--data-sigma"},
+      {"in.png -o out.png --corners --data-sigma 1", "--data-sigma"},
       {"in.png -o out.png --mesh triangles", "--mesh"},
       {"in.png -o out.png --scheme slow", "--scheme"},
       {"in.png -o out.png --threshold bright", "--threshold"},
@@ -493,4 +494,21 @@ TEST_CASE("label mode (--labels) smooths a 16-bit label image label by label, an
   const Run bad = folder.run("colour.png --labels -o x.png");
   CHECK(bad.status == 3);
   check_one_error_line(bad, "colour.png");
+}
+
+// CGAL's storage order used to depend on what the process had done before, so in a folder run the same
+// image gave a different mask from the second file on (3 of 4 copies differed from a single run).
+TEST_CASE("a folder run gives each file the same bytes as a run on that file alone", "[cli][determinism]") {
+  Folder folder("determinism");
+  fs::create_directories(folder / "in");
+  for (const char* name : {"a.png", "b.png", "c.png"})
+    fs::copy_file(fs::path(CURVESMOOTH_SAMPLES_DIR) / "noisy_shape.png", fs::path(folder / "in") / name);
+  REQUIRE(folder.run("in -o out --contours contours -q --jobs 1").status == 0);
+  REQUIRE(folder.run("in/c.png -o alone.png --contours alone.json -q").status == 0);
+  const std::string mask = read_text(folder / "alone.png"), contours = read_text(folder / "alone.json");
+  for (const char* name : {"a", "b", "c"}) {
+    INFO(name);
+    CHECK(read_text(fs::path(folder / "out") / (std::string(name) + ".png")) == mask);
+    CHECK(read_text(fs::path(folder / "contours") / (std::string(name) + ".contours.json")) == contours);
+  }
 }

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 
 using namespace curvesmooth;
 
@@ -20,6 +21,14 @@ cv::Mat phi_grid(std::initializer_list<std::initializer_list<double>> rows) {
     ++r;
   }
   return phi;
+}
+
+// phi at pixel centres from the grid, and the same value `corner` at every pixel corner.
+PhiAtPixel grid_phi(const cv::Mat& centres, double corner) {
+  return [centres, corner](double x, double y) {
+    if (x == std::floor(x)) return corner;
+    return centres.at<double>(static_cast<int>(y), static_cast<int>(x));
+  };
 }
 
 cv::Mat inside(const cv::Mat& phi) {
@@ -41,22 +50,22 @@ std::pair<int, int> mask_topology(const cv::Mat& mask) {
 
 TEST_CASE("a diagonal contact is cleared exactly when phi puts the shared corner outside", "[render][topology]") {
   SECTION("corner outside: the pixel nearer the boundary goes") {
-    const cv::Mat phi = phi_grid({{-1.0, 1.0}, {1.0, -0.2}});  // corner mean 0.2
+    const cv::Mat phi = phi_grid({{-1.0, 1.0}, {1.0, -0.2}});
     cv::Mat mask = inside(phi);
-    CHECK(clear_diagonal_contacts(mask, phi) == 1);
+    CHECK(clear_diagonal_contacts(mask, grid_phi(phi, 0.2)) == 1);
     CHECK(mask.at<unsigned char>(0, 0) == 255);
     CHECK(mask.at<unsigned char>(1, 1) == 0);
   }
   SECTION("corner inside: the foreground runs through it, nothing changes") {
-    const cv::Mat phi = phi_grid({{-1.0, 0.5}, {0.5, -0.2}});  // corner mean -0.05
+    const cv::Mat phi = phi_grid({{-1.0, 0.5}, {0.5, -0.2}});
     cv::Mat mask = inside(phi);
-    CHECK(clear_diagonal_contacts(mask, phi) == 0);
+    CHECK(clear_diagonal_contacts(mask, grid_phi(phi, -0.05)) == 0);
     CHECK(cv::countNonZero(mask) == 2);
   }
   SECTION("the other diagonal") {
     const cv::Mat phi = phi_grid({{1.0, -0.1}, {-1.0, 1.0}});
     cv::Mat mask = inside(phi);
-    CHECK(clear_diagonal_contacts(mask, phi) == 1);
+    CHECK(clear_diagonal_contacts(mask, grid_phi(phi, 0.0)) == 1);  // phi = 0 at the corner counts as outside
     CHECK(mask.at<unsigned char>(0, 1) == 0);
     CHECK(mask.at<unsigned char>(1, 0) == 255);
   }
@@ -65,7 +74,7 @@ TEST_CASE("a diagonal contact is cleared exactly when phi puts the shared corner
     cv::Mat phi(6, 6, CV_64FC1, cv::Scalar(1.0));
     for (int k = 0; k < 6; ++k) phi.at<double>(k, k) = -0.1 * (k + 1);
     cv::Mat mask = inside(phi);
-    clear_diagonal_contacts(mask, phi);
+    clear_diagonal_contacts(mask, grid_phi(phi, 1.0));
     for (int r = 0; r + 1 < 6; ++r)
       for (int c = 0; c + 1 < 6; ++c)
         CHECK_FALSE((mask.at<unsigned char>(r, c) && mask.at<unsigned char>(r + 1, c + 1) &&

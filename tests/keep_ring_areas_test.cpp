@@ -66,6 +66,27 @@ TEST_CASE("a shrunk circle gets its area back; holes and splits are handled", "[
     keep_ring_areas(mesh, phi, target, 1.0, 1.0, 0.1, 0.005);
     CHECK(area_radius(zero_contour(mesh, phi)[0]) == Approx(r - shrink + 0.005).margin(0.002));
   }
+  SECTION("where the polish was held off the curve stays; the rest makes up the area") {
+    std::vector<double> phi = circle_phi(mesh, centre, r - shrink);
+    const Vec2 held{centre.x + r - shrink, centre.y};  // on the shrunk circle, at 3 o'clock
+    CHECK(keep_ring_areas(mesh, phi, target, 1.0, 1.0, 0.1, 0.05, {held}, 0.1) == 1);
+    const std::vector<Polyline> after = zero_contour(mesh, phi);
+    REQUIRE(after.size() == 1);
+    CHECK(area_radius(after[0]) == Approx(area_radius(target[0])).margin(shrink * shrink / (r - shrink)));
+    double nearest = 1.0;  // the curve's distance from the held point
+    for (const Vec2& p : after[0]) nearest = std::min(nearest, distance(p, held));
+    CHECK(nearest < 0.2 * h);
+  }
+  SECTION("two rings that merged into one are left where they are") {
+    std::vector<double> phi;
+    for (const Vec2& p : mesh.point)
+      phi.push_back(std::min(distance(p, {0.4, 0.5}), distance(p, {0.6, 0.5})) - 0.11);
+    const std::vector<double> unchanged = phi;
+    const std::vector<Polyline> two{synthetic::circle({0.4, 0.5}, 0.09, 300), synthetic::circle({0.6, 0.5}, 0.09, 300)};
+    REQUIRE(zero_contour(mesh, phi).size() == 1);
+    CHECK(keep_ring_areas(mesh, phi, two, 1.0, 1.0, 0.1, 0.05) == 0);
+    CHECK(phi == unchanged);
+  }
   SECTION("a ring that split in two is left where it is") {
     std::vector<double> phi;
     for (const Vec2& p : mesh.point)

@@ -467,7 +467,7 @@ int run(int argc, char** argv) {
   double polish = curvesmooth::Options{}.polish_px;
   CLI::Option* polish_option = app.add_option(
       "--polish", polish, "polished model: Gaussian scale SIGMA (px) of the polish on images up to 512 px (larger images: the same "
-      "fraction of the image), at most 1.5 x the radius; 0 = none, the paper's model");
+      "fraction of the image), at most 1.5 x the radius; 0 = none");
   polish_option->capture_default_str();
   double data_sigma = curvesmooth::Options{}.data_sigma_px;
   CLI::Option* data_sigma_option = app.add_option(
@@ -516,6 +516,8 @@ int run(int argc, char** argv) {
     require(std::isfinite(data_sigma) && data_sigma >= 0.0 && data_sigma <= 16.0,
             "--data-sigma " + number(data_sigma) + ": must be a number in [0, 16] (pixels)");
     require(model != "paper" || data_sigma_option->count() == 0, "--data-sigma needs --model polished");
+    require(!corners || data_sigma_option->count() == 0,
+            "--data-sigma is not used with --corners (a blur would round the corners it keeps)");
     require(std::isfinite(simplify) && simplify >= 0.0,
             "--simplify " + number(simplify) + ": must be a finite number >= 0");
     require(std::isfinite(blur) && blur >= 0.0, "--blur " + number(blur) + ": must be a finite number >= 0");

@@ -10,7 +10,8 @@ namespace curvesmooth {
 /// looking at the 3 x 3 cells around it only. Ties go to the point given first.
 class PointGrid {
  public:
-  PointGrid(const std::vector<Vec2>& points, double reach);
+  PointGrid(const std::vector<Vec2>& points, double reach);  // keeps a reference: points must outlive the grid
+  PointGrid(std::vector<Vec2>&&, double) = delete;
 
   /// Index (into the constructor's points) of the nearest point within reach of q, or -1. Its distance
   /// is written to *distance_out when given.
@@ -18,11 +19,13 @@ class PointGrid {
 
  private:
   long cell_of(double v) const;
-  static long key(long cx, long cy) { return (cx << 32) ^ (cy & 0xffffffffL); }
+  static unsigned long key(long cx, long cy) {
+    return (static_cast<unsigned long>(cx) << 32) ^ (static_cast<unsigned long>(cy) & 0xffffffffUL);
+  }
 
   const std::vector<Vec2>& points_;
   double reach_;
-  std::unordered_map<long, std::vector<int>> cells_;
+  std::unordered_map<unsigned long, std::vector<int>> cells_;
 };
 
 }  // namespace curvesmooth

@@ -55,7 +55,7 @@ std::string stats_to_json(const Result& result) {
       {"pixel_size", pixel},
       {"radius_px", report.lambda > 0 && pixel > 0 ? 2.0 / (report.lambda * pixel) : 0.0},
       {"contours", result.contours.size()},
-      {"model", report.polish_px > 0 ? "polished" : "paper"},
+      {"model", report.polish_px > 0 || report.data_sigma_px > 0 ? "polished" : "paper"},
       {"polish_px", report.polish_px},
       {"polish_guard_points", report.polish_guard_points},
       {"polish_seconds", report.polish_seconds},

@@ -13,7 +13,8 @@ struct CropLevelSet {
   SmoothReport report;  // lambda = the one passed in
 };
 
-/// Smooths the foreground of `binary` (a crop, CV_8UC1, non-zero = inside) on its own adaptive or
+/// Smooths the foreground of `binary` (a crop, CV_8UC1, non-zero = inside; seen at the data scale of
+/// front/data_mask.hpp first, as smooth() does) on its own adaptive or
 /// uniform mesh of [0, cols * pixel] x [0, rows * pixel], with the given lambda and pixel size of the
 /// whole image: so min_size_px, h and lambda mean what they mean for the whole image, and values of
 /// different crops compare. The initial mesh size is options.h0 capped at a quarter of the crop's

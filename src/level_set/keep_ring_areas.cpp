@@ -1,5 +1,6 @@
 #include "level_set/keep_ring_areas.hpp"
 
+#include "corners/corners.hpp"
 #include "geometry/point_grid.hpp"
 #include "geometry/rings.hpp"
 #include "level_set/flow.hpp"
@@ -26,8 +27,9 @@ RingPoints ring_points(const std::vector<Polyline>& rings) {
   return all;
 }
 
-// Length of a ring without its pieces along the image's sides.
-double free_length(const Polyline& ring, double width, double height) {
+// Integral of the weight along a ring (the weight of a segment: the mean of its ends'), without the
+// pieces along the image's sides.
+double free_weighted_length(const Polyline& ring, const double* weight, double width, double height) {
   const double tolerance = 1e-12 * std::max(width, height);
   auto on_same_side = [&](Vec2 a, Vec2 b) {
     auto near = [&](double v, double side) { return std::abs(v - side) <= tolerance; };
@@ -36,8 +38,8 @@ double free_length(const Polyline& ring, double width, double height) {
   };
   double length = 0.0;
   for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
-    if (!on_same_side(a, b)) length += distance(a, b);
+    const std::size_t next = (i + 1) % ring.size();
+    if (!on_same_side(ring[i], ring[next])) length += 0.5 * (weight[i] + weight[next]) * distance(ring[i], ring[next]);
   }
   return length;
 }
@@ -60,40 +62,45 @@ int matching_ring(const Polyline& ring, const PointGrid& before_grid, const Ring
 }  // namespace
 
 int keep_ring_areas(const FlatMesh& mesh, std::vector<double>& phi, const std::vector<Polyline>& before,
-                    double width, double height, double band, double max_offset) {
+                    double width, double height, double band, double max_offset, const std::vector<Vec2>& held,
+                    double held_radius) {
   const std::vector<Polyline> after = zero_contour(mesh, phi);
   if (after.empty() || before.empty() || !(band > 0.0)) return 0;
-  const RingPoints before_points = ring_points(before);
-  const PointGrid before_grid(before_points.point, band);
-  std::vector<int> match(after.size());
-  std::vector<int> claims(before.size(), 0);
-  for (std::size_t j = 0; j < after.size(); ++j) {
-    match[j] = matching_ring(after[j], before_grid, before_points);
-    if (match[j] >= 0) ++claims[match[j]];
+  const RingPoints before_points = ring_points(before), after_points = ring_points(after);
+  const PointGrid before_grid(before_points.point, band), after_grid(after_points.point, band);
+  // Matches both ways: a ring after the polish with several rings before it (a merge), or one before
+  // with several after it (a split), has no area to go back to.
+  std::vector<int> match(after.size()), sources(after.size(), 0), claims(before.size(), 0);
+  for (std::size_t j = 0; j < after.size(); ++j)
+    if ((match[j] = matching_ring(after[j], before_grid, before_points)) >= 0) ++claims[match[j]];
+  for (const Polyline& ring : before) {
+    const int j = matching_ring(ring, after_grid, after_points);
+    if (j >= 0) ++sources[j];
   }
+  const std::vector<double> point_weight = distance_guard(after_points.point, held, held_radius);
   std::vector<double> delta(after.size(), 0.0);
   int moved = 0;
-  for (std::size_t j = 0; j < after.size(); ++j) {
-    if (match[j] < 0 || claims[match[j]] != 1) continue;  // no match, or a split: leave it
-    const double length = free_length(after[j], width, height);
+  for (std::size_t j = 0, first = 0; j < after.size(); first += after[j].size(), ++j) {
+    if (match[j] < 0 || claims[match[j]] != 1 || sources[j] > 1) continue;
+    const double area_before = twice_signed_area(before[match[j]]), area_after = twice_signed_area(after[j]);
+    if ((area_before > 0.0) != (area_after > 0.0)) continue;  // a hole matched to an outer ring, or back
+    const double length = free_weighted_length(after[j], &point_weight[first], width, height);
     if (!(length > 0.0)) continue;
-    const double gap = 0.5 * (twice_signed_area(before[match[j]]) - twice_signed_area(after[j]));
-    delta[j] = std::clamp(gap / length, -max_offset, max_offset);
+    delta[j] = std::clamp(0.5 * (area_before - area_after) / length, -max_offset, max_offset);
     moved += delta[j] != 0.0;
   }
   if (moved == 0) return 0;
 
-  // phi -> signed distance, less delta of the nearest ring within the band (phi < 0 inside, so the
-  // curve moves outwards by delta). Beyond the band |phi| > band > delta: no new zero crossing there.
+  // phi -> signed distance, less w delta of the nearest ring within the band (phi < 0 inside, so the
+  // curve moves outwards by w delta). Beyond the band |phi| > band > delta: no new zero crossing there.
   const std::vector<double> d = distance_to_zero_set(mesh, phi);
-  const RingPoints after_points = ring_points(after);
-  const PointGrid after_grid(after_points.point, band);
+  const std::vector<double> vertex_weight = distance_guard(mesh.point, held, held_radius);
   for (int i = 0; i < mesh.vertex_count(); ++i) {
     const double signed_d = signed_distance_at(phi[i], d[i]);
     double shift = 0.0;
     if (std::abs(signed_d) < band) {
       const int nearest = after_grid.nearest(mesh.point[i]);
-      if (nearest >= 0) shift = delta[after_points.ring[nearest]];
+      if (nearest >= 0) shift = vertex_weight[i] * delta[after_points.ring[nearest]];
     }
     phi[i] = signed_d - shift;
   }
