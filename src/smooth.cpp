@@ -51,13 +51,16 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   result.contours = nest_rings(zero_contour(solution.mesh, solution.phi), 1.0 / pixel);
   // The largest lambda a ring sits in sets the smallest area a minimizer may give it: the base lambda,
   // or with corner keeping the field near a tip. The polish (issue 8) then moved the curve by at most its
-  // max shift, so a critical disk may have shrunk by that much.
+  // max shift, so a critical disk may have shrunk by that much. Below that, a floor of one pixel (or the
+  // base radius when it is smaller): near a kept corner the two terms leave nothing, and a star's tip,
+  // pinched by the polish, left a one-pixel island there (1024 px, --corners).
   const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
+  const double floor_px = std::min(1.0, 2.0 / (lambda * pixel));
   drop_subcritical_rings(result.contours, result.mask, [&](const Ring& ring_px) {
     Polyline ring;
     for (const Point2& p : ring_px) ring.push_back({p.x * pixel, p.y * pixel});
     const double radius_px = 2.0 / (ring_lambda(ring, solution.corners, lambda, pixel) * pixel);
-    return std::max(0.0, radius_px - polish_shift_px);
+    return std::max(floor_px, radius_px - polish_shift_px);
   });
   // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.
   std::optional<TriangleLocator> locator;
