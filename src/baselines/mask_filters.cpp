@@ -2,6 +2,8 @@
 
 #include <curvesmooth/errors.hpp>
 
+#include "front/data_mask.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <string>
@@ -21,15 +23,7 @@ cv::Mat binary(const cv::Mat& mask) {
 
 cv::Mat blur_threshold(const cv::Mat& mask, double sigma_px) {
   if (!(sigma_px > 0)) throw InvalidInput("blur_threshold: sigma_px must be > 0, got " + std::to_string(sigma_px));
-  cv::Mat unit;
-  binary(mask).convertTo(unit, CV_32F, 1.0 / 255.0);
-  cv::Mat blurred;
-  // Kernel out to 4 sigma; outside the image is background (constant 0).
-  const int half = static_cast<int>(std::ceil(4.0 * sigma_px));
-  cv::GaussianBlur(unit, blurred, cv::Size(2 * half + 1, 2 * half + 1), sigma_px, sigma_px, cv::BORDER_CONSTANT);
-  cv::Mat out;
-  cv::compare(blurred, 0.5, out, cv::CMP_GT);
-  return out;
+  return gaussian_threshold(binary(mask), sigma_px, cv::BORDER_CONSTANT);  // outside the image is background
 }
 
 cv::Mat median_filter(const cv::Mat& mask, int window_px) {

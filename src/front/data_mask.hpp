@@ -20,4 +20,9 @@ double data_sigma_applied(const Options& options, double radius_px);
 /// \pre binary is CV_8UC1, non-zero = foreground. The result is 255 / 0.
 cv::Mat data_mask(const cv::Mat& binary, double sigma_px);
 
+/// {G_sigma * mask > 1/2} with the kernel out to 4 sigma and OpenCV's `border` outside the image (data_mask
+/// mirrors; the blur + threshold baseline counts outside as background, cv::BORDER_CONSTANT).
+/// \pre binary is CV_8UC1, non-zero = foreground; sigma_px > 0. The result is 255 / 0.
+cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border);
+
 }  // namespace curvesmooth
