@@ -69,15 +69,12 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
     v->info().index = index++;
   // Which vertex goes must not depend on CGAL's storage order (which face holds an edge, which edge
   // comes first), so each edge is written with its lexicographically smaller end first, and edges are
-  // taken shortest first with ties broken by those coordinates.
-  auto before = [](VertexHandle a, VertexHandle b) {
-    return a->point().x() < b->point().x() || (a->point().x() == b->point().x() && a->point().y() < b->point().y());
-  };
+  // taken shortest first with ties broken by those coordinates (CGAL's point order is lexicographic in x, y).
   std::vector<std::pair<double, std::pair<VertexHandle, VertexHandle>>> short_edges;
   for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
     VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
     VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
-    if (before(b, a)) std::swap(a, b);
+    if (b->point() < a->point()) std::swap(a, b);
     const double length = normalized(a, b);
     if (length < 1.0 / std::sqrt(2.0)) short_edges.push_back({length, {a, b}});
   }

@@ -49,9 +49,8 @@ FlatMesh flatten(Delaunay& triangulation, double width, double height) {
   vertices.reserve(triangulation.number_of_vertices());
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
     vertices.push_back(v);
-  std::sort(vertices.begin(), vertices.end(), [](Delaunay::Vertex_handle a, Delaunay::Vertex_handle b) {
-    return a->point().x() < b->point().x() || (a->point().x() == b->point().x() && a->point().y() < b->point().y());
-  });
+  std::sort(vertices.begin(), vertices.end(),  // CGAL's point order: lexicographic in (x, y)
+            [](Delaunay::Vertex_handle a, Delaunay::Vertex_handle b) { return a->point() < b->point(); });
   std::vector<Vec2> point;
   point.reserve(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {
