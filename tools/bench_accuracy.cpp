@@ -474,8 +474,7 @@ int main(int argc, char** argv) {
     if (is_default) text += " (default)";
     ours.push_back({paper ? "ours, paper model" : "ours", text, o});
   };
-  const double polish = Options{}.polish_px;
-  const double data_sigma = defaults.data_sigma_px;
+  const double polish = defaults.polish_px, data_sigma = defaults.data_sigma_px;
   add(Model::Polished, 4.0, false, polish, data_sigma);
   if (!only_default) {
     add(Model::Paper, 4.0, false, 0.0, 0.0);

@@ -472,7 +472,7 @@ int run(int argc, char** argv) {
   double data_sigma = curvesmooth::Options{}.data_sigma_px;
   CLI::Option* data_sigma_option = app.add_option(
       "--data-sigma", data_sigma, "polished model: the fit is to the input mask seen at this Gaussian scale (px), "
-      "so pixel-sized gaps, spurs and steps stop counting as boundary; 0 = the raw mask, the paper's model");
+      "so pixel-sized gaps, spurs and steps stop counting as boundary; at most a quarter of the radius; 0 = the raw mask");
   data_sigma_option->capture_default_str();
   app.add_option("--scheme", scheme, "fast (primal-dual) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))
