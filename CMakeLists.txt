@@ -7,6 +7,23 @@ endif()
 option(CURVESMOOTH_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(CURVESMOOTH_BUILD_TOOLS "Build the command-line tool and benchmarks" ON)
 
+# The Python module (python/) needs pybind11 and a Python with numpy. Debian's /usr/bin/python3 is the
+# default, since that is where Debian's python3-numpy, -pytest and -dask live (another python3 may be first
+# on PATH); -DPython3_EXECUTABLE=... picks another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(CURVESMOOTH_PYTHON_DEFAULT ON)
+else()
+  set(CURVESMOOTH_PYTHON_DEFAULT OFF)
+endif()
+option(CURVESMOOTH_BUILD_PYTHON "Build the Python module (on when pybind11 is found)" ${CURVESMOOTH_PYTHON_DEFAULT})
+
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -98,6 +115,12 @@ endif()
 if(CURVESMOOTH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CURVESMOOTH_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "CURVESMOOTH_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-pybind11)")
+  endif()
+  add_subdirectory(python)
 endif()
 
 # --- install and export ---

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs curvesmooth's build and test dependencies from Debian's packages (run as root).
+# The python3-* packages are for the Python module (python/) and its tests, Dask's included.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 SUDO=""
@@ -8,4 +9,5 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake \
   libopencv-dev libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev \
-  catch2 libcli11-dev nlohmann-json3-dev libtbb-dev >/dev/null
+  catch2 libcli11-dev nlohmann-json3-dev libtbb-dev \
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-dask python3-distributed >/dev/null

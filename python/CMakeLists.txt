@@ -1,0 +1,31 @@
+# The Python module `curvesmooth` (pybind11): a package in ${CMAKE_CURRENT_BINARY_DIR}/curvesmooth, the pure
+# Python files copied next to the extension, so PYTHONPATH=build/python imports it from the build tree.
+pybind11_add_module(curvesmooth_python MODULE
+  src/module.cpp
+  src/arrays.cpp
+  src/keywords.cpp
+  src/results.cpp
+  src/errors.cpp
+)
+set(CURVESMOOTH_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/curvesmooth)
+set_target_properties(curvesmooth_python PROPERTIES
+  OUTPUT_NAME _curvesmooth
+  LIBRARY_OUTPUT_DIRECTORY ${CURVESMOOTH_PYTHON_PACKAGE})
+target_link_libraries(curvesmooth_python PRIVATE curvesmooth opencv_imgcodecs)
+target_compile_definitions(curvesmooth_python PRIVATE CURVESMOOTH_VERSION="${PROJECT_VERSION}")
+target_compile_options(curvesmooth_python PRIVATE -Wall -Wextra -Wpedantic)
+
+set(CURVESMOOTH_PYTHON_SOURCES __init__.py files.py dask.py)
+foreach(file IN LISTS CURVESMOOTH_PYTHON_SOURCES)
+  configure_file(curvesmooth/${file} ${CURVESMOOTH_PYTHON_PACKAGE}/${file} COPYONLY)
+endforeach()
+
+if(CURVESMOOTH_BUILD_TESTS)
+  # pytest from the build tree, one ctest entry per test file so that ctest -j runs them side by side.
+  foreach(test_file binding_test dask_test)
+    add_test(NAME python_${test_file}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/${test_file}.py)
+    set_tests_properties(python_${test_file} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;CURVESMOOTH_SAMPLES_DIR=${PROJECT_SOURCE_DIR}/samples;CURVESMOOTH_CLI=$<$<TARGET_EXISTS:curvesmooth_cli>:$<TARGET_FILE:curvesmooth_cli>>")
+  endforeach()
+endif()
