@@ -72,6 +72,8 @@ add_library(curvesmooth
   src/io/contours_json.cpp
   src/io/contours_svg.cpp
   src/io/contours_geojson.cpp
+  src/io/contours_coco.cpp
+  src/io/contours_labelme.cpp
   src/io/stats_json.cpp
   src/io/atomic_write.cpp
   src/render/sample_phi.cpp

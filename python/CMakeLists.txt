@@ -22,7 +22,7 @@ endforeach()
 
 if(CURVESMOOTH_BUILD_TESTS)
   # pytest from the build tree, one ctest entry per test file so that ctest -j runs them side by side.
-  foreach(test_file binding_test dask_test)
+  foreach(test_file binding_test dask_test formats_test)
     add_test(NAME python_${test_file}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/${test_file}.py)
     set_tests_properties(python_${test_file} PROPERTIES ENVIRONMENT

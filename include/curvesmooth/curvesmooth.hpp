@@ -2,6 +2,7 @@
 // Umbrella header: the whole public API of curvesmooth.
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/export.hpp>
+#include <curvesmooth/formats.hpp>
 #include <curvesmooth/geometry.hpp>
 #include <curvesmooth/labels.hpp>
 #include <curvesmooth/options.hpp>

@@ -31,10 +31,10 @@ def _input_paths(paths):
     return [os.fspath(path) for path in paths]
 
 
-def output_names(paths, out_dir, contours="json", stats=True):
+def output_names(paths, out_dir, contours="json", stats=True, coco=False, labelme=False):
     """The jobs smooth_files runs: one dict per input with the file names it writes, named as the command
-    line's folder mode names them: STEM.png, STEM.contours.FORMAT, STEM.stats.json in out_dir, with the
-    whole file name instead of the stem when two inputs share a stem."""
+    line's folder mode names them: STEM.png, STEM.contours.FORMAT, STEM.stats.json (and STEM.coco.json,
+    STEM.labelme.json) in out_dir, with the whole file name instead of the stem when two inputs share a stem."""
     inputs = _input_paths(paths)
     stems = [os.path.splitext(os.path.basename(path))[0] for path in inputs]
     jobs = []
@@ -45,6 +45,10 @@ def output_names(paths, out_dir, contours="json", stats=True):
             job["contours"] = os.path.join(out_dir, f"{base}.contours.{contours}")
         if stats:
             job["stats"] = os.path.join(out_dir, base + ".stats.json")
+        if coco:
+            job["coco"] = os.path.join(out_dir, base + ".coco.json")
+        if labelme:
+            job["labelme"] = os.path.join(out_dir, base + ".labelme.json")
         jobs.append(job)
     if len({job["output"] for job in jobs}) != len(jobs):
         raise ValueError("two inputs have the same file name in different folders; their outputs would collide")
@@ -54,19 +58,20 @@ def output_names(paths, out_dir, contours="json", stats=True):
 def _run(job, keywords, on_error):
     try:
         return smooth_file(job["input"], job["output"], contours=job.get("contours"), stats=job.get("stats"),
-                           **keywords)
+                           coco=job.get("coco"), labelme=job.get("labelme"), **keywords)
     except Exception as error:  # noqa: BLE001 - one bad file must not stop the others when asked
         if on_error == "raise":
             raise
         return {"input": job["input"], "error": f"{type(error).__name__}: {error}"}
 
 
-def smooth_files(paths, out_dir, *, contours="json", stats=True, on_error="raise", npartitions=None, scheduler=None,
-                 **keywords):
+def smooth_files(paths, out_dir, *, contours="json", stats=True, coco=False, labelme=False, on_error="raise",
+                 npartitions=None, scheduler=None, **keywords):
     """Smooths image files on Dask (a dask.bag, one file per task) and returns one summary dict per input.
 
     paths: a list of image files, or a folder (its image files, sorted). out_dir: created if missing.
-    contours: 'json', 'geojson', 'svg' or None; stats: write STEM.stats.json.
+    contours: 'json', 'geojson', 'svg' or None; stats, coco, labelme: write STEM.stats.json, STEM.coco.json,
+    STEM.labelme.json.
     on_error: 'raise' (the first failure stops the computation) or 'report' (a failed file's summary has
     an 'error' entry and the others go on, as in the command line's folder mode).
     npartitions: the bag's partitions (default one per file). scheduler: passed to compute(); the default is
@@ -78,7 +83,7 @@ def smooth_files(paths, out_dir, *, contours="json", stats=True, on_error="raise
     if contours not in (None, "json", "geojson", "svg"):
         raise ValueError(f"contours must be 'json', 'geojson', 'svg' or None, got {contours!r}")
     out_dir = os.fspath(out_dir)
-    jobs = output_names(paths, out_dir, contours, stats)
+    jobs = output_names(paths, out_dir, contours, stats, coco, labelme)
     if not jobs:
         return []
     os.makedirs(out_dir, exist_ok=True)

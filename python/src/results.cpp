@@ -3,6 +3,7 @@
 #include "arrays.hpp"
 
 #include <curvesmooth/export.hpp>
+#include <curvesmooth/formats.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -37,6 +38,22 @@ py::array points_view(const Ring& ring, const py::object& owner) {
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
+CocoOptions coco_options(const std::string& file_name, int image_id, int category_id, const std::string& category_name,
+                         int first_annotation_id, int precision) {
+  return CocoOptions{file_name, image_id, category_id, category_name, first_annotation_id, precision};
+}
+
+// The keywords of to_coco(), defaults as CocoOptions{}.
+template <class Class, class Function>
+void def_to_coco(Class& cls, Function&& function, const char* doc) {
+  const CocoOptions defaults;
+  cls.def("to_coco", std::forward<Function>(function), py::kw_only(), py::arg("file_name") = defaults.file_name,
+          py::arg("image_id") = defaults.image_id, py::arg("category_id") = defaults.category_id,
+          py::arg("category_name") = defaults.category_name,
+          py::arg("first_annotation_id") = defaults.first_annotation_id, py::arg("precision") = defaults.precision,
+          doc);
+}
+
 }  // namespace
 
 void bind_results(py::module_& module) {
@@ -58,7 +75,17 @@ void bind_results(py::module_& module) {
         return text + ")";
       });
 
-  py::class_<Result>(module, "Result", "What smooth() returns: the mask, the contours and the report.")
+  py::class_<Result> result_class(module, "Result", "What smooth() returns: the mask, the contours and the report.");
+  def_to_coco(
+      result_class,
+      [](const Result& r, const std::string& file_name, int image_id, int category_id, const std::string& category_name,
+         int first_annotation_id, int precision) {
+        return result_to_coco(r, coco_options(file_name, image_id, category_id, category_name, first_annotation_id,
+                                              precision));
+      },
+      "COCO instance-segmentation JSON: one annotation per component (an outer ring with its holes); "
+      "segmentation as polygons without holes, else uncompressed column-major RLE of the mask's pixels");
+  result_class
       .def_property_readonly(
           "mask", [](py::object self) { return array_view(self.cast<Result&>().mask, self); },
           "uint8 array of the input's shape, 255 = foreground, 0 = background (a view, no copy; mask > 0 for bool)")
@@ -80,12 +107,40 @@ void bind_results(py::module_& module) {
            "the contours as GeoJSON (RFC 7946 orientation, pixel coordinates)")
       .def("to_svg", [](const Result& r) { return contours_to_svg(r.contours, r.mask.cols, r.mask.rows); },
            "the contours as an SVG document")
+      .def(
+          "to_labelme",
+          [](const Result& r, const std::string& image_path, const std::string& label, int precision) {
+            return result_to_labelme(r, LabelmeOptions{image_path, label, precision});
+          },
+          py::kw_only(), py::arg("image_path") = "", py::arg("label") = LabelmeOptions{}.label,
+          py::arg("precision") = -1,
+          "labelme JSON: one polygon shape per ring, holes with flags {'hole': True} in their component's group")
       .def("__repr__", [](const Result& r) {
         return "Result(mask " + std::to_string(r.mask.rows) + "x" + std::to_string(r.mask.cols) + ", " +
                std::to_string(r.contours.size()) + " contours)";
       });
 
-  py::class_<LabelsOutput>(module, "LabelResult", "What smooth_labels() returns: the labels, the contours, the report.")
+  py::class_<LabelsOutput> labels_class(module, "LabelResult",
+                                        "What smooth_labels() returns: the labels, the contours, the report.");
+  def_to_coco(
+      labels_class,
+      [](const LabelsOutput& out, const std::string& file_name, int image_id, int category_id,
+         const std::string& category_name, int first_annotation_id, int precision) {
+        return labels_to_coco(out.result, coco_options(file_name, image_id, category_id, category_name,
+                                                       first_annotation_id, precision));
+      },
+      "COCO JSON: one annotation per label (with 'label': id), polygons when the label has no hole, else RLE");
+  labels_class
+      .def(
+          "to_labelme",
+          [](const LabelsOutput& out, const std::string& image_path, int precision) {
+            LabelmeOptions options;
+            options.image_path = image_path;
+            options.precision = precision;
+            return labels_to_labelme(out.result, options);
+          },
+          py::kw_only(), py::arg("image_path") = "", py::arg("precision") = -1,
+          "labelme JSON: one polygon shape per ring, label and group_id the label id")
       .def_property_readonly(
           "labels",
           [](py::object self) {

@@ -54,6 +54,8 @@ def test_one_bad_file_is_reported_and_the_others_go_on(samples, tmp_path):
 def test_outputs_are_named_as_the_command_lines_folder_mode(tmp_path):
     jobs = curvesmooth.dask.output_names(["x/a.png", "x/a.tif", "x/b.png"], "out", contours="geojson", stats=False)
     assert [j["output"] for j in jobs] == ["out/a.png.png", "out/a.tif.png", "out/b.png"]
-    assert jobs[2]["contours"] == "out/b.contours.geojson" and "stats" not in jobs[2]
+    assert jobs[2]["contours"] == "out/b.contours.geojson" and "stats" not in jobs[2] and "coco" not in jobs[2]
+    job = curvesmooth.dask.output_names(["x/b.png"], "out", coco=True, labelme=True)[0]
+    assert (job["coco"], job["labelme"]) == ("out/b.coco.json", "out/b.labelme.json")
     with pytest.raises(ValueError, match="collide"):
         curvesmooth.dask.output_names(["x/a.png", "y/a.png"], "out")
