@@ -162,23 +162,24 @@ TEST_CASE("COCO of a smoothing: the RLE and polygons partition the output mask",
   REQUIRE(!objects.empty());
   cv::Mat covered(result.mask.size(), CV_32S, cv::Scalar(0));
   for (const cv::Mat& object : objects) cv::add(covered, 1, covered, object);
-  // Polygons count as their pixel centres, so this holds for them too: no pixel in two objects...
-  CHECK(cv::countNonZero(covered > 1) == 0);
+  // Polygons rebuilt at pixel centres: this case has no cleared diagonal contact, so they are exact too.
+  CHECK(cv::countNonZero(covered > 1) == 0);  // no pixel in two objects...
   CHECK(same_pixels(covered > 0, result.mask));                                 // and together the mask
 }
 
-TEST_CASE("a component whose mask pixels differ from its ring is written as RLE, pixel exact", "[formats][coco]") {
-  // smooth() may clear a pixel whose centre is inside a ring (a diagonal contact, smooth.hpp): the ring's
-  // polygon would then claim a pixel the mask does not have.
+TEST_CASE("COCO polygons are the rings as they are, RLE the mask's pixels", "[formats][coco]") {
+  // smooth() may clear a pixel whose centre is inside a ring (a diagonal contact, smooth.hpp): the polygon
+  // stays the curve, while area and bbox count the mask's pixels.
   cv::Mat mask(20, 20, CV_8UC1, cv::Scalar(0));
   mask(cv::Rect(4, 4, 10, 8)).setTo(255);
   Result result = exact_result(mask);
   result.mask.at<std::uint8_t>(4, 4) = 0;
   const json coco = json::parse(result_to_coco(result));
   REQUIRE(coco.at("annotations").size() == 1);
-  CHECK(coco["annotations"][0].at("segmentation").is_object());
-  const std::vector<cv::Mat> objects = check_annotations(coco, mask.size());
-  CHECK(same_pixels(objects[0], result.mask));
+  const json& annotation = coco["annotations"][0];
+  CHECK(polygon_rings(annotation.at("segmentation")).at(0).points.size() == result.contours.at(0).points.size());
+  CHECK(annotation.at("area") == 79);
+  CHECK(annotation.at("bbox") == json::array({4, 4, 10, 8}));
 }
 
 TEST_CASE("COCO in label mode: one annotation per label, its pixels exactly", "[formats][coco][labels]") {

@@ -24,13 +24,13 @@ struct CocoOptions {
 /// island in a hole is a component of its own), in contour order. Its pixels are those of result.mask
 /// inside the outer ring and outside its holes (pixel centres, even-odd), so the annotations partition the
 /// mask's foreground. A component without pixels gets no annotation.
-/// - segmentation: without holes, polygons [[x1, y1, x2, y2, ...]], the outer ring in pixel coordinates
-///   (geometry.hpp), implicitly closed (the first point not repeated), at least 3 points, whose pixel
-///   centres inside are exactly the object's pixels; with holes (or when the ring is under 3 points, or
-///   the mask differs from it where smooth() cleared a diagonal contact), uncompressed RLE
-///   {"counts": [...], "size": [height, width]} of its pixels
-///   in COCO's order: column-major, runs alternating background and foreground, starting with background
-///   (a first count of 0 when pixel (0, 0) is foreground), summing to width * height.
+/// - segmentation: without holes, polygons [[x1, y1, x2, y2, ...]]: the outer ring as it is (the sub-pixel
+///   curve, after any simplify()), pixel coordinates (geometry.hpp), implicitly closed (the first point not
+///   repeated), at least 3 points. Its pixel centres are the object's pixels, except where smooth() cleared
+///   a diagonal contact (smooth.hpp) or simplify() moved the ring. With holes (COCO polygons have none) or an
+///   outer ring under 3 points: uncompressed RLE {"counts": [...], "size": [height, width]} of the object's
+///   pixels in COCO's order: column-major, runs alternating background and foreground, starting with
+///   background (a first count of 0 when pixel (0, 0) is foreground), summing to width * height.
 /// - area: its number of pixels; bbox [x, y, w, h]: the box of its pixels, in pixels (integers).
 std::string result_to_coco(const Result& result, const CocoOptions& options = {});
 

@@ -23,7 +23,6 @@ using Json = nlohmann::ordered_json;
 struct ObjectPixels {
   cv::Mat crop;
   cv::Point origin;
-  bool rings_exact = true;  // its rings' pixel centres are exactly its pixels (so polygons may stand for it)
 };
 
 // COCO's uncompressed RLE (pycocotools' order): the image read column by column, runs alternating
@@ -109,18 +108,14 @@ ObjectPixels component_pixels(const cv::Mat& mask, const Contour& outer, const s
   }
   const int x0 = std::max(0, static_cast<int>(std::floor(lo_x))), x1 = std::min(mask.cols, static_cast<int>(std::ceil(hi_x)));
   const int y0 = std::max(0, static_cast<int>(std::floor(lo_y))), y1 = std::min(mask.rows, static_cast<int>(std::ceil(hi_y)));
-  if (x1 <= x0 || y1 <= y0) return {cv::Mat(), {0, 0}, false};
+  if (x1 <= x0 || y1 <= y0) return {cv::Mat(), {0, 0}};
   std::vector<Contour> shifted{outer};
   for (const Contour* hole : holes) shifted.push_back(*hole);
   for (Contour& ring : shifted)
     for (Point2& p : ring.points) p.x -= x0, p.y -= y0;
-  const cv::Mat inside = rasterize(shifted, cv::Size(x1 - x0, y1 - y0));  // even-odd: in the outer ring, not a hole
-  cv::Mat pixels;
-  cv::bitwise_and(inside, mask(cv::Rect(x0, y0, x1 - x0, y1 - y0)) != 0, pixels);
-  // The mask may differ from the rings where a diagonal contact was cleared (smooth.hpp): then only RLE
-  // is exact.
-  const bool exact = cv::countNonZero(inside != pixels) == 0;
-  return {pixels, {x0, y0}, exact};
+  cv::Mat pixels = rasterize(shifted, cv::Size(x1 - x0, y1 - y0));  // even-odd: in the outer ring, not a hole
+  cv::bitwise_and(pixels, mask(cv::Rect(x0, y0, x1 - x0, y1 - y0)) != 0, pixels);
+  return {pixels, {x0, y0}};
 }
 
 }  // namespace
@@ -137,9 +132,10 @@ std::string result_to_coco(const Result& result, const CocoOptions& options) {
   for (std::size_t i = 0; i < result.contours.size(); ++i) {
     const Contour& outer = result.contours[i];
     if (outer.hole) continue;
-    const ObjectPixels object = component_pixels(mask, outer, holes[i]);
-    const bool polygons = holes[i].empty() && outer.points.size() >= 3 && object.rings_exact;
-    add_annotation(annotations, object, polygons, {&outer.points}, mask.cols, mask.rows, options);
+    // Polygons keep the smooth sub-pixel curve; COCO's polygons cannot have holes, so those objects are RLE.
+    const bool polygons = holes[i].empty() && outer.points.size() >= 3;
+    add_annotation(annotations, component_pixels(mask, outer, holes[i]), polygons, {&outer.points}, mask.cols,
+                   mask.rows, options);
   }
   return coco_document(mask.cols, mask.rows, options, std::move(annotations)).dump() + "\n";
 }
@@ -167,7 +163,7 @@ std::string labels_to_coco(const LabelResult& result, const CocoOptions& options
   }
   Json annotations = Json::array();
   for (const auto& [k, box] : boxes) {
-    const ObjectPixels object{labels(box) == k, box.tl(), true};  // the partition's rings are its pixels exactly
+    const ObjectPixels object{labels(box) == k, box.tl()};
     const bool polygons = !unfit[k] && !outer[k].empty();
     add_annotation(annotations, object, polygons, outer[k], labels.cols, labels.rows, options, Json{{"label", k}});
   }
