@@ -1,6 +1,7 @@
 #include "keywords.hpp"
 
 #include <functional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -101,19 +102,28 @@ const std::vector<std::pair<const char*, Setter>>& smoothing_keywords() {
 
 }  // namespace
 
-const char* const kSmoothingKeywordsDoc = R"(Smoothing keywords (the command line's flags; defaults as the C++ Options):
-    radius=4.0        blobs thinner than about this radius (pixels) vanish; lambda = 2 / (radius * pixel size)
-    lambda_=0.0       the fidelity weight in normalized units (longer side = 1); > 0 overrides radius
-    corners=False     keep corners (lambda raised towards detected corners)
-    model='polished'  'polished' (TV-L1, then the polish) or 'paper' (TV-L1 alone)
-    polish=4.0        the polish's Gaussian scale in pixels (0 = none)
-    data_sigma=1.0    the fit is to the mask seen at this Gaussian scale in pixels (0 = the raw mask)
-    mesh='adaptive'   'adaptive' or 'uniform'
-    h=0.0, h0=1/32    uniform mesh size (0 = one pixel); the adaptive loop's first size (normalized)
-    min_size=0.5      the adaptive mesh's smallest edge near the curve, pixels
-    scheme='fast'     'fast' (primal-dual) or 'paper' (the paper's explicit scheme, slow)
-    eps, paper_dt, reinit_every, steady_window, steady_tol, max_steps, band_factor, gradation,
-    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp))";
+std::string smoothing_keywords_doc() {
+  // The defaults are read from Options{}, so the help cannot drift from the library.
+  const Options d;
+  const auto number = [](double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+  };
+  return "Smoothing keywords (the command line's flags; the defaults are the C++ Options'):\n"
+         "    radius=" + number(d.radius_px) + "  blobs thinner than about this radius (pixels) vanish; lambda = 2 / (radius * pixel size)\n"
+         "    lambda_=" + number(d.lambda) + "  the fidelity weight in normalized units (longer side = 1); > 0 overrides radius\n"
+         "    corners=" + (d.corners ? "True" : "False") + "  keep corners (lambda raised towards detected corners)\n"
+         "    model='" + (d.model == Model::Polished ? "polished" : "paper") + "'  'polished' (TV-L1, then the polish) or 'paper' (TV-L1 alone)\n"
+         "    polish=" + number(d.polish_px) + "  the polish's Gaussian scale in pixels (0 = none)\n"
+         "    data_sigma=" + number(d.data_sigma_px) + "  the fit is to the mask seen at this Gaussian scale in pixels (0 = the raw mask)\n"
+         "    mesh='" + (d.mesh == MeshMode::Adaptive ? "adaptive" : "uniform") + "'  'adaptive' or 'uniform'\n"
+         "    h=" + number(d.h) + ", h0=" + number(d.h0) + "  uniform mesh size (0 = one pixel); the adaptive loop's first size (normalized)\n"
+         "    min_size=" + number(d.min_size_px) + "  the adaptive mesh's smallest edge near the curve, pixels\n"
+         "    scheme='" + (d.scheme == Scheme::Fast ? "fast" : "paper") + "'  'fast' (primal-dual) or 'paper' (the paper's explicit scheme, slow)\n"
+         "    eps, paper_dt, reinit_every, steady_window, steady_tol, max_steps, band_factor, gradation,\n"
+         "    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp)\n";
+}
 
 Options options_from_keywords(py::dict& kwargs) {
   Options options;

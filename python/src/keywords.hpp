@@ -5,6 +5,8 @@
 
 #include <pybind11/pybind11.h>
 
+#include <string>
+
 namespace curvesmooth::python {
 
 /// Options from the smoothing keywords (radius, lambda_, corners, model, polish, data_sigma, mesh, h, h0,
@@ -24,7 +26,7 @@ double take_number(pybind11::dict& kwargs, const char* key, double fallback);
 /// TypeError naming the first keyword left in kwargs, as Python reports an unknown keyword argument.
 void reject_unknown_keywords(const pybind11::dict& kwargs, const char* function);
 
-/// The smoothing keywords' documentation, shared by the docstrings.
-extern const char* const kSmoothingKeywordsDoc;
+/// The smoothing keywords' documentation with their defaults, shared by the docstrings.
+std::string smoothing_keywords_doc();
 
 }  // namespace curvesmooth::python

@@ -135,19 +135,19 @@ PYBIND11_MODULE(_curvesmooth, module) {
              (std::string("smooth(mask, **keywords) -> Result\n\n"
                           "Smooths the boundaries of a binary mask: an (H, W) array, bool, any integer (non-zero = "
                           "foreground) or float (> 0.5 = foreground), in any memory order. bool, uint8 and uint16 "
-                          "arrays whose rows are contiguous are read in place; hold them unchanged until it returns.\n"
+                          "arrays whose rows are contiguous are read in place; hold them unchanged until it returns.\n\n"
                           "simplify=0.0      fewer contour vertices, at most this many pixels off (0 = none)\n") +
-              kSmoothingKeywordsDoc +
-              "\nRaises ValueError for a bad mask or option (the library's message), RuntimeError if the solver fails.")
+              smoothing_keywords_doc() +
+              "Raises ValueError for a bad mask or option (the library's message), RuntimeError if the solver fails.")
                  .c_str());
   module.def("smooth_labels", &smooth_label_array, py::arg("labels"),
              (std::string("smooth_labels(labels, **keywords) -> LabelResult\n\n"
                           "Smooths every label of an (H, W) integer label image on its own and reassembles them as a "
-                          "partition (every pixel gets exactly one label). Ids must fit in int32.\n"
+                          "partition (every pixel gets exactly one label). Ids must fit in int32.\n\n"
                           "background_label=0           pixels of this value are background\n"
                           "background_rule='own_level_set'  or 'complement' (cheaper; may open slivers)\n"
                           "margin_radii=3.0             a label's crop is its box grown by this many radii + 2 px\n") +
-              kSmoothingKeywordsDoc)
+              smoothing_keywords_doc())
                  .c_str());
   const ThresholdOptions defaults;
   module.def("threshold_image", &threshold_array, py::arg("image"), py::kw_only(), py::arg("method") = "otsu",
