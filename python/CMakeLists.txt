@@ -6,6 +6,7 @@ pybind11_add_module(curvesmooth_python MODULE
   src/keywords.cpp
   src/results.cpp
   src/errors.cpp
+  src/pickling.cpp
 )
 set(CURVESMOOTH_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/curvesmooth)
 set_target_properties(curvesmooth_python PROPERTIES

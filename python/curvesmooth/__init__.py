@@ -10,17 +10,27 @@ napari's and scikit-image's (row, col), with pixel centres at integers, are poin
 `curvesmooth.dask.smooth_files` runs smooth_file over many files on a Dask cluster.
 """
 
-from ._curvesmooth import (
-    Contour,
-    LabelResult,
-    Result,
-    __version__,
-    read_image,
-    smooth,
-    smooth_labels,
-    threshold_image,
-)
+from . import _curvesmooth
+from ._curvesmooth import Contour, LabelResult, Result, __version__
 from .files import smooth_file, write_image
+
+
+def _picklable(function):
+    # A pybind11 function cannot be pickled (its __self__ is a PyCapsule), so dask.bag.map(curvesmooth.smooth)
+    # could not ship it to other processes; a Python function of this module is pickled by its name.
+    def wrapper(*args, **keywords):
+        return function(*args, **keywords)
+
+    wrapper.__name__ = wrapper.__qualname__ = function.__name__
+    wrapper.__doc__ = function.__doc__
+    wrapper.__module__ = __name__
+    return wrapper
+
+
+smooth = _picklable(_curvesmooth.smooth)
+smooth_labels = _picklable(_curvesmooth.smooth_labels)
+threshold_image = _picklable(_curvesmooth.threshold_image)
+read_image = _picklable(_curvesmooth.read_image)
 
 __all__ = [
     "Contour",

@@ -1,6 +1,7 @@
 #include "results.hpp"
 
 #include "arrays.hpp"
+#include "pickling.hpp"
 
 #include <curvesmooth/export.hpp>
 #include <curvesmooth/formats.hpp>
@@ -86,6 +87,7 @@ void bind_results(py::module_& module) {
       "COCO instance-segmentation JSON: one annotation per component (an outer ring with its holes); "
       "segmentation as polygons without holes, else uncompressed column-major RLE of the mask's pixels");
   result_class
+      .def(py::pickle(&result_state, &result_from_state))
       .def_property_readonly(
           "mask", [](py::object self) { return array_view(self.cast<Result&>().mask, self); },
           "uint8 array of the input's shape, 255 = foreground, 0 = background (a view, no copy; mask > 0 for bool)")
@@ -131,6 +133,7 @@ void bind_results(py::module_& module) {
       },
       "COCO JSON: one annotation per label (with 'label': id), polygons when the label has no hole, else RLE");
   labels_class
+      .def(py::pickle(&labels_state, &labels_from_state))
       .def(
           "to_labelme",
           [](const LabelsOutput& out, const std::string& image_path, int precision) {

@@ -2,6 +2,7 @@
 
 import json
 import os
+import pickle
 import subprocess
 import threading
 
@@ -198,6 +199,19 @@ def test_errors_are_python_exceptions_with_the_librarys_message(call, error, mes
 def test_a_cv_exception_is_a_runtime_error():
     with pytest.raises(RuntimeError):
         curvesmooth._curvesmooth._encode_image(np.zeros((4, 4), np.uint8), ".no-such-format")
+
+
+def test_results_pickle_and_come_back_the_same(reference):
+    mask, result = reference
+    back = pickle.loads(pickle.dumps(result))
+    same_result(back, result)
+    assert back.report == result.report and back.to_coco() == result.to_coco()
+    labels = mask.astype(np.int64) * 4 + (np.arange(72)[None, :] > 50)  # ids 0, 1, 4, 5; int64 comes back int64
+    labelled = curvesmooth.smooth_labels(labels, radius=2)
+    back = pickle.loads(pickle.dumps(labelled))
+    assert back.labels.dtype == np.int64 and np.array_equal(back.labels, labelled.labels)
+    assert back.report == labelled.report and back.to_json() == labelled.to_json()
+    assert [c.label for c in back.contours] == [c.label for c in labelled.contours]
 
 
 def test_two_threads_smooth_at_once_and_get_the_serial_answers():

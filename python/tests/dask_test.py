@@ -1,13 +1,17 @@
-"""curvesmooth.dask: files smoothed on a distributed cluster of 2 workers give the single-process bytes."""
+"""curvesmooth.dask: files (and arrays) smoothed on a distributed cluster of 2 workers give the single-process bytes."""
 
 import os
 
+import numpy as np
 import pytest
 
 distributed = pytest.importorskip("distributed")
 
+import dask.bag  # noqa: E402
+
 import curvesmooth
 import curvesmooth.dask
+from conftest import blob_mask
 
 INPUTS = ["noisy_shape.png", "bbbc039_crop_image.png", "cellmigration_voronoi_otsu_t00.png", "opencv_pic1.png"]
 
@@ -25,10 +29,17 @@ def test_a_two_worker_cluster_writes_the_single_process_files_byte_for_byte(samp
             distributed.Client(cluster) as client:
         with distributed.get_task_stream(client) as stream:
             summaries = curvesmooth.dask.smooth_files(paths, tmp_path / "cluster", radius=3)
+        # Arrays too: results are pickled on the workers and sent back.
+        masks = [blob_mask(72, seed) for seed in range(4)]
+        from_cluster = dask.bag.from_sequence(masks, npartitions=4).map(curvesmooth.smooth, radius=3).compute()
         cluster_workers = set(client.scheduler_info()["workers"])
     assert len(cluster_workers) == 2
     ran_on = {task["worker"] for task in stream.data}
     assert ran_on and ran_on <= cluster_workers  # every task ran on the cluster's workers
+
+    for got, mask in zip(from_cluster, masks):
+        expected = curvesmooth.smooth(mask, radius=3)
+        assert np.array_equal(got.mask, expected.mask) and got.to_json() == expected.to_json()
 
     assert [s["input"] for s in summaries] == paths
     written = sorted(os.listdir(tmp_path / "cluster"))
