@@ -38,6 +38,62 @@ std::vector<double> exact_psi0(Delaunay& triangulation, const FlatMesh& mesh, co
   return psi0;
 }
 
+// Per vertex, the distance to the nearest curve the mesh must resolve: the data's boundary (|psi0|, exact
+// at every vertex, so no component of the data can hide between coarse vertices) and phi's zero level set.
+std::vector<double> band_distance(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0) {
+  std::vector<double> distance = distance_to_zero_set(mesh, phi);
+  for (std::size_t i = 0; i < distance.size(); ++i) distance[i] = std::min(distance[i], std::abs(psi0[i]));
+  return distance;
+}
+
+// The mesh of the adaptive loop: the CGAL triangulation that is changed, its flat copy that is solved on, and
+// phi and psi0 on the flat copy.
+class AdaptiveMesh {
+ public:
+  AdaptiveMesh(const SignedDistance& psi, double width, double height, double h0, LevelSetSolution& solution)
+      : psi_(psi), width_(width), height_(height), triangulation_(uniform_triangulation(width, height, h0)),
+        solution_(solution) {
+    solution_.mesh = flatten(triangulation_, width_, height_);
+    // Each vertex carries a size: initially the mean length of its edges (SPEC.md section 5).
+    const std::vector<double> size = mean_edge_length(solution_.mesh);
+    for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
+      v->info().size = size[v->info().index];
+    solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
+    solution_.phi = solution_.psi0;
+  }
+
+  std::vector<double> sizes() const {
+    std::vector<double> size(solution_.mesh.vertex_count());
+    for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
+      size[v->info().index] = v->info().size;
+    return size;
+  }
+
+  // MODIFY and REFINE to the given sizes, then carry phi over by P1 interpolation and compute psi0 exactly at
+  // new vertices. Returns false when the refinement changed nothing (the sizes are within sqrt(2) of the mesh).
+  std::vector<Vec2> dual;  // the solver's dual variable on the current mesh (empty before the first solve)
+
+  bool refine_to(std::vector<double> size, double gradation) {
+    limit_gradation(solution_.mesh, size, gradation);
+    for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
+      v->info().size = size[v->info().index];
+    const RefineStats refined = refine_to_sizes(triangulation_, width_, height_);
+    if (refined.splits == 0 && refined.removals == 0) return false;
+    FlatMesh previous = std::move(solution_.mesh);
+    solution_.mesh = flatten(triangulation_, width_, height_);
+    solution_.phi = transfer_p1(previous, solution_.phi, solution_.mesh.point);
+    if (!dual.empty()) dual = transfer_per_triangle(previous, dual, solution_.mesh);
+    solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
+    return true;
+  }
+
+ private:
+  const SignedDistance& psi_;
+  double width_, height_;
+  Delaunay triangulation_;
+  LevelSetSolution& solution_;
+};
+
 }  // namespace
 
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
@@ -47,16 +103,18 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
   // lands on min_size exactly instead of stalling within sqrt(2) of it.
   const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));
-  Delaunay triangulation = uniform_triangulation(width, height, h0);
   LevelSetSolution solution;
-  solution.mesh = flatten(triangulation, width, height);
-  {
-    // Each vertex carries a size: initially the mean length of its edges (SPEC.md section 5).
-    const std::vector<double> size = mean_edge_length(solution.mesh);
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-      v->info().size = size[v->info().index];
+  AdaptiveMesh mesh(psi, width, height, h0, solution);
+  // The first mesh is graded to the data before any solve: halve in the band of psi0's zero set until all of it
+  // is at min_size (no solve needed: psi0 is exact at every vertex). Every component of the data is then seen
+  // by the first solve, wherever it sits and however small (issue 13), and the loop skips the coarse cycles.
+  for (int pass = 0; pass < 64; ++pass) {
+    std::vector<double> size = mesh.sizes();
+    std::vector<double> data_distance(solution.psi0.size());
+    for (std::size_t i = 0; i < data_distance.size(); ++i) data_distance[i] = std::abs(solution.psi0[i]);
+    if (halve_sizes_in_band(size, data_distance, options.band_factor, min_size) <= 1.01 * min_size) break;
+    if (!mesh.refine_to(std::move(size), options.gradation)) break;
   }
-  solution.psi0 = exact_psi0(triangulation, solution.mesh, psi);
   solution.phi = solution.psi0;
   double remesh_seconds = seconds_since(clock);
 
@@ -85,13 +143,19 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     const std::vector<double> lambda_field =
         corners.empty() ? std::vector<double>(solution.mesh.vertex_count(), lambda)
                         : corner_lambda(solution.mesh.point, corners, lambda, pixel);  // issue 6
-    CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options);
+    CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options, &mesh.dual);
     stats.remesh_seconds = remesh_seconds;
     report.cycles.push_back(stats);
-    // The energy test counts only once the band resolves the data, at a pixel or the finest size
+
+    // SIZING on the solved mesh: the band of the data's boundary and of phi's zero set.
+    clock = std::chrono::steady_clock::now();
+    std::vector<double> size = mesh.sizes();
+    const double coarsest_in_band = halve_sizes_in_band(
+        size, band_distance(solution.mesh, solution.phi, solution.psi0), options.band_factor, min_size);
+    // The energy test counts only once all of the band resolves the data, at a pixel or the finest size
     // allowed: two coarse meshes can give the same energy by chance (a 1024 px mask stopped at a
     // 14 px mesh that way, with a wedge across the background where one triangle spanned it).
-    const bool resolved = stats.min_size <= 1.01 * std::max(pixel, min_size);
+    const bool resolved = coarsest_in_band <= 1.01 * std::max(pixel, min_size);
     if (cycle > phase_start && resolved) {
       const double previous = report.cycles[cycle - 1].energy;
       if (std::abs(stats.energy - previous) < options.energy_rel_tol * std::abs(previous)) {
@@ -100,35 +164,17 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
       }
     }
     if (cycle + 1 == phase_end() && !start_corner_phase(cycle)) break;
-
-    // SIZING and MODIFY on the current mesh.
-    clock = std::chrono::steady_clock::now();
-    std::vector<double> size(solution.mesh.vertex_count());
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-      size[v->info().index] = v->info().size;
-    const std::vector<double> band_distance = distance_to_zero_set(solution.mesh, solution.phi);
-    if (halve_sizes_in_band(size, band_distance, options.band_factor, min_size) <= 1.01 * min_size &&
-        corners.empty() && !start_corner_phase(cycle)) {  // issue 6: the corner phase has its own cycle cap
-      report.stop = StopReason::MinSize;  // the band is already at the smallest size allowed
+    if (coarsest_in_band <= 1.01 * min_size && corners.empty() &&
+        !start_corner_phase(cycle)) {  // issue 6: the corner phase has its own cycle cap
+      report.stop = StopReason::MinSize;  // all of the band is already at the smallest size allowed
       break;
     }
     if (!corners.empty()) halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size);
-    limit_gradation(solution.mesh, size, options.gradation);
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-      v->info().size = size[v->info().index];
-
-    // REFINE, then carry phi over by P1 interpolation and compute psi0 exactly at new vertices.
-    const FlatMesh previous_mesh = std::move(solution.mesh);
-    const RefineStats refined = refine_to_sizes(triangulation, width, height);
-    if (refined.splits == 0 && refined.removals == 0) {
-      solution.mesh = previous_mesh;
+    if (!mesh.refine_to(std::move(size), options.gradation)) {
       if (cycle + 1 == phase_start || start_corner_phase(cycle)) continue;  // issue 6: solve with the corner field
       report.stop = StopReason::MinSize;  // the sizes asked for are within sqrt(2) of the mesh: nothing to do
       break;
     }
-    solution.mesh = flatten(triangulation, width, height);
-    solution.phi = transfer_p1(previous_mesh, solution.phi, solution.mesh.point);
-    solution.psi0 = exact_psi0(triangulation, solution.mesh, psi);
     remesh_seconds = seconds_since(clock);
   }
   report.energy = report.cycles.back().energy;

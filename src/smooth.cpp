@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -74,6 +75,27 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   return result;
 }
 
+// The mesh is not symmetric under transposition, so a mask and its transpose would be solved on different meshes
+// and could differ in a pixel. Each such pair is solved in one canonical orientation: wider than tall, and for a
+// square the one whose bytes compare smaller; the other gets the transposed result.
+bool solve_transposed(const cv::Mat& binary) {
+  if (binary.rows != binary.cols) return binary.rows > binary.cols;
+  const cv::Mat transposed = binary.t();
+  return std::lexicographical_compare(transposed.begin<std::uint8_t>(), transposed.end<std::uint8_t>(),
+                                      binary.begin<std::uint8_t>(), binary.end<std::uint8_t>());
+}
+
+// The result for the transposed image: mask transposed, points (x, y) -> (y, x), each ring reversed so that
+// outer rings keep a positive shoelace area and holes a negative one.
+Result transposed(Result result) {
+  result.mask = result.mask.t();
+  for (Contour& contour : result.contours) {
+    for (Point2& p : contour.points) std::swap(p.x, p.y);
+    std::reverse(contour.points.begin(), contour.points.end());
+  }
+  return result;
+}
+
 }  // namespace
 
 Result smooth(const cv::Mat& mask, const Options& options) {
@@ -84,15 +106,17 @@ Result smooth(const cv::Mat& mask, const Options& options) {
                        " channel(s) of depth " + std::to_string(mask.depth()));
   cv::Mat binary;
   cv::compare(mask, 0, binary, cv::CMP_NE);  // 255 where foreground
-  const double lambda = effective_lambda(options, mask.cols, mask.rows);
-  const double data_sigma = data_sigma_applied(options, 2.0 * std::max(mask.cols, mask.rows) / lambda);
+  const bool flip = solve_transposed(binary);
+  if (flip) binary = binary.t();
+  const double lambda = effective_lambda(options, binary.cols, binary.rows);
+  const double data_sigma = data_sigma_applied(options, 2.0 * std::max(binary.cols, binary.rows) / lambda);
   binary = data_mask(binary, data_sigma);
   const int foreground = cv::countNonZero(binary);
-  Result result = foreground == 0                        ? trivial_result(binary, lambda, false)
-                  : foreground == mask.cols * mask.rows ? trivial_result(binary, lambda, true)
-                                                         : smooth_normalized(mask_boundary(binary), mask.cols, mask.rows, options);
+  Result result = foreground == 0                          ? trivial_result(binary, lambda, false)
+                  : foreground == binary.cols * binary.rows ? trivial_result(binary, lambda, true)
+                                                           : smooth_normalized(mask_boundary(binary), binary.cols, binary.rows, options);
   result.report.data_sigma_px = data_sigma;
-  return result;
+  return flip ? transposed(std::move(result)) : result;
 }
 
 Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {

@@ -9,8 +9,9 @@ FlowSettings flow_settings(const Options& options);
 
 /// SOLVE on one mesh: evolves phi to a steady state and fills the cycle's statistics
 /// (remesh_seconds is left for the caller).
+/// `dual` carries the primal-dual solver's dual variable between solves (see solve_flow).
 CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, const std::vector<double>& lambda,
-                         std::vector<double>& phi, const Options& options);
+                         std::vector<double>& phi, const Options& options, std::vector<Vec2>* dual = nullptr);
 
 /// The paper's "uniform" mode: one solve on a near-uniform mesh of size h.
 LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double height, double h, double lambda,

@@ -15,14 +15,15 @@ FlowSettings flow_settings(const Options& options) {
   settings.reinit_every = options.reinit_every;
   settings.window = options.steady_window;
   settings.tol = options.steady_tol;
+  settings.gap_tol = options.gap_tol;
   settings.max_steps = options.max_steps;
   return settings;
 }
 
 CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, const std::vector<double>& lambda,
-                         std::vector<double>& phi, const Options& options) {
+                         std::vector<double>& phi, const Options& options, std::vector<Vec2>* dual) {
   const FlowProblem problem{mesh, psi0, lambda, options.eps};
-  const FlowResult flow = solve_flow(problem, phi, flow_settings(options));
+  const FlowResult flow = solve_flow(problem, phi, flow_settings(options), dual);
   CycleStats stats;
   stats.vertices = mesh.vertex_count();
   stats.triangles = mesh.triangle_count();
@@ -33,6 +34,7 @@ CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, 
   stats.steps = flow.steps;
   stats.pseudo_time = flow.pseudo_time;
   stats.steady = flow.steady;
+  stats.gap = flow.gap;
   stats.solve_seconds = flow.seconds;
   return stats;
 }

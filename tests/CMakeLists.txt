@@ -20,6 +20,7 @@ add_executable(curvesmooth_tests
   data_mask_test.cpp
   determinism_test.cpp
   keep_ring_areas_test.cpp
+  no_object_lost_test.cpp
   formats_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)

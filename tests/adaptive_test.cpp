@@ -87,7 +87,7 @@ TEST_CASE("the adaptive loop resolves the curve at the finest size and keeps psi
   options.min_size_px = 1.0;
   const double pixel = 1.0 / 128.0;
   const LevelSetSolution solution = solve_adaptive(psi, 1.0, 1.0, pixel, 20.0, options);
-  REQUIRE(solution.report.cycles.size() >= 2);
+  REQUIRE(!solution.report.cycles.empty());
   // psi0 at every vertex of the final, refined mesh is the exact distance (never interpolated).
   for (int i = 0; i < solution.mesh.vertex_count(); ++i) CHECK(solution.psi0[i] == psi(solution.mesh.point[i]));
   // Every triangle the zero level set crosses is of the finest size class: its longest edge is
@@ -111,20 +111,31 @@ TEST_CASE("the adaptive loop resolves the curve at the finest size and keeps psi
 
 // Two coarse meshes can give nearly the same energy by chance; a 1024 px mask once stopped that way at a
 // 14 px mesh, with a straight wedge across the background where one triangle spanned a speck and the
-// shape. A tolerance so loose that the first two cycles always meet it must still not stop the loop
-// before the band is at a pixel.
-TEST_CASE("the energy test never stops the loop on a mesh coarser than a pixel", "[adaptive][loop]") {
+// shape. The first mesh is now graded to the data before any solve, so even a tolerance so loose that any
+// two cycles meet it leaves every triangle the curve crosses, and every one the data's boundary crosses,
+// at the finest size.
+TEST_CASE("the energy test never stops the loop on a mesh coarser than the finest size", "[adaptive][loop]") {
   const Vec2 centre{0.5, 0.5};
-  const SignedDistance psi({synthetic::circle(centre, 0.3, 300)});
+  const SignedDistance psi({synthetic::circle(centre, 0.3, 300), synthetic::circle({0.85, 0.2}, 0.03, 60)});
   Options options;
   options.energy_rel_tol = 0.5;
-  const double pixel = 1.0 / 256.0;
+  const double pixel = 1.0 / 256.0, finest = options.min_size_px * pixel;
   const LevelSetSolution solution = solve_adaptive(psi, 1.0, 1.0, pixel, 2.0 / (4.0 * pixel), options);
-  const std::vector<CycleStats>& cycles = solution.report.cycles;
-  REQUIRE(cycles.size() >= 3);
-  CHECK(solution.report.stop == StopReason::Converged);
-  CHECK(cycles.back().min_size <= 1.01 * pixel);
-  CHECK(cycles[cycles.size() - 2].min_size > 1.01 * pixel);  // and it stops at the first such cycle
+  REQUIRE(!solution.report.cycles.empty());
+  CHECK(solution.report.cycles.front().min_size <= 1.01 * finest);  // graded before the first solve
+  int crossed = 0;
+  for (const TriangleVertices& v : solution.mesh.triangle) {
+    for (const std::vector<double>* f : {&solution.phi, &solution.psi0}) {
+      const double f0 = (*f)[v[0]], f1 = (*f)[v[1]], f2 = (*f)[v[2]];
+      if ((f0 < 0) == (f1 < 0) && (f1 < 0) == (f2 < 0)) continue;
+      ++crossed;
+      double longest = 0.0;
+      for (int k = 0; k < 3; ++k)
+        longest = std::max(longest, distance(solution.mesh.point[v[k]], solution.mesh.point[v[(k + 1) % 3]]));
+      CHECK(longest <= 2.0 * std::sqrt(2.0) * finest);  // the split threshold, with one class of gradation slack
+    }
+  }
+  CHECK(crossed > 0);
 }
 
 TEST_CASE("adaptive meshes reach the fine uniform energy with far fewer vertices", "[adaptive][convergence]") {
@@ -146,14 +157,16 @@ TEST_CASE("adaptive meshes reach the fine uniform energy with far fewer vertices
     const SignedDistance psi({c.curve});
     Options options;
     // Adaptive vertex counts grow like 1/h and uniform ones like 1/h^2, so the ratio depends on the
-    // resolution: measured 0.22 (circle) and 0.256 (rectangle) at h = 0.00625, the paper's finest
-    // uniform size in our units; 0.19 and under 0.25 at h = 0.005, the size tested here.
+    // resolution. The adaptive mesh resolves the data's boundary as well as the curve (so that no component
+    // of the data is missed), which here, at a coarse 200 px, costs the noisy data's band: measured 0.2
+    // (circle) and 0.26 (rectangle) of the uniform count; at 512 px the noisy circle needs 0.04
+    // (bench_convergence).
     const double finest_h = 0.005;
     options.min_size_px = 1.0;
     const LevelSetSolution uniform = solve_uniform(psi, 1.0, 1.0, finest_h, c.lambda, options);
     const LevelSetSolution adaptive = solve_adaptive(psi, 1.0, 1.0, finest_h, c.lambda, options);
     const auto& cycles = adaptive.report.cycles;
-    REQUIRE(cycles.size() >= 2);
+    REQUIRE(!cycles.empty());
     // The problem is convex; on a finer mesh its discrete minimum can only go down to the
     // continuous one, so each refinement lowers the energy, up to the 0.5 % at which we compare.
     for (std::size_t k = 1; k < cycles.size(); ++k) CHECK(cycles[k].energy <= cycles[k - 1].energy * 1.005);
@@ -170,7 +183,7 @@ TEST_CASE("adaptive meshes reach the fine uniform energy with far fewer vertices
     // design, so E may sit a little above the uniform value: bounded here at 1 %.
     INFO("paper energy adaptive " << adaptive.report.energy << " uniform " << uniform.report.energy);
     CHECK(adaptive.report.energy <= uniform.report.energy * 1.01);
-    CHECK(adaptive.report.vertices <= uniform.report.vertices / 4);
+    CHECK(adaptive.report.vertices <= uniform.report.vertices / 3);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "level_set/energy.hpp"
 #include "level_set/flow.hpp"
+#include "level_set/primal_dual_flow.hpp"
 #include "level_set/signed_distance.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangulation.hpp"
@@ -79,9 +80,11 @@ FlowSettings paper_settings(const FlatMesh& mesh, int reinit_every) {
   return settings;
 }
 
+// The product's solver (Scheme::Fast, the primal-dual method) at the product's default gap tolerance.
 FlowSettings fast_settings() {
   FlowSettings settings;
   settings.scheme = Scheme::Fast;
+  settings.gap_tol = Options{}.gap_tol;
   return settings;
 }
 
@@ -145,7 +148,7 @@ TEST_CASE("with lambda large a straight boundary does not move", "[flow][analyti
     INFO((paper ? "paper scheme" : "fast scheme"));
     std::vector<double> phi = s.psi0;
     const FlowResult result = paper ? solve_explicit(s.problem(), phi, paper_settings(s.mesh, 1000))
-                                    : solve_lagged(s.problem(), phi, fast_settings());
+                                    : solve_flow(s.problem(), phi, fast_settings());
     CHECK(result.steady);
     CHECK(max_distance_to_line(zero_segments(s.mesh, phi), through, normal) < 0.1 * h);
     CHECK(zero_contour(s.mesh, phi).size() == 1);
@@ -163,7 +166,7 @@ TEST_CASE("a lone disk above 2/lambda is kept and one below it is removed (fast 
     INFO("r = " << r);
     const Setup s({synthetic::circle(kCentre, r, 256)}, h, lambda);
     std::vector<double> phi = s.psi0;
-    const FlowResult result = solve_lagged(s.problem(), phi, fast_settings());
+    const FlowResult result = solve_flow(s.problem(), phi, fast_settings());
     CHECK(result.steady);
     check_disk_kept_or_removed(s.mesh, phi, r, h, factor > 1.0);
   }
@@ -260,7 +263,7 @@ TEST_CASE("the paper scheme and the fast scheme reach the same energy and the sa
     INFO(c.name);
     const Setup s({c.shape}, h, lambda);
     std::vector<double> fast = s.psi0;
-    const FlowResult fast_result = solve_lagged(s.problem(), fast, fast_settings());
+    const FlowResult fast_result = solve_flow(s.problem(), fast, fast_settings());
     REQUIRE(fast_result.steady);
     const std::vector<Polyline> fast_rings = zero_contour(s.mesh, fast);
     for (const int reinit : {0, 1000}) {
@@ -278,4 +281,47 @@ TEST_CASE("the paper scheme and the fast scheme reach the same energy and the sa
       CHECK(ring_distance(zero_contour(s.mesh, paper), fast_rings) < 0.5 * h);
     }
   }
+}
+
+TEST_CASE("the primal-dual solver's duality gap bounds its distance to the minimum", "[flow][identity]") {
+  // Weak duality: for every phi in the box and every |y_T| <= 1, P(phi) - min P <= P(phi) - D(y). So at each
+  // stop of the product's solver the reported gap bounds the excess of P over a reference solved to a gap
+  // a thousand times smaller (whose own excess is at most 1e-9 P: the margin below).
+  const double lambda = 20.0;
+  const Polyline noisy = synthetic::radial_noise(synthetic::circle(kCentre, 0.3, 60), kCentre, 0.03, 7);
+  const Setup s({noisy}, 0.02, lambda);
+  auto lumped_functional = [&](const std::vector<double>& phi) {
+    double total = 0.0;
+    for (int t = 0; t < s.mesh.triangle_count(); ++t) total += s.mesh.area[t] * norm(p1_gradient(s.mesh, t, phi));
+    for (int i = 0; i < s.mesh.vertex_count(); ++i)
+      total += s.mesh.dual_area[i] * lambda * std::abs(phi[i] - s.psi0[i]);
+    return total;
+  };
+  FlowSettings reference_settings = fast_settings();
+  reference_settings.gap_tol = 1e-9;
+  std::vector<double> reference = s.psi0;
+  REQUIRE(solve_flow(s.problem(), reference, reference_settings).steady);
+  const double minimum = lumped_functional(reference);
+  for (const double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+    INFO("gap tolerance " << tol);
+    FlowSettings settings = fast_settings();
+    settings.gap_tol = tol;
+    std::vector<double> phi = s.psi0;
+    const FlowResult result = solve_flow(s.problem(), phi, settings);
+    REQUIRE(result.steady);
+    CHECK(result.gap <= tol);
+    const double value = lumped_functional(phi);
+    CHECK(value - minimum <= result.gap * value + 1e-9 * minimum);
+    CHECK(value >= minimum * (1.0 - 1e-9));
+  }
+}
+
+TEST_CASE("the duality gap is positive away from the saddle point", "[flow][identity]") {
+  // At psi0 with y = 0 the gap is exactly the total variation of psi0 over P(psi0) = 1; at any pair it is >= 0.
+  const Setup s({synthetic::circle(kCentre, 0.3, 60)}, 0.05, 20.0);
+  const std::vector<Vec2> zero(s.mesh.triangle_count(), Vec2{0.0, 0.0});
+  CHECK(relative_duality_gap(s.problem(), s.psi0, zero, 0.1) == Approx(1.0).epsilon(1e-12));
+  std::vector<Vec2> unit(s.mesh.triangle_count());
+  for (int t = 0; t < s.mesh.triangle_count(); ++t) unit[t] = {std::cos(0.7 * t), std::sin(0.7 * t)};
+  CHECK(relative_duality_gap(s.problem(), s.psi0, unit, 0.1) >= 0.0);
 }

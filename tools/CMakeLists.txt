@@ -37,3 +37,8 @@ target_compile_options(bench_paper PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(bench_accuracy bench_accuracy.cpp)
 target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs)
 target_compile_options(bench_accuracy PRIVATE -Wall -Wextra -Wpedantic)
+
+# Issue 13: the adaptive loop against a uniform mesh at its finest size, to the solver's gap rule.
+add_executable(bench_convergence bench_convergence.cpp)
+target_link_libraries(bench_convergence PRIVATE curvesmooth_synthetic)
+target_compile_options(bench_convergence PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,6 +1,6 @@
 // Benchmark of the flow schemes on one fixed mesh (issue 2): the paper's explicit scheme at its
-// dt = 1e-6 and at the largest stable dt (found here by a search), the fast primal-dual scheme and the
-// lagged-diffusivity scheme, side by side, for a few lambdas.
+// dt = 1e-6 and at the largest stable dt (found here by a search), and the fast primal-dual scheme at the
+// product's gap tolerance and at 1e-8, side by side, for a few lambdas.
 // Prints steps, wall seconds (median of repeats), final energy, curve energy and time ratios.
 //
 //   bench_flow [H [LAMBDAS [REPEATS [STABLE_DT]]]]
@@ -98,43 +98,21 @@ int main(int argc, char** argv) {
               mesh.vertex_count(), mesh.triangle_count(), h_min);
 
   if (std::getenv("BENCH_PD_SWEEP")) {
+    // Step ratio of the primal-dual method: steps and seconds to each gap tolerance.
     for (double lambda_value : lambdas) {
       const std::vector<double> lambda(mesh.vertex_count(), lambda_value);
       const FlowProblem problem{mesh, psi0, lambda, 1e-6};
-      {
-        FlowSettings s;
-        s.tol = 0;
-        s.max_steps = 6400;
-        std::vector<double> phi = psi0;
-        const FlowResult r = solve_primal_dual(problem, phi, s, {});
-        FlowSettings e;
-        e.scheme = Scheme::Paper;
-        e.max_steps = 6400;
-        e.tol = 0;
-        e.reinit_every = 0;
-        std::vector<double> phi_e = psi0;
-        const FlowResult re = solve_explicit(problem, phi_e, e);
-        std::printf("per step: primal-dual %.4f ms, explicit %.4f ms\n", 1e3 * r.seconds / r.steps, 1e3 * re.seconds / re.steps);
-        std::printf("lambda=%g converged steps=%ld E=%.6f TV=%.6f curve=%.6f s=%.3f\n", lambda_value, r.steps, r.energy,
-                    total_variation_energy(mesh, phi, psi0, lambda, 1e-6), curve_energy(mesh, phi, psi0, lambda).total(),
-                    r.seconds);
-      }
-      for (double c : {0.02, 0.03, 0.05, 0.1}) {
-        for (int every : {5, 10, 20}) {
-         for (bool curve : {false, true}) {
+      for (double c : {0.005, 0.01, 0.02, 0.05, 0.1})
+        for (double tol : {1e-4, 1e-5, 1e-6}) {
           FlowSettings s;
+          s.gap_tol = tol;
           PrimalDualSettings pd;
           pd.step_ratio = c;
-          pd.check_every = every;
-          pd.steady_on_curve = curve;
           std::vector<double> phi = psi0;
           const FlowResult r = solve_primal_dual(problem, phi, s, pd);
-          std::printf("lambda=%g c=%g every=%d on=%s steps=%ld E=%.6f TV=%.6f curve=%.6f s=%.4f\n", lambda_value, c,
-                      every, curve ? "curve" : "TV", r.steps, r.energy, total_variation_energy(mesh, phi, psi0, lambda, 1e-6),
-                      curve_energy(mesh, phi, psi0, lambda).total(), r.seconds);
-         }
+          std::printf("lambda=%g c=%g gap_tol=%g steps=%ld gap=%.2e curve=%.6f s=%.4f\n", lambda_value, c, tol, r.steps,
+                      r.gap, curve_energy(mesh, phi, psi0, lambda).total(), r.seconds);
         }
-      }
     }
     return 0;
   }
@@ -148,16 +126,9 @@ int main(int argc, char** argv) {
     FlowSettings fast;
     fast.scheme = Scheme::Fast;
     runs.push_back(run("fast: primal-dual", problem, with(fast), repeats));
-    runs.push_back(run("primal-dual, curve test", problem,
-                       [](const FlowProblem& p, std::vector<double>& phi) {
-                         PrimalDualSettings curve;
-                         curve.steady_on_curve = true;
-                         return solve_primal_dual(p, phi, {}, curve);
-                       },
-                       repeats));
-    runs.push_back(run("lagged diffusivity", problem,
-                       [](const FlowProblem& p, std::vector<double>& phi) { return solve_lagged(p, phi, {}); },
-                       1));  // one run: it is slow, and not the default
+    FlowSettings tight = fast;
+    tight.gap_tol = 1e-8;
+    runs.push_back(run("primal-dual, gap 1e-8", problem, with(tight), 1));
     FlowSettings paper;
     paper.scheme = Scheme::Paper;
     const Run reference = run("paper, dt=1e-6", problem, with(paper), 1);

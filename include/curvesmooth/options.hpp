@@ -36,7 +36,9 @@ struct Options {
   double paper_dt = 1e-6;        // forward-Euler step of Scheme::Paper
   int reinit_every = 1000;       // Scheme::Paper: re-initialize phi to a signed distance every N steps (0 = never)
   double steady_window = 0.0;    // pseudo-time window of the steady-state test; 0 = automatic
-  double steady_tol = 1e-4;      // steady when the relative energy change over one window is below this
+  double steady_tol = 1e-4;      // Scheme::Paper: steady when the relative energy change over one window is below this
+  double gap_tol = 1e-5;         // Scheme::Fast: stop when the duality gap, a bound on the distance to the minimum,
+                                 // is below this fraction of the functional (docs/SPEC.md, "Duality gap")
   long max_steps = 2000000;      // step cap of one solve
 
   // --- mesh ---

@@ -24,7 +24,9 @@ struct CycleStats {
   double energy = 0.0;         // E(phi) at the end of the solve
   long steps = 0;              // solver steps
   double pseudo_time = 0.0;    // pseudo-time reached
-  bool steady = false;         // the steady-state test passed (false = step cap)
+  bool steady = false;         // the solver's stopping rule was met (false = step cap)
+  double gap = 0.0;            // primal-dual solver: final duality gap over the functional, a bound on the
+                               // relative distance to the minimum (0 for the paper's scheme)
   double solve_seconds = 0.0;
   double remesh_seconds = 0.0; // building this cycle's mesh (sizing, refinement, transfer)
 };

@@ -73,9 +73,10 @@ FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, 
   return result;
 }
 
-FlowResult solve_flow(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings) {
+FlowResult solve_flow(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings,
+                      std::vector<Vec2>* dual) {
   if (settings.scheme == Scheme::Paper) return solve_explicit(problem, phi, settings);
-  return solve_primal_dual(problem, phi, settings);
+  return solve_primal_dual(problem, phi, settings, {}, dual);
 }
 
 }  // namespace curvesmooth

@@ -22,7 +22,8 @@ struct FlowSettings {
   int reinit_every = 1000;    // Scheme::Paper re-initialization period in steps (0 = never)
   double fast_dt = 0.0;       // solve_lagged's pseudo-time step; 0 = automatic (see lagged_flow.cpp)
   double window = 0.0;        // steady-state window in pseudo-time; 0 = automatic (steady_window())
-  double tol = 1e-4;          // steady when |E(t) - E(t - window)| / E(t) < tol
+  double tol = 1e-4;          // Scheme::Paper: steady when |E(t) - E(t - window)| / E(t) < tol
+  double gap_tol = 1e-5;      // Scheme::Fast: stop when the duality gap is below gap_tol times the functional
   long max_steps = 2000000;
 };
 
@@ -33,6 +34,7 @@ struct FlowResult {
   double energy = 0.0;  // the paper's E(phi) at the end
   double seconds = 0.0;
   bool steady = false;  // false: stopped at the step cap
+  double gap = 0.0;     // primal-dual scheme: the last duality gap relative to the functional (0 for the others)
 };
 
 /// Default steady-state window: the time the curvature flow takes to move a curve by the critical
@@ -41,7 +43,10 @@ double steady_window(double lambda_max, double paper_dt);
 
 /// Evolves phi (per vertex, in place) to a steady state of the flow of SPEC.md section 2.
 /// \throw SolverError when the linear solve fails or phi becomes non-finite.
-FlowResult solve_flow(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings);
+/// `dual`: the primal-dual scheme's per-triangle dual variable, in (warm start) and out (see
+/// solve_primal_dual); ignored by the paper's scheme.
+FlowResult solve_flow(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings,
+                      std::vector<Vec2>* dual = nullptr);
 
 /// The paper's explicit scheme (SPEC.md section 3); same contract as solve_flow.
 FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings);

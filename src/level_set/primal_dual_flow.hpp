@@ -5,25 +5,34 @@
 
 namespace curvesmooth {
 
-/// Knobs of the primal-dual solver; the defaults are the measured best (BENCHMARKS.md, issue 2).
+/// Knobs of the primal-dual solver; the defaults are the measured best (BENCHMARKS.md, "Stopping rule").
 struct PrimalDualSettings {
   double step_ratio = 0.02;  // primal steps are multiplied by this, dual steps divided (tau * sigma fixed)
-  int check_every = 10;     // iterations between two steady-state checkpoints
-  // false: the checkpoints compare the TV-L1 functional, so energy() is converged too (the adaptive loop
-  // compares energy() across passes); true: curve_energy() (the zero level set alone), 2 to 12 times fewer
-  // iterations: what still moves then is phi's flat top inside radius 2/lambda, far from the curve.
-  bool steady_on_curve = false;
+  int check_every = 10;      // iterations between two evaluations of the duality gap
+  // Half-width of the box |phi - psi0| <= box_factor * 2 / lambda_min the iterate is kept in. The continuum
+  // minimizer lies inside the box with factor 1 (docs/SPEC.md section 4, "Duality gap"); 2 leaves room for
+  // the discretization, and the gap is a rigorous bound for the boxed problem.
+  double box_factor = 2.0;
 };
 
 /// Minimizes the convex lumped TV-L1 functional that the flow of SPEC.md section 2 descends,
-///   sum over T of |T| |grad phi|_T + sum over i of |C_i| lambda_i |phi_i - psi0_i|
+///   P(phi) = sum over T of |T| |grad phi|_T + sum over i of |C_i| lambda_i |phi_i - psi0_i|
 /// (per triangle T, per vertex i), with the diagonally preconditioned primal-dual method of Pock and
-/// Chambolle (ICCV 2011). eps is not needed by the iteration (the dual projection handles |grad phi| = 0);
-/// the reported energy is the paper's E(phi). Steps are iterations; pseudo_time stays 0 (no time step).
-/// Steady when the relative change of the curve energy (or of the functional) between checkpoints
-/// `check_every` iterations apart is below settings.tol on two checkpoints in a row.
+/// Chambolle (ICCV 2011), over the box |phi_i - psi0_i| <= B (see PrimalDualSettings::box_factor).
+/// Stops when the duality gap P(phi) - D(y), an upper bound of P(phi) - min P, is at most
+/// settings.gap_tol * P(phi) (result.steady = true), or at settings.max_steps; result.gap is the last gap
+/// relative to P(phi). The reported energy is the paper's E(phi). Steps are iterations; pseudo_time stays 0.
 /// \throw SolverError when phi becomes non-finite.
+/// `dual`, when given, is the per-triangle dual variable y: the start when it has one entry per triangle (a warm
+/// start carried from a previous mesh), else the regularized normal of phi; the final y on return.
 FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings,
-                             const PrimalDualSettings& primal_dual = {});
+                             const PrimalDualSettings& primal_dual = {}, std::vector<Vec2>* dual = nullptr);
+
+/// The duality gap of the boxed lumped TV-L1 problem at the pair (phi, y), relative to P(phi):
+/// (P(phi) - D(y)) / P(phi) with D(y) = sum_i [q_i psi0_i - B max(0, |q_i| - |C_i| lambda_i)], q = K^T y,
+/// (K^T y)_i = sum over T at i of |T| y_T . grad(hat_i)_T. y is per triangle with |y_T| <= 1.
+/// Exposed for tests: it is >= 0 for every feasible pair and 0 only at a saddle point.
+double relative_duality_gap(const FlowProblem& problem, const std::vector<double>& phi, const std::vector<Vec2>& y,
+                            double box);
 
 }  // namespace curvesmooth

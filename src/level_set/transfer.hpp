@@ -11,4 +11,9 @@ namespace curvesmooth {
 std::vector<double> transfer_p1(const FlatMesh& old_mesh, const std::vector<double>& old_values,
                                 const std::vector<Vec2>& points);
 
+/// Per-triangle values of an old mesh carried to a new mesh: each new triangle takes the value of the old
+/// triangle that contains its centroid (piecewise-constant fields such as the solver's dual variable).
+std::vector<Vec2> transfer_per_triangle(const FlatMesh& old_mesh, const std::vector<Vec2>& old_values,
+                                        const FlatMesh& new_mesh);
+
 }  // namespace curvesmooth

@@ -2,19 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace curvesmooth {
 
 double halve_sizes_in_band(std::vector<double>& size, const std::vector<double>& phi, double band_factor,
                            double min_size) {
-  double finest = std::numeric_limits<double>::infinity();
+  double coarsest = 0.0;
   for (std::size_t i = 0; i < size.size(); ++i) {
     if (std::abs(phi[i]) >= band_factor * size[i]) continue;
-    finest = std::min(finest, size[i]);
+    coarsest = std::max(coarsest, size[i]);
     size[i] = std::min(size[i], std::max(0.5 * size[i], min_size));
   }
-  return finest;
+  return coarsest;
 }
 
 void limit_gradation(const FlatMesh& mesh, std::vector<double>& size, double gradation) {
