@@ -54,7 +54,6 @@ add_library(curvesmooth
   src/level_set/energy.cpp
   src/level_set/zero_contour.cpp
   src/level_set/explicit_flow.cpp
-  src/level_set/lagged_flow.cpp
   src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
   src/level_set/polish.cpp

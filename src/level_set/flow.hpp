@@ -20,7 +20,6 @@ struct FlowSettings {
   Scheme scheme = Scheme::Fast;
   double paper_dt = 1e-6;     // Scheme::Paper forward-Euler step
   int reinit_every = 1000;    // Scheme::Paper re-initialization period in steps (0 = never)
-  double fast_dt = 0.0;       // solve_lagged's pseudo-time step; 0 = automatic (see lagged_flow.cpp)
   double window = 0.0;        // steady-state window in pseudo-time; 0 = automatic (steady_window())
   double tol = 1e-4;          // Scheme::Paper: steady when |E(t) - E(t - window)| / E(t) < tol
   double gap_tol = 1e-5;      // Scheme::Fast: stop when the duality gap is below gap_tol times the functional
@@ -50,9 +49,6 @@ FlowResult solve_flow(const FlowProblem& problem, std::vector<double>& phi, cons
 
 /// The paper's explicit scheme (SPEC.md section 3); same contract as solve_flow.
 FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings);
-
-/// Semi-implicit lagged-diffusivity scheme with IRLS fidelity; same contract as solve_flow.
-FlowResult solve_lagged(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings);
 
 /// Replaces phi by the signed distance to its own zero level set, keeping the sign of phi.
 void reinitialize(const FlatMesh& mesh, std::vector<double>& phi);

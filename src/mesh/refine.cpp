@@ -119,65 +119,10 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
   return static_cast<int>(doomed.size());
 }
 
-// Moves each interior vertex part of the way to the centroid of its neighbours (Laplacian smoothing),
-// a move Delaunay keeps valid; side vertices stay where they are.
-int smooth_points(Delaunay& triangulation, const Side& side, int iterations) {
-  if (iterations <= 0) return 0;  // the default: skip the pass that collects the changed vertices
-  // Only where the mesh changed: new vertices (psi0 unknown) and their neighbours. The rest was
-  // smoothed when it was made, and moving it again would cost a full pass and new psi0 values.
-  std::vector<VertexHandle> active;
-  {
-    int index = 0;
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-      v->info().index = index++;
-    std::vector<char> chosen(index, 0);
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
-      if (!std::isnan(v->info().psi0)) continue;
-      auto circulator = triangulation.incident_vertices(v), done = circulator;
-      chosen[v->info().index] = 1;
-      do {
-        if (!triangulation.is_infinite(circulator)) chosen[circulator->info().index] = 1;
-      } while (++circulator != done);
-    }
-    for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-      if (chosen[v->info().index] && !side.on_boundary(v->point())) active.push_back(v);
-  }
-  int moves = 0;
-  for (int iteration = 0; iteration < iterations; ++iteration) {
-    std::vector<std::pair<VertexHandle, CgalPoint>> targets;
-    for (VertexHandle v : active) {
-      double sx = 0.0, sy = 0.0, weight = 0.0;
-      auto circulator = triangulation.incident_vertices(v), done = circulator;
-      do {
-        if (triangulation.is_infinite(circulator)) continue;
-        // Weighting neighbours by 1/size keeps a graded mesh graded: fine neighbours pull harder.
-        const double w = 1.0 / circulator->info().size;
-        sx += w * circulator->point().x();
-        sy += w * circulator->point().y();
-        weight += w;
-      } while (++circulator != done);
-      if (weight <= 0.0) continue;
-      const double relax = 0.5;
-      const double x = v->point().x() + relax * (sx / weight - v->point().x());
-      const double y = v->point().y() + relax * (sy / weight - v->point().y());
-      if (x <= 0.0 || y <= 0.0 || x >= side.width || y >= side.height) continue;
-      targets.push_back({v, CgalPoint(x, y)});
-    }
-    for (auto& target : targets) {
-      const VertexHandle moved = triangulation.move_if_no_collision(target.first, target.second);
-      if (moved == target.first) {
-        moved->info().psi0 = std::numeric_limits<double>::quiet_NaN();
-        ++moves;
-      }
-    }
-  }
-  return moves;
-}
 
 }  // namespace
 
-RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height, int max_passes,
-                            int smoothing_iterations) {
+RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height, int max_passes) {
   const Side side{width, height};
   RefineStats stats;
   for (int pass = 0; pass < max_passes; ++pass) {
@@ -189,7 +134,6 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
     stats.removals += removals;
     if (removals == 0) break;
   }
-  stats.moves = smooth_points(triangulation, side, smoothing_iterations);
   return stats;
 }
 
