@@ -40,6 +40,7 @@ std::string stats_to_json(const Result& result) {
                       {"steps", cycle.steps},
                       {"pseudo_time", cycle.pseudo_time},
                       {"steady", cycle.steady},
+                      {"gap", cycle.gap},
                       {"solve_seconds", cycle.solve_seconds},
                       {"remesh_seconds", cycle.remesh_seconds}});
   }
