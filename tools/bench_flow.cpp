@@ -98,19 +98,19 @@ int main(int argc, char** argv) {
               mesh.vertex_count(), mesh.triangle_count(), h_min);
 
   if (std::getenv("BENCH_PD_SWEEP")) {
-    // Step ratio of the primal-dual method: steps and seconds to each gap tolerance.
+    // Step scale of the primal-dual method (c = scale / lambda): steps and seconds to each gap tolerance.
     for (double lambda_value : lambdas) {
       const std::vector<double> lambda(mesh.vertex_count(), lambda_value);
       const FlowProblem problem{mesh, psi0, lambda, 1e-6};
-      for (double c : {0.005, 0.01, 0.02, 0.05, 0.1})
+      for (double c : {0.25, 0.5, 1.0, 2.0})
         for (double tol : {1e-4, 1e-5, 1e-6}) {
           FlowSettings s;
           s.gap_tol = tol;
           PrimalDualSettings pd;
-          pd.step_ratio = c;
+          pd.step_scale = c;
           std::vector<double> phi = psi0;
           const FlowResult r = solve_primal_dual(problem, phi, s, pd);
-          std::printf("lambda=%g c=%g gap_tol=%g steps=%ld gap=%.2e curve=%.6f s=%.4f\n", lambda_value, c, tol, r.steps,
+          std::printf("lambda=%g scale=%g gap_tol=%g steps=%ld gap=%.2e curve=%.6f s=%.4f\n", lambda_value, c, tol, r.steps,
                       r.gap, curve_energy(mesh, phi, psi0, lambda).total(), r.seconds);
         }
     }

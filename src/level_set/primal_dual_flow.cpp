@@ -54,13 +54,15 @@ double relative_duality_gap(const FlowProblem& problem, const std::vector<double
 // K^T y at vertex i is sum over T at i of |T| y_T . grad(hat_i)_T, minus the curvature flux of SPEC.md
 // section 3 when y_T = n_T. Pock-Chambolle diagonal steps (alpha = 1) with a_Tk = |T| |grad(hat_k)_T|:
 // sigma_T = 1 / sum_k a_Tk, tau_i = 1 / sum_{T at i} a_Tk; then ||Sigma^1/2 K Tau^1/2|| <= 1 and the
-// iteration converges for any step_ratio c (tau -> c tau, sigma -> sigma / c).
+// iteration converges for any c > 0 (tau -> c tau, sigma -> sigma / c). K^T y is O(|T| |grad hat|), so a primal
+// step moves phi by about c (normalized length): c = step_scale / lambda_max matches the step to the distance
+// phi must travel, at most 2 / lambda (docs/SPEC.md, "Duality gap").
 FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings,
                              const PrimalDualSettings& primal_dual, std::vector<Vec2>* dual) {
   const auto start = std::chrono::steady_clock::now();
   const FlatMesh& mesh = problem.mesh;
   const int n = mesh.vertex_count(), triangles = mesh.triangle_count();
-  const double c = primal_dual.step_ratio;
+  const double c = primal_dual.step_scale / *std::max_element(problem.lambda.begin(), problem.lambda.end());
   const double box = box_half_width(problem.lambda, primal_dual.box_factor);
 
   // Per triangle, packed for the hot loop: vertices, the hat gradients pre-scaled by sigma_T |T| for

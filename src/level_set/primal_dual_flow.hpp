@@ -7,7 +7,10 @@ namespace curvesmooth {
 
 /// Knobs of the primal-dual solver; the defaults are the measured best (BENCHMARKS.md, "Stopping rule").
 struct PrimalDualSettings {
-  double step_ratio = 0.02;  // primal steps are multiplied by this, dual steps divided (tau * sigma fixed)
+  // Primal steps are multiplied by c = step_scale / lambda_max, dual steps divided (tau * sigma fixed): a primal
+  // step then moves phi by about step_scale / lambda, a fixed fraction of the 2 / lambda it may travel, at
+  // every lambda and image size. Measured best of 0.25 / 0.5 / 1 / 2 on four samples (BENCHMARKS.md).
+  double step_scale = 0.5;
   int check_every = 10;      // iterations between two evaluations of the duality gap
   // Half-width of the box |phi - psi0| <= box_factor * 2 / lambda_min the iterate is kept in. The continuum
   // minimizer lies inside the box with factor 1 (docs/SPEC.md section 4, "Duality gap"); 2 leaves room for
