@@ -90,6 +90,7 @@ const std::vector<std::pair<const char*, Setter>>& smoothing_keywords() {
        [](Options& o, const py::handle& v) { o.reinit_every = static_cast<int>(as_integer(v, "reinit_every")); }},
       {"steady_window", [](Options& o, const py::handle& v) { o.steady_window = as_number(v, "steady_window"); }},
       {"steady_tol", [](Options& o, const py::handle& v) { o.steady_tol = as_number(v, "steady_tol"); }},
+      {"gap_tol", [](Options& o, const py::handle& v) { o.gap_tol = as_number(v, "gap_tol"); }},
       {"max_steps", [](Options& o, const py::handle& v) { o.max_steps = as_integer(v, "max_steps"); }},
       {"band_factor", [](Options& o, const py::handle& v) { o.band_factor = as_number(v, "band_factor"); }},
       {"gradation", [](Options& o, const py::handle& v) { o.gradation = as_number(v, "gradation"); }},
@@ -121,7 +122,7 @@ std::string smoothing_keywords_doc() {
          "    h=" + number(d.h) + ", h0=" + number(d.h0) + "  uniform mesh size (0 = one pixel); the adaptive loop's first size (normalized)\n"
          "    min_size=" + number(d.min_size_px) + "  the adaptive mesh's smallest edge near the curve, pixels\n"
          "    scheme='" + (d.scheme == Scheme::Fast ? "fast" : "paper") + "'  'fast' (primal-dual) or 'paper' (the paper's explicit scheme, slow)\n"
-         "    eps, paper_dt, reinit_every, steady_window, steady_tol, max_steps, band_factor, gradation,\n"
+         "    eps, paper_dt, reinit_every, steady_window, steady_tol, gap_tol, max_steps, band_factor, gradation,\n"
          "    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp)\n";
 }
 
