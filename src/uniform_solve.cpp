@@ -17,6 +17,7 @@ FlowSettings flow_settings(const Options& options) {
   settings.tol = options.steady_tol;
   settings.gap_tol = options.gap_tol;
   settings.max_steps = options.max_steps;
+  settings.threads = options.threads;
   return settings;
 }
 

@@ -325,3 +325,23 @@ TEST_CASE("the duality gap is positive away from the saddle point", "[flow][iden
   for (int t = 0; t < s.mesh.triangle_count(); ++t) unit[t] = {std::cos(0.7 * t), std::sin(0.7 * t)};
   CHECK(relative_duality_gap(s.problem(), s.psi0, unit, 0.1) >= 0.0);
 }
+
+TEST_CASE("the primal-dual solver gives the same bits for every thread count", "[flow][determinism]") {
+  // Its per-vertex sums gather in a fixed order and the gap sums by fixed blocks, so the thread count changes
+  // neither phi nor the step at which the gap rule stops.
+  const Polyline noisy = synthetic::radial_noise(synthetic::circle(kCentre, 0.3, 60), kCentre, 0.03, 7);
+  const Setup s({noisy}, 0.01, 20.0);
+  std::vector<std::vector<double>> results;
+  std::vector<long> steps;
+  for (const int threads : {1, 2, 3}) {
+    FlowSettings settings = fast_settings();
+    settings.threads = threads;
+    std::vector<double> phi = s.psi0;
+    steps.push_back(solve_flow(s.problem(), phi, settings).steps);
+    results.push_back(phi);
+  }
+  CHECK(steps[0] == steps[1]);
+  CHECK(steps[0] == steps[2]);
+  CHECK(results[0] == results[1]);
+  CHECK(results[0] == results[2]);
+}

@@ -40,6 +40,9 @@ struct Options {
   double gap_tol = 1e-5;         // Scheme::Fast: stop when the duality gap, a bound on the distance to the minimum,
                                  // is below this fraction of the functional (docs/SPEC.md, "Duality gap")
   long max_steps = 2000000;      // step cap of one solve
+  int threads = 1;               // threads of the solver's loops; 0 = all cores. Results are the same bits for every
+                                 // value. 1 by default: on a loaded machine (other jobs, ctest -j) the solver's two
+                                 // barriers per step made 2 threads 4x slower than 1 (BENCHMARKS.md, "Threads")
 
   // --- mesh ---
   MeshMode mesh = MeshMode::Adaptive;

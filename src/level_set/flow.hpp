@@ -24,6 +24,7 @@ struct FlowSettings {
   double tol = 1e-4;          // Scheme::Paper: steady when |E(t) - E(t - window)| / E(t) < tol
   double gap_tol = 1e-5;      // Scheme::Fast: stop when the duality gap is below gap_tol times the functional
   long max_steps = 2000000;
+  int threads = 1;            // Scheme::Fast: threads of the solver's loops; 0 = all (results are the same bits)
 };
 
 /// How one solve ended.

@@ -8,9 +8,13 @@
 #include <chrono>
 #include <cmath>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
+
+constexpr int kSumBlock = 4096;  // elements per partial sum of the gap (fixed, so sums do not depend on threads)
 
 // The box half-width B: box_factor times the continuum bound 2 / lambda_min on |phi* - psi0|.
 double box_half_width(const std::vector<double>& lambda, double box_factor) {
@@ -64,24 +68,25 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const int n = mesh.vertex_count(), triangles = mesh.triangle_count();
   const double c = primal_dual.step_scale / *std::max_element(problem.lambda.begin(), problem.lambda.end());
   const double box = box_half_width(problem.lambda, primal_dual.box_factor);
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 
-  // Per triangle, packed for the hot loop: vertices, the hat gradients pre-scaled by sigma_T |T| for
-  // the dual step and by |T| for K^T y, and the dual variable y_T.
-  struct Packed {
+  // Per triangle, for the dual step: vertices and the hat gradients pre-scaled by sigma_T |T|, and |T|
+  // grad(hat_k)_T for the TV term of the gap.
+  struct DualStep {
     int v[3];
     double sx[3], sy[3];  // sigma_T |T| grad(hat_k)_T
     double ax[3], ay[3];  // |T| grad(hat_k)_T
   };
-  std::vector<Packed> packed(triangles);
+  std::vector<DualStep> dual_step(triangles);
   std::vector<Vec2> y(triangles);
-  // Per vertex: tau_i, the shrink tau_i w_i, K^T y, and the over-relaxed phi_bar = 2 phi_new - phi_old.
-  std::vector<double> tau(n, 0.0), shrink(n), kty(n), phi_bar(n);
+  // Per vertex: tau_i, the shrink tau_i w_i, and the over-relaxed phi_bar = 2 phi_new - phi_old.
+  std::vector<double> tau(n, 0.0), shrink(n), phi_bar(n), phi_checked(n);
   for (int i = 0; i < n; ++i) phi[i] = std::clamp(phi[i], problem.psi0[i] - box, problem.psi0[i] + box);
   phi_bar = phi;
   for (int t = 0; t < triangles; ++t) {
     const HatGradients& grad = mesh.grad_hat[t];
     const double sigma_area = 1.0 / (c * (norm(grad[0]) + norm(grad[1]) + norm(grad[2])));
-    Packed& p = packed[t];
+    DualStep& p = dual_step[t];
     for (int k = 0; k < 3; ++k) {
       p.v[k] = mesh.triangle[t][k];
       p.sx[k] = sigma_area * grad[k].x, p.sy[k] = sigma_area * grad[k].y;
@@ -101,44 +106,93 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     tau[i] = c / tau[i];
     shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
   }
+  // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, in triangle order), so that
+  // the per-vertex loop runs in parallel with no races and sums in the same order for every thread count.
+  struct Incidence {
+    int triangle;
+    double ax, ay;  // |T| grad(hat_i)_T
+  };
+  std::vector<int> first(n + 1, 0);
+  for (const DualStep& p : dual_step)
+    for (int k = 0; k < 3; ++k) ++first[p.v[k] + 1];
+  for (int i = 0; i < n; ++i) first[i + 1] += first[i];
+  std::vector<Incidence> incidence(first[n]);
+  {
+    std::vector<int> next(first.begin(), first.end() - 1);
+    for (int t = 0; t < triangles; ++t)
+      for (int k = 0; k < 3; ++k) incidence[next[dual_step[t].v[k]]++] = {t, dual_step[t].ax[k], dual_step[t].ay[k]};
+  }
+  // The gap's sums, by fixed blocks summed in block order: the same bits for every thread count.
+  const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
+  std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks);
 
   FlowResult result;
   result.gap = 1.0;
   while (result.steps < settings.max_steps) {
-    // Dual ascent with projection onto the unit ball, then its contribution to K^T y, in one pass.
-    std::fill(kty.begin(), kty.end(), 0.0);
-    for (int t = 0; t < triangles; ++t) {
-      const Packed& p = packed[t];
-      const double f0 = phi_bar[p.v[0]], f1 = phi_bar[p.v[1]], f2 = phi_bar[p.v[2]];
-      double qx = y[t].x + f0 * p.sx[0] + f1 * p.sx[1] + f2 * p.sx[2];
-      double qy = y[t].y + f0 * p.sy[0] + f1 * p.sy[1] + f2 * p.sy[2];
-      const double length2 = qx * qx + qy * qy;
-      if (length2 > 1.0) {
-        const double inverse = 1.0 / std::sqrt(length2);
-        qx *= inverse, qy *= inverse;
+    const bool check = result.steps % primal_dual.check_every == 0;
+    // Dual ascent with projection onto the unit ball; on a check, the TV term of P(phi) too.
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (int block = 0; block < triangle_blocks; ++block) {
+      double variation = 0.0;
+      for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t) {
+        const DualStep& p = dual_step[t];
+        const double f0 = phi_bar[p.v[0]], f1 = phi_bar[p.v[1]], f2 = phi_bar[p.v[2]];
+        double qx = y[t].x + f0 * p.sx[0] + f1 * p.sx[1] + f2 * p.sx[2];
+        double qy = y[t].y + f0 * p.sy[0] + f1 * p.sy[1] + f2 * p.sy[2];
+        const double length2 = qx * qx + qy * qy;
+        if (length2 > 1.0) {
+          const double inverse = 1.0 / std::sqrt(length2);
+          qx *= inverse, qy *= inverse;
+        }
+        y[t] = {qx, qy};
+        if (check) {
+          const double gx = phi[p.v[0]] * p.ax[0] + phi[p.v[1]] * p.ax[1] + phi[p.v[2]] * p.ax[2];
+          const double gy = phi[p.v[0]] * p.ay[0] + phi[p.v[1]] * p.ay[1] + phi[p.v[2]] * p.ay[2];
+          variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
+        }
       }
-      y[t] = {qx, qy};
-      for (int k = 0; k < 3; ++k) kty[p.v[k]] += qx * p.ax[k] + qy * p.ay[k];
+      variation_sum[block] = variation;
     }
-    // The duality gap of the pair (phi, y) before the primal step: kty is K^T y of this y.
-    if (result.steps % primal_dual.check_every == 0) {
-      const GapTerms terms = gap_terms(problem, phi, kty, box);
-      if (!std::isfinite(terms.primal)) throw SolverError("primal-dual solver produced non-finite values");
-      result.gap = (terms.primal - terms.dual) / std::max(terms.primal, 1e-300);
+    // Per vertex: q = K^T y; on a check, the fidelity and dual terms of the gap at the current phi (kept in
+    // phi_checked); then the primal descent and the prox of tau_i w_i |. - psi0_i| on the box (a shrink toward
+    // psi0, then a clamp).
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (int block = 0; block < vertex_blocks; ++block) {
+      double fidelity = 0.0, dual_value = 0.0;
+      for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) {
+        double q = 0.0;
+        for (int e = first[i]; e < first[i + 1]; ++e) {
+          const Incidence& at = incidence[e];
+          q += y[at.triangle].x * at.ax + y[at.triangle].y * at.ay;
+        }
+        const double old = phi[i], psi0 = problem.psi0[i];
+        if (check) {
+          const double w = mesh.dual_area[i] * problem.lambda[i];
+          fidelity += w * std::abs(old - psi0);
+          dual_value += q * psi0 - box * std::max(0.0, std::abs(q) - w);
+          phi_checked[i] = old;
+        }
+        const double moved = old - tau[i] * q - psi0;
+        const double residual = moved > shrink[i] ? moved - shrink[i] : (moved < -shrink[i] ? moved + shrink[i] : 0.0);
+        phi[i] = psi0 + std::clamp(residual, -box, box);
+        phi_bar[i] = 2.0 * phi[i] - old;
+      }
+      fidelity_sum[block] = fidelity, dual_sum[block] = dual_value;
+    }
+    ++result.steps;
+    if (check) {
+      double primal = 0.0, dual_total = 0.0;
+      for (double v : variation_sum) primal += v;
+      for (double v : fidelity_sum) primal += v;
+      for (double v : dual_sum) dual_total += v;
+      if (!std::isfinite(primal)) throw SolverError("primal-dual solver produced non-finite values");
+      result.gap = (primal - dual_total) / std::max(primal, 1e-300);
       if (result.gap <= settings.gap_tol) {
+        phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
         result.steady = true;
         break;
       }
     }
-    // Primal descent and the prox of tau_i w_i |. - psi0_i| on the box: a shrink toward psi0, then a clamp.
-    for (int i = 0; i < n; ++i) {
-      const double old = phi[i];
-      const double moved = old - tau[i] * kty[i] - problem.psi0[i];
-      const double residual = moved > shrink[i] ? moved - shrink[i] : (moved < -shrink[i] ? moved + shrink[i] : 0.0);
-      phi[i] = problem.psi0[i] + std::clamp(residual, -box, box);
-      phi_bar[i] = 2.0 * phi[i] - old;
-    }
-    ++result.steps;
   }
   if (dual) *dual = std::move(y);
   result.energy = energy(mesh, phi, problem.psi0, problem.lambda).total();
