@@ -39,6 +39,7 @@ void validate(const Options& o) {
           "in [0, 64] (0 = no polish)", o.polish_px);
   require(std::isfinite(o.data_sigma_px) && o.data_sigma_px >= 0.0 && o.data_sigma_px <= 16.0, "data_sigma_px",
           "in [0, 16] (0 = the raw mask)", o.data_sigma_px);
+  require(o.max_pixels > 0, "max_pixels", "> 0", static_cast<double>(o.max_pixels));
 }
 
 double effective_lambda(const Options& options, int width, int height) {

@@ -10,6 +10,7 @@
 #include "level_set/zero_contour.hpp"
 #include "level_set_solver.hpp"
 #include "mesh/triangle_locator.hpp"
+#include "pixel_budget.hpp"
 #include "render/diagonal_contacts.hpp"
 #include "render/rasterize_mesh.hpp"
 
@@ -101,6 +102,7 @@ Result transposed(Result result) {
 Result smooth(const cv::Mat& mask, const Options& options) {
   validate(options);
   if (mask.empty()) throw InvalidInput("mask is empty");
+  check_pixel_budget(options, mask.cols, mask.rows);
   if (mask.channels() != 1 || (mask.depth() != CV_8U && mask.depth() != CV_16U))
     throw InvalidInput("mask must be single-channel 8- or 16-bit unsigned, got " + std::to_string(mask.channels()) +
                        " channel(s) of depth " + std::to_string(mask.depth()));
@@ -123,6 +125,7 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
   validate(options);
   if (width <= 0 || height <= 0)
     throw InvalidInput("image size must be positive, got " + std::to_string(width) + " x " + std::to_string(height));
+  check_pixel_budget(options, width, height);  // the raster is width x height (100000^2 threw cv::Exception)
   std::vector<Polyline> curves;
   for (const Ring& ring : rings) {
     if (ring.size() < 3) throw InvalidInput("a closed curve needs at least 3 points, got " + std::to_string(ring.size()));

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -159,6 +160,12 @@ TEST_CASE("bad usage and bad values exit 2 with one line naming the problem", "[
       {"in.png -o out.png --h 0", "--h"},
       {"in.png -o out.png --min-size 0", "--min-size"},
       {"in.png -o out.png --min-size nan", "--min-size"},
+      {"in.png -o out.png --min-size 0.09", "--min-size"},   // issue 18: 1e-300 ran for 97 s
+      {"in.png -o out.png --min-size 1e-300", "--min-size"},
+      {"in.png -o out.jpg", "lossy"},                        // issue 18: 16 grey levels in a mask
+      {"in.png -o out.JPEG", "lossy"},
+      {"in.png -o out.webp", "lossy"},
+      {"in.png -o out.jp2", "lossy"},
       {"in.png -o out.png --polish -1", "--polish"},
       {"in.png -o out.png --polish 100", "--polish"},
       {"in.png -o out.png --model tvl2", "--model"},
@@ -511,4 +518,98 @@ TEST_CASE("a folder run gives each file the same bytes as a run on that file alo
     CHECK(read_text(fs::path(folder / "out") / (std::string(name) + ".png")) == mask);
     CHECK(read_text(fs::path(folder / "contours") / (std::string(name) + ".contours.json")) == contours);
   }
+}
+
+// --- hostile input (issue 18) ---
+
+TEST_CASE("--jobs beyond the machine's cores is clamped with one warning line", "[cli][reliability]") {
+  Folder folder("jobs");
+  cv::imwrite(folder / "in.png", disks_mask({24, 24}, {{12, 12, 7}}));
+  const Run run = folder.run("in.png -o out.png --jobs 100000" + kFast);  // crashed in libgomp (SIGSEGV)
+  CHECK(run.status == 0);
+  INFO(run.err);
+  REQUIRE(run.lines().size() == 1);
+  CHECK(run.lines()[0].rfind("curvesmooth: warning: --jobs 100000: ", 0) == 0);
+  CHECK(fs::exists(folder / "out.png"));
+}
+
+TEST_CASE("32-bit label ids are never clipped: TIFF keeps them, PNG is refused unless they fit 16 bits",
+          "[cli][labels][reliability]") {
+  Folder folder("labels32");
+  const int ids[] = {std::numeric_limits<int>::min(), -5, -1, 7, 100000, std::numeric_limits<int>::max()};
+  cv::Mat labels(40, 240, CV_32SC1, cv::Scalar(0));
+  for (int k = 0; k < 6; ++k) labels(cv::Rect(40 * k + 8, 8, 24, 24)).setTo(ids[k]);
+  REQUIRE(cv::imwrite(folder / "labels.tif", labels));
+  REQUIRE(cv::imread(folder / "labels.tif", cv::IMREAD_UNCHANGED).type() == CV_32SC1);
+
+  // PNG holds 16 bits: three of these ids used to become background and two merged, with exit 0.
+  const Run png = folder.run("labels.tif --labels -o out.png -q");
+  CHECK(png.status == 2);
+  check_one_error_line(png, "labels need 32-bit output: use .tif");
+  CHECK(!fs::exists(folder / "out.png"));
+
+  REQUIRE(folder.run("labels.tif --labels -o out.tif -q").status == 0);
+  const cv::Mat out = cv::imread(folder / "out.tif", cv::IMREAD_UNCHANGED);
+  REQUIRE(out.type() == CV_32SC1);
+  for (int id : ids) {
+    INFO(id);
+    CHECK(cv::countNonZero(out == id) > 400);  // a 24 px square at radius 4 keeps most of its 576 px
+  }
+
+  // Ids that fit 16 bits go into a 16-bit PNG unchanged.
+  cv::Mat small(40, 80, CV_32SC1, cv::Scalar(0));
+  small(cv::Rect(8, 8, 24, 24)).setTo(65535);
+  small(cv::Rect(48, 8, 24, 24)).setTo(300);
+  REQUIRE(cv::imwrite(folder / "small.tif", small));
+  REQUIRE(folder.run("small.tif --labels -o small.png -q").status == 0);
+  const cv::Mat small_out = cv::imread(folder / "small.png", cv::IMREAD_UNCHANGED);
+  REQUIRE(small_out.type() == CV_16UC1);
+  CHECK(cv::countNonZero(small_out == 65535) > 400);
+  CHECK(cv::countNonZero(small_out == 300) > 400);
+}
+
+TEST_CASE("non-finite pixels are left out of the threshold, counted, and do not empty the mask",
+          "[cli][threshold][reliability]") {
+  Folder folder("nonfinite");
+  const float specials[] = {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::quiet_NaN()};
+  for (const float special : specials) {
+    INFO(special);
+    cv::Mat image(64, 64, CV_32FC1, cv::Scalar(0.1));
+    image(cv::Rect(16, 16, 32, 32)).setTo(0.9);
+    cv::randn(image(cv::Rect(0, 0, 64, 8)), 0.1, 0.01);  // grey levels: Otsu decides, not the two-valued rule
+    image.at<float>(3, 60) = special;
+    image.at<float>(30, 30) = special;  // inside the square: background, as a pinhole
+    REQUIRE(cv::imwrite(folder / "float.tif", image));
+    const Run run = folder.run("float.tif -o out.png --stats s.json" + kFast);
+    REQUIRE(run.status == 0);
+    REQUIRE(run.lines().size() == 1);
+    CHECK(run.lines()[0].find("warning: float.tif: 2 non-finite pixels") != std::string::npos);
+    const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+    CHECK(std::abs(cv::countNonZero(out) - 32 * 32) < 80);  // one +inf used to leave 0 foreground pixels
+    const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
+    CHECK(stats["non_finite_pixels"] == 2);
+    CHECK(stats["foreground_pixels_in"] == 32 * 32 - 1);
+  }
+}
+
+TEST_CASE("unwritable outputs are found before the input is read, and a symlink loop is named as one",
+          "[cli][status][reliability]") {
+  Folder folder("outputs");
+  std::ofstream(folder / "corrupt.png") << "not an image";
+  fs::create_directories(folder / "taken");
+  // Before, the stats folder was found only after the smoothing (exit 4 after the work); a corrupt
+  // input shows the order: had the input been read first, the status would be 3.
+  const Run stats = folder.run("corrupt.png -o out.png --stats taken");
+  CHECK(stats.status == 4);
+  check_one_error_line(stats, "--stats taken: cannot write: is a folder");
+
+  fs::create_symlink("loop.png", folder.path() / "loop.png");
+  const Run input = folder.run("loop.png -o out.png");
+  CHECK(input.status == 3);
+  check_one_error_line(input, "loop.png: cannot read: Too many levels of symbolic links");
+  const Run output = folder.run("corrupt.png -o loop.png");
+  CHECK(output.status == 4);
+  check_one_error_line(output, "loop.png: cannot write: Too many levels of symbolic links");
+  CHECK(folder.files() == std::vector<std::string>{"corrupt.png", "loop.png", "taken"});
 }

@@ -57,6 +57,11 @@ void print_error(const std::string& message) {
   std::cerr << "curvesmooth: error: " << message << "\n";
 }
 
+void print_warning(const std::string& message) {
+  const std::lock_guard<std::mutex> lock(output_mutex);
+  std::cerr << "curvesmooth: warning: " << message << "\n";
+}
+
 void print_note(const std::string& message) {
   const std::lock_guard<std::mutex> lock(output_mutex);
   std::cerr << "curvesmooth: " << message << "\n";
@@ -104,6 +109,9 @@ struct Outcome {
 cv::Mat read_image(const std::string& name) {
   std::error_code error;
   const fs::file_status status = fs::status(name, error);
+  // fs::status reports a symlink loop or a forbidden folder as an error, not as "not found".
+  if (error && error != std::errc::no_such_file_or_directory)
+    throw Failure{kBadInput, name + ": cannot read: " + error.message()};
   if (!fs::exists(status)) throw Failure{kBadInput, name + ": no such file"};
   if (fs::is_directory(status)) throw Failure{kBadInput, name + ": is a folder, not an image"};
   std::ifstream in(name, std::ios::binary);
@@ -156,11 +164,45 @@ bool is_two_valued(const cv::Mat& image) {
   return cv::countNonZero(image == lo) + cv::countNonZero(image == hi) == static_cast<int>(image.total());
 }
 
+// Whether the format of `path` writes and reads back a single-channel image of `depth` unchanged.
+// Asked of OpenCV itself (a 1 x 1 round trip), since which depths its writers keep is not public.
+bool format_keeps(const fs::path& path, int depth) {
+  const double value = depth == CV_8U ? 200 : depth == CV_16U ? 40000 : -70000;
+  const cv::Mat probe(1, 1, CV_MAKETYPE(depth, 1), cv::Scalar(value));
+  try {
+    std::vector<unsigned char> bytes;
+    if (!cv::imencode(lower(path.extension().string()), probe, bytes)) return false;
+    const cv::Mat back = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    return back.type() == probe.type() && cv::norm(back, probe, cv::NORM_INF) == 0.0;
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
+// The depth the label image is written in: the input's when the output format keeps it, else a
+// narrower one the format keeps that holds every id. Never a silent clip: PNG used to turn 32-bit
+// ids into 8-bit ones, merging labels (issue 18). Checked before the smoothing.
+int label_output_depth(const Job& job, const cv::Mat& labels) {
+  const int depth = labels.depth();
+  if (format_keeps(job.output, depth)) return depth;
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(labels, &lo, &hi);
+  for (const int narrower : {CV_16U, CV_8U}) {
+    const double top = narrower == CV_8U ? 255.0 : 65535.0;
+    if (narrower < depth && lo >= 0.0 && hi <= top && format_keeps(job.output, narrower)) return narrower;
+  }
+  throw Failure{kBadUsage, job.output.string() + ": labels need " + (depth == CV_32S ? "32" : "16") +
+                               "-bit output: use .tif (ids " + std::to_string(static_cast<long long>(lo)) + " to " +
+                               std::to_string(static_cast<long long>(hi)) + " do not fit " +
+                               lower(job.output.extension().string()) + ")"};
+}
+
 // Label mode (--labels, issue 7): each label smoothed on its own and reassembled as a partition.
 Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image) {
   const int depth = image.depth();
   if (image.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
     throw Failure{kBadInput, job.input + ": --labels needs a single-channel 8-, 16- or 32-bit integer label image"};
+  const int output_depth = label_output_depth(job, image);
   curvesmooth::LabelOptions options;
   options.smoothing = settings.options;
   options.background_label = settings.background_label;
@@ -175,7 +217,9 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
     throw Failure{kFailed, job.input + ": smoothing failed: " + e.what()};
   }
   std::vector<curvesmooth::PendingFile> files;
-  files.push_back({job.output.string(), encode_png_or_other(job.output, result.labels)});
+  cv::Mat labels_out = result.labels;
+  if (output_depth != labels_out.depth()) labels_out.convertTo(labels_out, output_depth);  // every id fits
+  files.push_back({job.output.string(), encode_png_or_other(job.output, labels_out)});
   if (!job.overlay.empty()) {
     curvesmooth::OverlayStyle style;
     style.scale = settings.overlay_scale;
@@ -220,6 +264,10 @@ Outcome run_job(const Job& job, const Settings& settings) {
   try {
     const cv::Mat image = read_image(job.input);
     if (settings.labels) return run_label_job(job, settings, image);
+    const int non_finite = curvesmooth::count_non_finite(image);
+    if (non_finite > 0)
+      print_warning(job.input + ": " + std::to_string(non_finite) +
+                    " non-finite pixels (NaN or inf): left out of the threshold, taken as background");
     cv::Mat mask;
     try {
       mask = curvesmooth::threshold_image(image, settings.threshold);
@@ -257,6 +305,7 @@ Outcome run_job(const Job& job, const Settings& settings) {
       stats["invert"] = settings.threshold.invert;
       stats["simplify_px"] = settings.simplify_px;
       stats["contour_vertices"] = vertex_count(result.contours);
+      stats["non_finite_pixels"] = non_finite;
       stats["foreground_pixels_in"] = cv::countNonZero(mask);
       stats["foreground_pixels_out"] = cv::countNonZero(result.mask);
       // replace: a file name that is not UTF-8 must not make the statistics unwritable
@@ -290,10 +339,22 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw Failure{kBadUsage, message};
 }
 
+// Lossy codecs would turn a 0/255 mask into many grey levels (JPEG's 16 around every edge).
+bool is_lossy_name(const fs::path& path) {
+  static const char* const kLossy[] = {".jpg", ".jpeg", ".jpe", ".jp2", ".webp", ".hdr", ".pic", ".avif"};
+  const std::string extension = lower(path.extension().string());
+  return std::any_of(std::begin(kLossy), std::end(kLossy), [&](const char* e) { return extension == e; });
+}
+
 void check_image_output(const std::string& option, const fs::path& path) {
   require(!path.filename().empty(), option + " " + path.string() + ": needs a file name");
   require(cv::haveImageWriter(path.string()),
           option + " " + path.string() + ": unknown image type (use .png, .tif, .bmp, ...)");
+}
+
+void check_lossless(const std::string& option, const fs::path& path) {
+  require(!is_lossy_name(path), option + " " + path.string() + ": " + lower(path.extension().string()) +
+                                    " is lossy and would blur the mask (use .png or .tif)");
 }
 
 void check_parent_folder(const std::string& option, const fs::path& path) {
@@ -301,6 +362,21 @@ void check_parent_folder(const std::string& option, const fs::path& path) {
   const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   require(fs::is_directory(parent, error),
           option + " " + path.string() + ": folder " + parent.string() + " does not exist");
+}
+
+// What would make the final write fail, found before any work: the name taken by a folder, a
+// symlink loop, or a folder we may not write in. Exit 4, as the write itself would give.
+void check_writable(const std::string& option, const fs::path& path) {
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (error && error != std::errc::no_such_file_or_directory)
+    throw Failure{kFailed, option + " " + path.string() + ": cannot write: " + error.message()};
+  if (fs::is_directory(status))
+    throw Failure{kFailed, option + " " + path.string() + ": cannot write: is a folder"};
+  const fs::path parent = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (::access(parent.c_str(), W_OK) != 0)
+    throw Failure{kFailed, option + " " + path.string() + ": cannot write in " + parent.string() + ": " +
+                               std::strerror(errno)};
 }
 
 bool same_file(const fs::path& a, const fs::path& b) {
@@ -508,8 +584,9 @@ int run(int argc, char** argv) {
             "--radius " + number(radius) + ": must be a finite number > 0");
     require(app.count("--h") == 0 || (std::isfinite(h) && h > 0.0 && h <= 1.0),
             "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
-    require(std::isfinite(min_size) && min_size > 0.0 && min_size <= 64.0,
-            "--min-size " + number(min_size) + ": must be a number in (0, 64] (pixels)");
+    // Below 0.1 px the mesh grows like 1/PX without changing the mask (1e-300 ran for 97 s, issue 18).
+    require(std::isfinite(min_size) && min_size >= 0.1 && min_size <= 64.0,
+            "--min-size " + number(min_size) + ": must be a number in [0.1, 64] (pixels)");
     require(std::isfinite(polish) && polish >= 0.0 && polish <= 64.0,
             "--polish " + number(polish) + ": must be a number in [0, 64] (pixels)");
     require(model != "paper" || polish_option->count() == 0, "--polish needs --model polished");
@@ -548,7 +625,12 @@ int run(int argc, char** argv) {
     settings.threshold.blur_sigma_px = blur;
     settings.simplify_px = simplify;
     settings.overlay_scale = overlay_scale;
-    settings.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // More threads than cores gains nothing, and libgomp crashed on --jobs 100000 (issue 18).
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (jobs > cores)
+      print_warning("--jobs " + std::to_string(jobs) + ": this machine has " + std::to_string(cores) +
+                    " cores; using " + std::to_string(cores));
+    settings.jobs = jobs > 0 ? std::min(jobs, cores) : cores;
     settings.folder_contour_format = curvesmooth::contour_format_for("." + contours_format);
     try {
       curvesmooth::validate(settings.options);
@@ -570,6 +652,7 @@ int run(int argc, char** argv) {
       job.contours = contours;
       job.stats = stats;
       check_image_output("-o", job.output);
+      check_lossless("-o", job.output);
       check_parent_folder("-o", job.output);
       if (!overlay.empty()) check_image_output("--overlay", job.overlay), check_parent_folder("--overlay", job.overlay);
       if (!contours.empty()) {
@@ -581,6 +664,10 @@ int run(int argc, char** argv) {
         check_parent_folder("--contours", job.contours);
       }
       if (!stats.empty()) check_parent_folder("--stats", job.stats);
+      check_writable("-o", job.output);
+      if (!overlay.empty()) check_writable("--overlay", job.overlay);
+      if (!contours.empty()) check_writable("--contours", job.contours);
+      if (!stats.empty()) check_writable("--stats", job.stats);
       // Every output is a different file, and none is the input.
       std::vector<std::pair<std::string, fs::path>> named{{"-o", job.output}};
       if (!overlay.empty()) named.emplace_back("--overlay", job.overlay);
@@ -611,7 +698,6 @@ int run(int argc, char** argv) {
     // thread when the pool is as large as the machine, so the two levels do not oversubscribe it.
     const auto start = std::chrono::steady_clock::now();
     const int workers = std::min<int>(settings.jobs, static_cast<int>(jobs_to_run.size()));
-    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const int threads_per_file = std::max(1, cores / workers);
     if (workers > 1) cv::setNumThreads(1);
     std::atomic<std::size_t> next{0};

@@ -63,6 +63,11 @@ struct Options {
                                // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
                                // (src/front/data_mask.cpp); 0 = the raw mask. Masks only: smooth_contours()
                                // takes its curves as they are
+
+  // --- limits ---
+  long long max_pixels = 256LL << 20;  // pixel budget: smooth(), smooth_contours() and smooth_labels() refuse an
+                                       // image with more than this width * height (256 Mpx = 16384^2: about
+                                       // 5 GB peak at 20 bytes a pixel, README "Reliability")
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,

@@ -28,9 +28,14 @@ struct ThresholdOptions {
 /// - An image with at most two distinct intensities is a mask as it is: the larger value is
 ///   foreground; a constant image is all foreground when non-zero, all background when zero.
 /// - Anything else is thresholded by `options.method`, after the optional pre-blur.
+/// - Non-finite pixels (NaN, +-inf in float images) take no part in choosing the threshold (nor in
+///   deciding two-valued or constant) and are background before `invert`; count_non_finite counts them.
 /// `options.invert` applies in every case.
 /// \throw InvalidInput if `image` is empty, has more than 4 channels, or an option is out of range.
 cv::Mat threshold_image(const cv::Mat& image, const ThresholdOptions& options = {});
+
+/// Pixels of `image` with a NaN or infinite sample in any channel (0 for integer images).
+int count_non_finite(const cv::Mat& image);
 
 /// Checks the range of every ThresholdOptions field; the message names the field and its value.
 /// \throw InvalidInput on the first bad field.

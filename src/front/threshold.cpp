@@ -49,24 +49,37 @@ cv::Mat intensity_of(const cv::Mat& image) {
   }
   cv::Mat value;
   single.convertTo(value, CV_32F);
-  cv::patchNaNs(value, 0.0);  // a NaN sample (float TIFF) counts as intensity 0
   return value;
+}
+
+// 255 where the intensity is finite (NaN and +-inf come from float TIFFs and EXRs).
+cv::Mat finite_mask(const cv::Mat& value) {
+  cv::Mat finite(value.size(), CV_8UC1);
+  for (int r = 0; r < value.rows; ++r) {
+    const float* row = value.ptr<float>(r);
+    unsigned char* out = finite.ptr<unsigned char>(r);
+    for (int c = 0; c < value.cols; ++c) out[c] = std::isfinite(row[c]) ? 255 : 0;
+  }
+  return finite;
 }
 
 // Otsu's threshold: the T that maximizes the between-class variance of {v <= T} and {v > T}.
 // Integer images use one bin per intensity (as cv::threshold does for 8 bit); others 1024 bins.
-double otsu_threshold(const cv::Mat& value, double lo, double hi, bool integer_bins) {
+double otsu_threshold(const cv::Mat& value, const cv::Mat& finite, double lo, double hi, bool integer_bins) {
   const int bins = integer_bins ? static_cast<int>(std::min(hi - lo + 1.0, 65536.0)) : 1024;
   const double scale = (bins - 1) / (hi - lo);
   std::vector<double> histogram(bins, 0.0);
+  double total = 0.0;
   for (int r = 0; r < value.rows; ++r) {
     const float* row = value.ptr<float>(r);
+    const unsigned char* use = finite.ptr<unsigned char>(r);
     for (int c = 0; c < value.cols; ++c) {
+      if (!use[c]) continue;  // non-finite pixels do not vote
+      total += 1.0;
       const int k = static_cast<int>(std::lround((row[c] - lo) * scale));
       histogram[std::clamp(k, 0, bins - 1)] += 1.0;
     }
   }
-  const double total = static_cast<double>(value.total());
   double sum_all = 0.0;
   for (int k = 0; k < bins; ++k) sum_all += k * histogram[k];
   double weight_low = 0.0, sum_low = 0.0, best_sigma = -1.0;
@@ -104,8 +117,13 @@ cv::Mat threshold_image(const cv::Mat& image, const ThresholdOptions& options) {
     throw InvalidInput("image must have 1 to 4 channels, got " + std::to_string(image.channels()));
 
   cv::Mat value = intensity_of(image);
+  // Non-finite pixels take no part in the threshold and end as background: one +inf made Otsu's
+  // range infinite and emptied the mask (issue 18). For the blur they take the lowest finite value.
+  const cv::Mat finite = finite_mask(value);
+  const bool all_finite = cv::countNonZero(finite) == static_cast<int>(value.total());
   double lo = 0.0, hi = 0.0;
-  cv::minMaxLoc(value, &lo, &hi);
+  cv::minMaxLoc(value, &lo, &hi, nullptr, nullptr, all_finite ? cv::noArray() : cv::InputArray(finite));
+  if (!all_finite) value.setTo(lo, ~finite);
   cv::Mat mask;
   if (lo == hi) {
     mask = cv::Mat(value.size(), CV_8UC1, cv::Scalar(lo != 0.0 ? 255 : 0));
@@ -127,7 +145,7 @@ cv::Mat threshold_image(const cv::Mat& image, const ThresholdOptions& options) {
           break;
         }
         const bool integer_bins = options.blur_sigma_px == 0.0 && image.depth() <= CV_32S;
-        mask = value > otsu_threshold(value, lo, hi, integer_bins);
+        mask = value > otsu_threshold(value, finite, lo, hi, integer_bins);
         break;
       }
       case ThresholdMethod::Adaptive: {
@@ -142,8 +160,22 @@ cv::Mat threshold_image(const cv::Mat& image, const ThresholdOptions& options) {
       }
     }
   }
+  if (!all_finite) mask.setTo(0, ~finite);
   if (options.invert) cv::bitwise_not(mask, mask);
   return mask;
+}
+
+int count_non_finite(const cv::Mat& image) {
+  if (image.empty() || (image.depth() != CV_32F && image.depth() != CV_64F && image.depth() != CV_16F)) return 0;
+  const cv::Mat flat = image.isContinuous() ? image : image.clone();
+  cv::Mat samples;
+  flat.reshape(1, static_cast<int>(flat.total())).convertTo(samples, CV_32F);  // one row per pixel
+  int count = 0;
+  for (int r = 0; r < samples.rows; ++r) {
+    const float* row = samples.ptr<float>(r);
+    count += std::any_of(row, row + samples.cols, [](float v) { return !std::isfinite(v); });
+  }
+  return count;
 }
 
 }  // namespace curvesmooth

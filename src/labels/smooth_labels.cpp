@@ -3,6 +3,7 @@
 
 #include "labels/partition_contours.hpp"
 #include "labels/smooth_crop.hpp"
+#include "pixel_budget.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +29,7 @@ struct LabelBox {
 void check_input(const cv::Mat& labels, const LabelOptions& options) {
   validate(options.smoothing);
   if (labels.empty()) throw InvalidInput("label image is empty");
+  check_pixel_budget(options.smoothing, labels.cols, labels.rows);
   const int depth = labels.depth();
   if (labels.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
     throw InvalidInput("label image must be single-channel 8- or 16-bit unsigned or 32-bit signed, got " +

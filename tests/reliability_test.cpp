@@ -1,0 +1,53 @@
+// Hostile input (issue 18): the pixel budget, non-finite pixels, trivial masks and ring nesting,
+// through the library's entry points.
+#include <curvesmooth/curvesmooth.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <vector>
+
+using namespace curvesmooth;
+
+TEST_CASE("smooth_contours and smooth refuse an image over the pixel budget with InvalidInput", "[reliability]") {
+  const std::vector<Ring> square{{{10, 10}, {20, 10}, {20, 20}, {10, 20}}};
+  // 100000^2 used to throw cv::Exception ("Failed to allocate 10000000000 bytes").
+  CHECK_THROWS_AS(smooth_contours(square, 100000, 100000), InvalidInput);
+  CHECK_THROWS_WITH(smooth_contours(square, 100000, 100000), Catch::Contains("max_pixels"));
+  CHECK_THROWS_AS(smooth_contours(square, std::numeric_limits<int>::max(), std::numeric_limits<int>::max()),
+                  InvalidInput);  // the product does not overflow
+
+  Options small;
+  small.max_pixels = 30 * 30;
+  CHECK_THROWS_AS(smooth(cv::Mat(30, 31, CV_8UC1, cv::Scalar(0)), small), InvalidInput);
+  CHECK_THROWS_AS(smooth_labels(cv::Mat(31, 30, CV_16UC1, cv::Scalar(0)), small), InvalidInput);
+  CHECK_THROWS_AS(smooth_contours(square, 31, 30, small), InvalidInput);
+  CHECK(smooth(cv::Mat(30, 30, CV_8UC1, cv::Scalar(0)), small).report.stop == StopReason::Trivial);  // at the budget
+  small.max_pixels = 0;
+  CHECK_THROWS_AS(validate(small), InvalidInput);
+}
+
+TEST_CASE("non-finite pixels are counted and take no part in Otsu's threshold", "[reliability][threshold]") {
+  cv::Mat image(64, 64, CV_32FC1, cv::Scalar(0.1));
+  image(cv::Rect(16, 16, 32, 32)).setTo(0.9);
+  image.at<float>(0, 5) = 0.2f;  // three grey levels: Otsu, not the two-valued rule
+  const cv::Mat clean = threshold_image(image);
+  CHECK(cv::countNonZero(clean) == 32 * 32);
+  CHECK(count_non_finite(image) == 0);
+  for (const float special : {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                              std::numeric_limits<float>::quiet_NaN()}) {
+    INFO(special);
+    cv::Mat hostile = image.clone();
+    hostile.at<float>(2, 2) = special;
+    CHECK(count_non_finite(hostile) == 1);
+    const cv::Mat mask = threshold_image(hostile);  // +inf used to give 0 foreground pixels
+    CHECK(cv::countNonZero(mask != clean) == 0);
+    ThresholdOptions inverted;
+    inverted.invert = true;
+    CHECK(threshold_image(hostile, inverted).at<unsigned char>(2, 2) == 255);  // background, then inverted
+  }
+  cv::Mat colour(4, 4, CV_32FC3, cv::Scalar(0, 0, 0));
+  colour.at<cv::Vec3f>(1, 1)[2] = std::numeric_limits<float>::quiet_NaN();
+  CHECK(count_non_finite(colour) == 1);
+  CHECK(count_non_finite(cv::Mat(4, 4, CV_16UC1, cv::Scalar(7))) == 0);
+}
