@@ -75,6 +75,7 @@ add_library(curvesmooth
   src/io/contours_labelme.cpp
   src/io/stats_json.cpp
   src/io/atomic_write.cpp
+  src/io/image_header.cpp
   src/render/sample_phi.cpp
   src/labels/smooth_crop.cpp
   src/labels/smooth_labels.cpp

@@ -108,6 +108,15 @@ Result smooth(const cv::Mat& mask, const Options& options) {
                        " channel(s) of depth " + std::to_string(mask.depth()));
   cv::Mat binary;
   cv::compare(mask, 0, binary, cv::CMP_NE);  // 255 where foreground
+  // An empty or full mask is its own data mask (mirrored borders) and its own transpose: answered in
+  // O(pixels), before the data mask's float blur (4 bytes a pixel) and without a mesh.
+  const int before = cv::countNonZero(binary);
+  if (before == 0 || before == mask.cols * mask.rows) {
+    const double lambda = effective_lambda(options, mask.cols, mask.rows);
+    Result result = trivial_result(binary, lambda, before > 0);
+    result.report.data_sigma_px = data_sigma_applied(options, 2.0 * std::max(mask.cols, mask.rows) / lambda);
+    return result;
+  }
   const bool flip = solve_transposed(binary);
   if (flip) binary = binary.t();
   const double lambda = effective_lambda(options, binary.cols, binary.rows);

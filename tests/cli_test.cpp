@@ -613,3 +613,25 @@ TEST_CASE("unwritable outputs are found before the input is read, and a symlink 
   check_one_error_line(output, "loop.png: cannot write: Too many levels of symbolic links");
   CHECK(folder.files() == std::vector<std::string>{"corrupt.png", "loop.png", "taken"});
 }
+
+TEST_CASE("an input over the pixel budget exits 3 naming its size and --max-pixels, before decoding",
+          "[cli][status][reliability]") {
+  Folder folder("budget");
+  cv::imwrite(folder / "in.png", disks_mask({20, 10}, {{10, 5, 4}}));
+  const Run small = folder.run("in.png -o out.png --max-pixels 199");
+  CHECK(small.status == 3);
+  check_one_error_line(small, "in.png: 20 x 10 pixels is over the pixel budget of 199 (raise it with --max-pixels)");
+  CHECK(folder.run("in.png -o out.png --max-pixels 200" + kFast).status == 0);
+  CHECK(folder.run("in.png -o out.png --max-pixels 0").status == 2);
+  // A PNG header that claims 30000 x 30000 (a 874 KB file of zeros decoded to 11.2 GB, issue 18) is
+  // refused from the header alone, at the default budget.
+  std::string bomb = "\x89PNG\r\n\x1a\n";
+  bomb += std::string("\0\0\0\x0dIHDR", 8);
+  bomb += std::string("\0\0\x75\x30\0\0\x75\x30\x08\0\0\0\0", 13);  // 30000 = 0x7530, 8-bit grey
+  bomb += std::string(4, '\0');                                        // CRC (not checked before decoding)
+  std::ofstream(folder / "bomb.png", std::ios::binary) << bomb;
+  const Run big = folder.run("bomb.png -o out2.png");
+  CHECK(big.status == 3);
+  check_one_error_line(big, "bomb.png: 30000 x 30000 pixels is over the pixel budget");
+  CHECK(!fs::exists(folder / "out2.png"));
+}

@@ -3,8 +3,11 @@
 #include <curvesmooth/curvesmooth.hpp>
 
 #include <catch2/catch.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 using namespace curvesmooth;
@@ -50,4 +53,39 @@ TEST_CASE("non-finite pixels are counted and take no part in Otsu's threshold", 
   colour.at<cv::Vec3f>(1, 1)[2] = std::numeric_limits<float>::quiet_NaN();
   CHECK(count_non_finite(colour) == 1);
   CHECK(count_non_finite(cv::Mat(4, 4, CV_16UC1, cv::Scalar(7))) == 0);
+}
+
+TEST_CASE("image headers give the size without decoding, and cut or foreign bytes give none", "[reliability][io]") {
+  cv::Mat image(23, 37, CV_8UC1, cv::Scalar(0));
+  cv::circle(image, {18, 11}, 8, cv::Scalar(255), cv::FILLED);
+  for (const char* extension : {".png", ".jpg", ".tif", ".bmp", ".pgm", ".webp"}) {
+    INFO(extension);
+    std::vector<unsigned char> bytes;
+    REQUIRE(cv::imencode(extension, image, bytes));
+    const std::optional<HeaderSize> size = image_size_from_header(bytes.data(), bytes.size());
+    REQUIRE(size);
+    CHECK(size->width == 37);
+    CHECK(size->height == 23);
+    // Every cut of the header is either the right size or none, never a crash or a wrong size.
+    for (std::size_t cut = 0; cut < std::min<std::size_t>(bytes.size(), 64); ++cut) {
+      const std::optional<HeaderSize> part = image_size_from_header(bytes.data(), cut);
+      if (part) CHECK((part->width == 37 && part->height == 23));
+    }
+  }
+  const std::string text = "this is not an image";
+  CHECK(!image_size_from_header(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
+  CHECK(!image_size_from_header(nullptr, 0));
+}
+
+TEST_CASE("an all-background or all-foreground mask is answered without a mesh", "[reliability]") {
+  for (const int value : {0, 255}) {
+    INFO(value);
+    const cv::Mat mask(2000, 3000, CV_8UC1, cv::Scalar(value));
+    const Result result = smooth(mask);
+    CHECK(result.report.stop == StopReason::Trivial);
+    CHECK(result.report.cycles.empty());
+    CHECK(result.report.vertices == 0);
+    CHECK(cv::countNonZero(result.mask != mask) == 0);
+    CHECK(result.contours.size() == (value ? 1u : 0u));
+  }
 }

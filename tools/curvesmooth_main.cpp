@@ -106,7 +106,16 @@ struct Outcome {
 
 // --- input ---
 
-cv::Mat read_image(const std::string& name) {
+// Refuses an image over the pixel budget, naming its size and the flag (issue 18: a 874 KB PNG of
+// 30000^2 pixels took 103 s and 11.2 GB).
+void check_pixel_budget(const std::string& name, long long width, long long height, long long max_pixels) {
+  if (width > 0 && height > 0 && width > max_pixels / height)
+    throw Failure{kBadInput, name + ": " + std::to_string(width) + " x " + std::to_string(height) +
+                                 " pixels is over the pixel budget of " + std::to_string(max_pixels) +
+                                 " (raise it with --max-pixels)"};
+}
+
+cv::Mat read_image(const std::string& name, long long max_pixels) {
   std::error_code error;
   const fs::file_status status = fs::status(name, error);
   // fs::status reports a symlink loop or a forbidden folder as an error, not as "not found".
@@ -119,6 +128,9 @@ cv::Mat read_image(const std::string& name) {
   std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw Failure{kBadInput, name + ": cannot read: " + std::strerror(errno)};
   if (bytes.empty()) throw Failure{kBadInput, name + ": not an image (empty file)"};
+  // From the header, before decoding; formats we cannot read the size of are checked after it.
+  if (const auto size = curvesmooth::image_size_from_header(bytes.data(), bytes.size()))
+    check_pixel_budget(name, size->width, size->height, max_pixels);
   cv::Mat image;
   {
     // Codecs (libpng, libtiff) print their own complaints on stderr; hide them, so that each error
@@ -139,6 +151,7 @@ cv::Mat read_image(const std::string& name) {
     if (null >= 0) ::close(null);
   }
   if (image.empty()) throw Failure{kBadInput, name + ": not an image"};
+  check_pixel_budget(name, image.cols, image.rows, max_pixels);
   return image;
 }
 
@@ -262,7 +275,7 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
 Outcome run_job(const Job& job, const Settings& settings) {
   Outcome outcome;
   try {
-    const cv::Mat image = read_image(job.input);
+    const cv::Mat image = read_image(job.input, settings.options.max_pixels);
     if (settings.labels) return run_label_job(job, settings, image);
     const int non_finite = curvesmooth::count_non_finite(image);
     if (non_finite > 0)
@@ -557,6 +570,11 @@ int run(int argc, char** argv) {
   app.add_option("--jobs", jobs, "parallel files (folder mode) or threads (one file); 0 = all cores")
       ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
+  long long max_pixels = curvesmooth::Options{}.max_pixels;
+  app.add_option("--max-pixels", max_pixels,
+                 "pixel budget: an input with more than N pixels (width x height, read from the file's header "
+                 "before decoding) is refused with exit 3")
+      ->capture_default_str();
   bool labels = false;
   int background_label = 0;
   app.add_flag("--labels", labels,
@@ -601,6 +619,7 @@ int run(int argc, char** argv) {
     require(overlay_scale >= 1 && overlay_scale <= 16,
             "--overlay-scale " + std::to_string(overlay_scale) + ": must be in [1, 16]");
     require(jobs >= 0, "--jobs " + std::to_string(jobs) + ": must be >= 0");
+    require(max_pixels > 0, "--max-pixels " + std::to_string(max_pixels) + ": must be > 0");
     require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
 
     curvesmooth::Options& options = settings.options;
@@ -608,6 +627,7 @@ int run(int argc, char** argv) {
     if (radius_option->count() > 0) options.radius_px = radius;
     options.corners = corners;
     options.min_size_px = min_size;
+    options.max_pixels = max_pixels;
     options.model = model == "paper" ? curvesmooth::Model::Paper : curvesmooth::Model::Polished;
     options.polish_px = polish;
     options.data_sigma_px = data_sigma;

@@ -4,6 +4,7 @@
 #include <curvesmooth/export.hpp>
 #include <curvesmooth/formats.hpp>
 #include <curvesmooth/geometry.hpp>
+#include <curvesmooth/image_header.hpp>
 #include <curvesmooth/labels.hpp>
 #include <curvesmooth/options.hpp>
 #include <curvesmooth/render.hpp>
