@@ -31,6 +31,7 @@ const std::string kSamples = CURVESMOOTH_SAMPLES_DIR;
 struct Run {
   int status = -1;
   std::string err;  // stderr
+  std::string out;  // stdout
   std::vector<std::string> lines() const {
     std::vector<std::string> out;
     std::istringstream in(err);
@@ -71,6 +72,7 @@ class Folder {
     Run result;
     result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     result.err = read_text(err);
+    result.out = read_text(path_ / ".stdout");
     fs::remove(err);
     fs::remove(path_ / ".stdout");
     return result;
@@ -634,4 +636,136 @@ TEST_CASE("an input over the pixel budget exits 3 naming its size and --max-pixe
   CHECK(big.status == 3);
   check_one_error_line(big, "bomb.png: 30000 x 30000 pixels is over the pixel budget");
   CHECK(!fs::exists(folder / "out2.png"));
+}
+
+// --- no silent surprises (issue 17, section 4) ---
+
+TEST_CASE("options that do not apply in the chosen mode exit 2 naming the option and the mode", "[cli][status][surprises]") {
+  Folder folder("modes");
+  cv::imwrite(folder / "in.png", disks_mask({20, 20}, {{10, 10, 5}}));
+  struct Case {
+    const char* arguments;
+    const char* names;
+  };
+  const Case cases[] = {
+      {"in.png --labels -o out.png --simplify 1", "--simplify does not apply in label mode"},
+      {"in.png --labels -o out.png --invert", "--invert does not apply in label mode"},
+      {"in.png --labels -o out.png --threshold 5", "--threshold does not apply in label mode"},
+      {"in.png --labels -o out.png --blur 1", "--blur does not apply in label mode"},
+      {"in.png -o out.png --contours-format svg", "--contours-format applies in folder mode only"},
+      {"in.png -o out.png --glob '*.png'", "--glob applies in folder mode only"},
+      {"in.png -o out.png --recursive", "--recursive applies in folder mode only"},
+      {"in.png -o out.png --precision 18", "--precision"},
+      {"in.png", "nothing to write"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.arguments);
+    const Run run = folder.run(c.arguments);
+    CHECK(run.status == 2);
+    check_one_error_line(run, c.names);
+  }
+  CHECK(folder.files() == std::vector<std::string>{"in.png"});
+}
+
+TEST_CASE("a label image without --labels, and clamped values, each print one warning line", "[cli][surprises]") {
+  Folder folder("warnings");
+  cv::Mat labels(48, 96, CV_16UC1, cv::Scalar(0));
+  labels(cv::Rect(8, 8, 24, 30)).setTo(3);
+  labels(cv::Rect(32, 8, 24, 30)).setTo(9);
+  labels(cv::Rect(60, 8, 24, 30)).setTo(400);
+  REQUIRE(cv::imwrite(folder / "labels.png", labels));
+  const Run run = folder.run("labels.png -o out.png" + kFast);
+  CHECK(run.status == 0);
+  REQUIRE(run.lines().size() == 1);
+  CHECK(run.lines()[0] == "curvesmooth: warning: labels.png: looks like a label image: 4 distinct values; use --labels");
+  CHECK(folder.run("labels.png -o out.png --threshold 0" + kFast).err.empty());  // asked for: no warning
+  CHECK(folder.run("labels.png --labels -o out.png -q").err.empty());
+
+  // A grey image with noise is not flat: no warning.
+  cv::Mat grey(48, 64, CV_8UC1);
+  cv::randu(grey, 0, 60);
+  cv::circle(grey, {32, 24}, 14, cv::Scalar(200), cv::FILLED);
+  REQUIRE(cv::imwrite(folder / "grey.png", grey));
+  CHECK(folder.run("grey.png -o out.png" + kFast).err.empty());
+
+  // --polish 10 runs as 6 (1.5 x radius 4) and --data-sigma 3 as 1 (radius / 4): said, and in the stats.
+  cv::imwrite(folder / "disk.png", disks_mask({64, 64}, {{32, 32, 20}}));
+  const Run clamped = folder.run("disk.png -o out.png --stats s.json --polish 10 --data-sigma 3 -q");
+  CHECK(clamped.status == 0);
+  INFO(clamped.err);
+  REQUIRE(clamped.lines().size() == 2);
+  CHECK(clamped.lines()[0] == "curvesmooth: warning: disk.png: --polish 10: used 6 px (scaled with images above 512 px, at most 1.5 x the radius)");
+  CHECK(clamped.lines()[1] == "curvesmooth: warning: disk.png: --data-sigma 3: used 1 px (at most a quarter of the radius)");
+  const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
+  CHECK(stats["polish_px"] == 6.0);
+  CHECK(stats["polish_px_requested"] == 10.0);
+  CHECK(stats["data_sigma_px"] == 1.0);
+  CHECK(stats["data_sigma_px_requested"] == 3.0);
+  CHECK(folder.run("disk.png -o out.png --polish 5 --data-sigma 0.5 -q").err.empty());  // within the caps
+}
+
+TEST_CASE("several --contours from one solve, without -o, with coordinates at --precision", "[cli][contours]") {
+  Folder folder("contours");
+  cv::imwrite(folder / "in.png", disks_mask({40, 30}, {{20, 15, 9}}));
+  const Run run = folder.run("in.png --contours a.json --contours b.svg --contours c.geojson" + kFast);
+  CHECK(run.status == 0);
+  CHECK(folder.files() == std::vector<std::string>{"a.json", "b.svg", "c.geojson", "in.png"});  // no mask
+  REQUIRE(folder.run("in.png --contours single.json" + kFast).status == 0);
+  CHECK(read_text(folder / "a.json") == read_text(folder / "single.json"));  // the same solve
+
+  // Default precision 3: no coordinate has more than 3 decimals, in any format.
+  const auto max_decimals = [](const std::string& text) {
+    std::size_t most = 0;
+    for (std::size_t k = 0; k < text.size(); ++k) {
+      if (text[k] != '.' || k == 0 || !std::isdigit(static_cast<unsigned char>(text[k - 1]))) continue;
+      std::size_t n = 0;
+      while (k + 1 + n < text.size() && std::isdigit(static_cast<unsigned char>(text[k + 1 + n]))) ++n;
+      most = std::max(most, n);
+    }
+    return most;
+  };
+  for (const char* name : {"a.json", "b.svg", "c.geojson"}) {
+    INFO(name);
+    CHECK(max_decimals(read_text(folder / name)) <= 3);
+    CHECK(max_decimals(read_text(folder / name)) >= 2);
+  }
+  REQUIRE(folder.run("in.png --contours exact.json --precision -1" + kFast).status == 0);
+  CHECK(max_decimals(read_text(folder / "exact.json")) > 6);  // shortest round trip: about 15 digits
+  REQUIRE(folder.run("in.png --contours one.json --precision 1" + kFast).status == 0);
+  CHECK(max_decimals(read_text(folder / "one.json")) == 1);
+  // Rounded or not, the rings describe the same mask.
+  const auto mask_of = [&](const std::string& name) {
+    return curvesmooth::rasterize(contours_of(nlohmann::json::parse(read_text(folder / name))), {40, 30});
+  };
+  CHECK(mismatches(mask_of("a.json"), mask_of("exact.json")) <= 1);
+}
+
+TEST_CASE("folder mode takes --glob and --recursive and lists what it skips", "[cli][folder]") {
+  Folder folder("glob");
+  fs::create_directories(folder / "in/sub");
+  const cv::Mat disk = disks_mask({24, 24}, {{12, 12, 7}});
+  for (const char* name : {"in/a_mask.png", "in/a_image.png", "in/sub/b_mask.png"}) cv::imwrite(folder / name, disk);
+  std::ofstream(folder / "in/notes.txt") << "not an image";
+
+  const Run plain = folder.run("in -o out" + std::string(kFast).substr(0, std::string(kFast).size() - 3));
+  CHECK(plain.status == 0);
+  CHECK(folder.files("out") == std::vector<std::string>{"a_image.png", "a_mask.png"});
+  CHECK(plain.err.find("curvesmooth: skipped in/notes.txt (not an image name)") != std::string::npos);
+  CHECK(plain.err.find("curvesmooth: skipped in/sub/ (a folder; --recursive takes it)") != std::string::npos);
+
+  const Run glob = folder.run("in -o globbed --glob '*_mask.png' --recursive" + kFast);
+  CHECK(glob.status == 0);
+  CHECK(folder.files("globbed") == std::vector<std::string>{"a_mask.png", "sub"});
+  CHECK(folder.files("globbed/sub") == std::vector<std::string>{"b_mask.png"});
+  CHECK(folder.run("in -o none --glob '*.tif'").status == 3);  // nothing matches
+}
+
+TEST_CASE("--help has examples and no issue numbers", "[cli]") {
+  Folder folder("helptext");
+  const Run help = folder.run("--help");
+  CHECK(help.status == 0);
+  const std::string& text = help.out;
+  CHECK(text.find("Examples:") != std::string::npos);
+  CHECK(text.find("--max-pixels") != std::string::npos);
+  CHECK(text.find("(issue") == std::string::npos);
 }

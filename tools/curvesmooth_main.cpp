@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -90,13 +91,20 @@ struct Settings {
   bool quiet = false;
   bool labels = false;       // --labels: a label image, each label smoothed on its own (issue 7)
   int background_label = 0;  // --background-label
+  int precision = 3;         // --precision: decimals of contour coordinates (-1: exact)
+  bool polish_given = false, data_sigma_given = false, threshold_given = false;  // for the warnings
 };
 
 // The outputs of one input; empty paths are not written.
+struct ContourFile {
+  fs::path path;
+  curvesmooth::ContourFormat format = curvesmooth::ContourFormat::Json;
+};
+
 struct Job {
   std::string input;  // as the user would write it (folder / name)
-  fs::path output, overlay, contours, stats;
-  curvesmooth::ContourFormat contour_format = curvesmooth::ContourFormat::Json;
+  fs::path output, overlay, stats;
+  std::vector<ContourFile> contours;  // --contours may be given several times: one solve, several files
 };
 
 struct Outcome {
@@ -177,6 +185,45 @@ bool is_two_valued(const cv::Mat& image) {
   return cv::countNonZero(image == lo) + cv::countNonZero(image == hi) == static_cast<int>(image.total());
 }
 
+// `value` rounded to `digits` decimals (-1: as it is), as the contour writers round.
+double round_to(double value, int digits) {
+  if (digits < 0) return value;
+  const double scale = std::pow(10.0, digits);
+  return std::round(value * scale) / scale;
+}
+
+// The number of distinct values of a single-channel integer image that looks like a label image
+// (more than two values, and flat: at least 90 % of horizontal neighbours equal, which a grey photo
+// is not), else 0. Thresholding such an image between ids makes labels vanish (issue 17).
+int label_like_values(const cv::Mat& image) {
+  if (image.channels() != 1 || image.cols < 2 || (image.depth() != CV_8U && image.depth() != CV_16U && image.depth() != CV_32S))
+    return 0;
+  cv::Mat ids;
+  image.convertTo(ids, CV_32S);
+  std::size_t equal = 0;
+  for (int r = 0; r < ids.rows; ++r) {
+    const int* row = ids.ptr<int>(r);
+    for (int c = 1; c < ids.cols; ++c) equal += row[c] == row[c - 1];
+  }
+  if (equal < 0.9 * ids.rows * (ids.cols - 1)) return 0;
+  std::vector<int> values(ids.begin<int>(), ids.end<int>());
+  std::sort(values.begin(), values.end());
+  const int distinct = static_cast<int>(std::unique(values.begin(), values.end()) - values.begin());
+  return distinct > 2 ? distinct : 0;
+}
+
+// One warning line for each option the library applied at another value than asked (issue 17:
+// --polish 10 ran as 6 and --data-sigma 3 as 1, silently). The stats keep both values.
+void warn_if_clamped(const Job& job, const Settings& settings, const curvesmooth::SmoothReport& report) {
+  if (report.stop == curvesmooth::StopReason::Trivial) return;  // nothing was polished or blurred
+  if (settings.polish_given && report.polish_px != settings.options.polish_px)
+    print_warning(job.input + ": --polish " + number(settings.options.polish_px) + ": used " +
+                  number(report.polish_px) + " px (scaled with images above 512 px, at most 1.5 x the radius)");
+  if (settings.data_sigma_given && report.data_sigma_px != settings.options.data_sigma_px)
+    print_warning(job.input + ": --data-sigma " + number(settings.options.data_sigma_px) + ": used " +
+                  number(report.data_sigma_px) + " px (at most a quarter of the radius)");
+}
+
 // Whether the format of `path` writes and reads back a single-channel image of `depth` unchanged.
 // Asked of OpenCV itself (a 1 x 1 round trip), since which depths its writers keep is not public.
 bool format_keeps(const fs::path& path, int depth) {
@@ -215,7 +262,7 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
   const int depth = image.depth();
   if (image.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
     throw Failure{kBadInput, job.input + ": --labels needs a single-channel 8-, 16- or 32-bit integer label image"};
-  const int output_depth = label_output_depth(job, image);
+  const int output_depth = job.output.empty() ? depth : label_output_depth(job, image);
   curvesmooth::LabelOptions options;
   options.smoothing = settings.options;
   options.background_label = settings.background_label;
@@ -230,9 +277,11 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
     throw Failure{kFailed, job.input + ": smoothing failed: " + e.what()};
   }
   std::vector<curvesmooth::PendingFile> files;
-  cv::Mat labels_out = result.labels;
-  if (output_depth != labels_out.depth()) labels_out.convertTo(labels_out, output_depth);  // every id fits
-  files.push_back({job.output.string(), encode_png_or_other(job.output, labels_out)});
+  if (!job.output.empty()) {
+    cv::Mat labels_out = result.labels;
+    if (output_depth != labels_out.depth()) labels_out.convertTo(labels_out, output_depth);  // every id fits
+    files.push_back({job.output.string(), encode_png_or_other(job.output, labels_out)});
+  }
   if (!job.overlay.empty()) {
     curvesmooth::OverlayStyle style;
     style.scale = settings.overlay_scale;
@@ -243,14 +292,18 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
                      encode_png_or_other(job.overlay, curvesmooth::draw_label_overlay(image, image, result, style))});
   }
   if (!job.contours.empty()) {
+    // The label writers take no precision: round the coordinates here, after the overlay used them.
+    curvesmooth::LabelResult rounded = result;
+    for (curvesmooth::LabelContour& c : rounded.contours)
+      for (curvesmooth::Point2& p : c.contour.points) p = {round_to(p.x, settings.precision), round_to(p.y, settings.precision)};
     std::vector<curvesmooth::Contour> plain;  // SVG has no label field: the rings as they are
-    for (const curvesmooth::LabelContour& c : result.contours) plain.push_back(c.contour);
-    files.push_back({job.contours.string(),
-                     job.contour_format == curvesmooth::ContourFormat::Json
-                         ? curvesmooth::label_contours_to_json(result)
-                     : job.contour_format == curvesmooth::ContourFormat::GeoJson
-                         ? curvesmooth::label_contours_to_geojson(result)
-                         : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
+    for (const curvesmooth::LabelContour& c : rounded.contours) plain.push_back(c.contour);
+    for (const ContourFile& file : job.contours)
+      files.push_back({file.path.string(), file.format == curvesmooth::ContourFormat::Json
+                                               ? curvesmooth::label_contours_to_json(rounded)
+                                           : file.format == curvesmooth::ContourFormat::GeoJson
+                                               ? curvesmooth::label_contours_to_geojson(rounded)
+                                               : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
   }
   if (!job.stats.empty()) {
     nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::label_stats_to_json(result));
@@ -281,6 +334,10 @@ Outcome run_job(const Job& job, const Settings& settings) {
     if (non_finite > 0)
       print_warning(job.input + ": " + std::to_string(non_finite) +
                     " non-finite pixels (NaN or inf): left out of the threshold, taken as background");
+    if (!settings.threshold_given)
+      if (const int values = label_like_values(image))
+        print_warning(job.input + ": looks like a label image: " + std::to_string(values) +
+                      " distinct values; use --labels");
     cv::Mat mask;
     try {
       mask = curvesmooth::threshold_image(image, settings.threshold);
@@ -297,8 +354,9 @@ Outcome run_job(const Job& job, const Settings& settings) {
     }
     if (settings.simplify_px > 0.0) result.contours = curvesmooth::simplify(result.contours, settings.simplify_px);
 
+    warn_if_clamped(job, settings, result.report);
     std::vector<curvesmooth::PendingFile> files;
-    files.push_back({job.output.string(), encode_png_or_other(job.output, result.mask)});
+    if (!job.output.empty()) files.push_back({job.output.string(), encode_png_or_other(job.output, result.mask)});
     if (!job.overlay.empty()) {
       curvesmooth::OverlayStyle style;
       style.scale = settings.overlay_scale;
@@ -308,9 +366,9 @@ Outcome run_job(const Job& job, const Settings& settings) {
           curvesmooth::draw_overlay(image, curvesmooth::mask_contours(mask), result.contours, style);
       files.push_back({job.overlay.string(), encode_png_or_other(job.overlay, overlay)});
     }
-    if (!job.contours.empty())
-      files.push_back({job.contours.string(),
-                       curvesmooth::format_contours(result.contours, mask.cols, mask.rows, job.contour_format)});
+    for (const ContourFile& file : job.contours)
+      files.push_back({file.path.string(), curvesmooth::format_contours(result.contours, mask.cols, mask.rows,
+                                                                        file.format, settings.precision)});
     if (!job.stats.empty()) {
       nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::stats_to_json(result));
       stats["input"] = job.input;
@@ -319,6 +377,9 @@ Outcome run_job(const Job& job, const Settings& settings) {
       stats["simplify_px"] = settings.simplify_px;
       stats["contour_vertices"] = vertex_count(result.contours);
       stats["non_finite_pixels"] = non_finite;
+      if (settings.polish_given) stats["polish_px_requested"] = settings.options.polish_px;
+      if (settings.data_sigma_given) stats["data_sigma_px_requested"] = settings.options.data_sigma_px;
+      stats["precision"] = settings.precision;
       stats["foreground_pixels_in"] = cv::countNonZero(mask);
       stats["foreground_pixels_out"] = cv::countNonZero(result.mask);
       // replace: a file name that is not UTF-8 must not make the statistics unwritable
@@ -425,23 +486,58 @@ void make_folder(const std::string& option, const fs::path& folder) {
   require(!error, option + " " + folder.string() + ": cannot create the folder: " + error.message());
 }
 
-// Folder mode: every image in `input` (not recursive, hidden files skipped), sorted by name.
+// What folder mode takes: --glob, --recursive; the entries it passes over are listed (issue 17).
+struct FolderScan {
+  std::string glob;        // fnmatch pattern on the file name; empty: any image name
+  bool recursive = false;  // walk subfolders too; outputs mirror them
+};
+
+// Folder mode: the images in `input` (hidden entries skipped), sorted by relative path. Each skipped
+// entry is one note line (not with --quiet): why it was not taken.
 std::vector<Job> folder_jobs(const std::string& input, const std::string& output, const std::string& overlay,
-                             const std::string& contours, const std::string& stats, const Settings& settings) {
-  std::vector<fs::path> names;
+                             const std::string& contours, const std::string& stats, const Settings& settings,
+                             const FolderScan& scan) {
+  std::vector<fs::path> names;  // relative to input
+  std::vector<std::string> skipped;
   std::error_code error;
-  for (fs::directory_iterator it(input, error), end; !error && it != end; it.increment(error)) {
-    const fs::path name = it->path().filename();
-    if (name.string().empty() || name.string()[0] == '.' || !is_image_name(name)) continue;
+  const fs::path in_folder(input);
+  const auto visit = [&](const fs::directory_entry& entry) {
+    const fs::path relative = entry.path().lexically_relative(in_folder);
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.') return;
     std::error_code kind;
-    if (it->is_directory(kind)) continue;
-    names.push_back(name);
+    if (entry.is_directory(kind)) {
+      if (!scan.recursive) skipped.push_back(relative.string() + "/ (a folder; --recursive takes it)");
+      return;
+    }
+    if (!scan.glob.empty()) {
+      if (::fnmatch(scan.glob.c_str(), name.c_str(), 0) != 0) {
+        skipped.push_back(relative.string() + " (does not match --glob " + scan.glob + ")");
+        return;
+      }
+    } else if (!is_image_name(entry.path())) {
+      skipped.push_back(relative.string() + " (not an image name)");
+      return;
+    }
+    names.push_back(relative);
+  };
+  if (scan.recursive) {
+    fs::recursive_directory_iterator it(input, fs::directory_options::skip_permission_denied, error), end;
+    for (; !error && it != end; it.increment(error)) {
+      const std::string name = it->path().filename().string();
+      if (!name.empty() && name[0] == '.' && it->is_directory()) it.disable_recursion_pending();  // hidden
+      visit(*it);
+    }
+  } else {
+    for (fs::directory_iterator it(input, error), end; !error && it != end; it.increment(error)) visit(*it);
   }
   if (error) throw Failure{kBadInput, input + ": cannot read the folder: " + error.message()};
+  std::sort(skipped.begin(), skipped.end());
+  if (!settings.quiet)
+    for (const std::string& entry : skipped) print_note("skipped " + (in_folder / entry).string());
   if (names.empty()) throw Failure{kBadInput, input + ": no images in the folder"};
   std::sort(names.begin(), names.end());
 
-  const fs::path in_folder(input);
   const std::pair<std::string, std::string> folders[] = {
       {"-o", output}, {"--overlay", overlay}, {"--contours", contours}, {"--stats", stats}};
   for (const auto& [option, folder] : folders) {
@@ -450,21 +546,26 @@ std::vector<Job> folder_jobs(const std::string& input, const std::string& output
     make_folder(option, folder);
   }
   // Outputs are named by the input's stem; when two inputs share a stem (a.png, a.tif) both keep
-  // their whole name instead, so no output is written twice.
+  // their whole name instead, so no output is written twice. Subfolders are made as needed.
   std::map<std::string, int> stems;
-  for (const fs::path& name : names) ++stems[name.stem().string()];
+  for (const fs::path& name : names) ++stems[(name.parent_path() / name.stem()).string()];
   std::vector<Job> jobs;
   for (const fs::path& name : names) {
-    const std::string base = stems[name.stem().string()] > 1 ? name.string() : name.stem().string();
+    const fs::path stem = name.parent_path() / name.stem();
+    const std::string base = stems[stem.string()] > 1 ? name.string() : stem.string();
+    const auto place = [&](const std::string& option, const std::string& folder, const std::string& suffix) {
+      const fs::path path = fs::path(folder) / (base + suffix);
+      if (!name.parent_path().empty()) make_folder(option, path.parent_path());
+      return path;
+    };
     Job job;
     job.input = (in_folder / name).string();
-    job.output = fs::path(output) / (base + ".png");
-    if (!overlay.empty()) job.overlay = fs::path(overlay) / (base + ".overlay.png");
-    if (!contours.empty()) {
-      job.contour_format = settings.folder_contour_format;
-      job.contours = fs::path(contours) / (base + ".contours" + contour_extension(job.contour_format));
-    }
-    if (!stats.empty()) job.stats = fs::path(stats) / (base + ".stats.json");
+    if (!output.empty()) job.output = place("-o", output, ".png");
+    if (!overlay.empty()) job.overlay = place("--overlay", overlay, ".overlay.png");
+    if (!contours.empty())
+      job.contours.push_back({place("--contours", contours, ".contours" + contour_extension(settings.folder_contour_format)),
+                              settings.folder_contour_format});
+    if (!stats.empty()) job.stats = place("--stats", stats, ".stats.json");
     jobs.push_back(std::move(job));
   }
   return jobs;
@@ -505,24 +606,44 @@ int run(int argc, char** argv) {
       "missing), outputs are NAME.png, NAME.overlay.png, NAME.contours.EXT and NAME.stats.json, files\n"
       "run in parallel (--jobs) and one bad file does not stop the others.\n"
       "Exit status: 0 success; 2 bad usage or option value; 3 input missing, unreadable or not an\n"
-      "image; 4 processing or writing failed (folder mode: the worst status of any file).");
+      "image; 4 processing or writing failed (folder mode: the worst status of any file).\n"
+      "\n"
+      "Examples:\n"
+      "  curvesmooth mask.png -o smooth.png --overlay overlay.png\n"
+      "  curvesmooth mask.png --contours shapes.geojson --contours shapes.svg --radius 6\n"
+      "  curvesmooth photo.jpg -o mask.png --threshold otsu --blur 1.5 --stats stats.json\n"
+      "  curvesmooth cells_labels.tif --labels -o smoothed_labels.tif --contours cells.json\n"
+      "  curvesmooth masks/ -o out/ --glob '*_mask.png' --recursive --jobs 2");
   app.set_version_flag("--version", std::string("curvesmooth ") + CURVESMOOTH_VERSION);
 
-  std::string input, output, overlay, contours, stats, contours_format = "json";
+  std::string input, output, overlay, stats, contours_format = "json";
+  std::vector<std::string> contours;
   std::string threshold = "otsu", mesh = "adaptive", scheme = "fast";
   double lambda = 0.0, radius = 0.0, h = 0.0, simplify = 0.0, blur = 0.0;
   int jobs = 0, overlay_scale = 1;
   bool invert = false, quiet = false;
   bool corners = false;
   app.add_option("INPUT", input, "input image or mask (any format OpenCV reads), or a folder of them")->required();
-  app.add_option("-o,--output", output, "smoothed mask, 8-bit 0/255, same size as the input (a folder in folder mode)")
-      ->required();
+  app.add_option("-o,--output", output,
+                 "smoothed mask, 8-bit 0/255, same size as the input, lossless (.png, .tif, ...); a folder in folder mode");
   app.add_option("--overlay", overlay, "image with the input boundary (orange) and the smoothed one (cyan)");
   app.add_option("--overlay-scale", overlay_scale, "draw the overlay N times larger (close-ups)")
       ->capture_default_str();
-  app.add_option("--contours", contours, "smoothed contours in pixel coordinates: FILE.svg, FILE.json or FILE.geojson");
-  app.add_option("--contours-format", contours_format, "folder mode: format of the contour files")
-      ->check(CLI::IsMember({"json", "svg", "geojson"}));
+  app.add_option("--contours", contours,
+                 "smoothed contours in pixel coordinates: FILE.svg, FILE.json or FILE.geojson; may be given several "
+                 "times (one solve, several files)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  CLI::Option* contours_format_option =
+      app.add_option("--contours-format", contours_format, "folder mode: format of the contour files")
+          ->check(CLI::IsMember({"json", "svg", "geojson"}));
+  int precision = 3;
+  app.add_option("--precision", precision, "decimals of contour coordinates (pixels); -1 = exact (17 digits)")
+      ->capture_default_str();
+  std::string glob;
+  bool recursive = false;
+  app.add_option("--glob", glob, "folder mode: take the files whose name matches PATTERN (e.g. '*_mask.png')");
+  app.add_flag("--recursive", recursive, "folder mode: walk subfolders too; outputs mirror them");
   app.add_option("--stats", stats, "statistics of the run as JSON (energy, seconds, lambda, vertices, cycles)");
   CLI::Option* lambda_option =
       app.add_option("--lambda", lambda, "fidelity weight in normalized units (longer image side = 1)");
@@ -536,7 +657,7 @@ int run(int argc, char** argv) {
                  "two-valued images are used as masks as they are")
       ->capture_default_str();
   app.add_flag("--corners", corners,
-               "keep corners: after a first solve, raise lambda towards each detected corner (issue 6)");
+               "keep corners: after a first solve, raise lambda towards each detected corner");
   app.add_flag("--invert", invert, "swap foreground and background after thresholding");
   app.add_option("--blur", blur, "Gaussian pre-blur (sigma, pixels) of grey-level images before thresholding");
   app.add_option("--mesh", mesh, "adaptive or uniform")
@@ -595,6 +716,10 @@ int run(int argc, char** argv) {
   settings.quiet = quiet;
   settings.labels = labels;
   settings.background_label = background_label;
+  settings.precision = precision;
+  settings.polish_given = polish_option->count() > 0;
+  settings.data_sigma_given = data_sigma_option->count() > 0;
+  settings.threshold_given = app.count("--threshold") > 0;
   try {
     require(lambda_option->count() == 0 || (std::isfinite(lambda) && lambda > 0.0),
             "--lambda " + number(lambda) + ": must be a finite number > 0");
@@ -621,6 +746,14 @@ int run(int argc, char** argv) {
     require(jobs >= 0, "--jobs " + std::to_string(jobs) + ": must be >= 0");
     require(max_pixels > 0, "--max-pixels " + std::to_string(max_pixels) + ": must be > 0");
     require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
+    // Options that would be ignored are errors, never silent (issue 17).
+    for (const char* option : {"--simplify", "--invert", "--threshold", "--blur"})
+      require(!labels || app.count(option) == 0,
+              std::string(option) + " does not apply in label mode (--labels smooths each label's own mask)");
+    require(precision >= -1 && precision <= 17,
+            "--precision " + std::to_string(precision) + ": must be -1 (exact) or 0 to 17 decimals");
+    require(!output.empty() || !overlay.empty() || !contours.empty() || !stats.empty(),
+            "nothing to write: give -o/--output, --overlay, --contours or --stats");
 
     curvesmooth::Options& options = settings.options;
     if (lambda_option->count() > 0) options.lambda = lambda;
@@ -662,37 +795,43 @@ int run(int argc, char** argv) {
     std::error_code error;
     const bool folder_mode = fs::is_directory(input, error);
     std::vector<Job> jobs_to_run;
+    require(folder_mode || contours_format_option->count() == 0,
+            "--contours-format applies in folder mode only (a single file's format follows its --contours name)");
+    require(folder_mode || (glob.empty() && !recursive),
+            std::string(glob.empty() ? "--recursive" : "--glob") + " applies in folder mode only (INPUT is a file)");
+    require(!folder_mode || contours.size() <= 1,
+            "--contours: once in folder mode (a folder; the format comes from --contours-format)");
     if (folder_mode) {
-      jobs_to_run = folder_jobs(input, output, overlay, contours, stats, settings);
+      jobs_to_run = folder_jobs(input, output, overlay, contours.empty() ? std::string() : contours.front(), stats,
+                                settings, FolderScan{glob, recursive});
     } else {
       Job job;
       job.input = input;
       job.output = output;
       job.overlay = overlay;
-      job.contours = contours;
       job.stats = stats;
-      check_image_output("-o", job.output);
-      check_lossless("-o", job.output);
-      check_parent_folder("-o", job.output);
-      if (!overlay.empty()) check_image_output("--overlay", job.overlay), check_parent_folder("--overlay", job.overlay);
-      if (!contours.empty()) {
+      // Every output named: checked for its type, its folder and writability before any work.
+      std::vector<std::pair<std::string, fs::path>> named;
+      if (!output.empty()) {
+        check_image_output("-o", job.output);
+        check_lossless("-o", job.output);
+        named.emplace_back("-o", job.output);
+      }
+      if (!overlay.empty()) check_image_output("--overlay", job.overlay), named.emplace_back("--overlay", job.overlay);
+      for (const std::string& name : contours) {
+        ContourFile file{name};
         try {
-          job.contour_format = curvesmooth::contour_format_for(contours);
+          file.format = curvesmooth::contour_format_for(name);
         } catch (const curvesmooth::InvalidInput& e) {
           throw Failure{kBadUsage, std::string("--contours ") + e.what()};
         }
-        check_parent_folder("--contours", job.contours);
+        job.contours.push_back(file);
+        named.emplace_back("--contours", file.path);
       }
-      if (!stats.empty()) check_parent_folder("--stats", job.stats);
-      check_writable("-o", job.output);
-      if (!overlay.empty()) check_writable("--overlay", job.overlay);
-      if (!contours.empty()) check_writable("--contours", job.contours);
-      if (!stats.empty()) check_writable("--stats", job.stats);
-      // Every output is a different file, and none is the input.
-      std::vector<std::pair<std::string, fs::path>> named{{"-o", job.output}};
-      if (!overlay.empty()) named.emplace_back("--overlay", job.overlay);
-      if (!contours.empty()) named.emplace_back("--contours", job.contours);
       if (!stats.empty()) named.emplace_back("--stats", job.stats);
+      for (const auto& [option, path] : named) check_parent_folder(option, path);
+      for (const auto& [option, path] : named) check_writable(option, path);
+      // Every output is a different file, and none is the input.
       for (std::size_t a = 0; a < named.size(); ++a) {
         require(!same_file(named[a].second, input),
                 named[a].first + " " + named[a].second.string() + ": would overwrite the input");

@@ -19,21 +19,24 @@ enum class ContourFormat {
 ContourFormat contour_format_for(const std::string& path);
 
 /// Contours as JSON in the layout of ContourFormat::Json; points as stored (the closing point is
-/// not repeated); numbers in the shortest form that reads back exactly.
-std::string contours_to_json(const std::vector<Contour>& contours, int width, int height);
+/// not repeated); numbers in the shortest form that reads back exactly, after rounding to `precision`
+/// decimals (-1: not rounded; the same in every writer below).
+/// \throw InvalidInput for a precision outside -1 to 17.
+std::string contours_to_json(const std::vector<Contour>& contours, int width, int height, int precision = -1);
 
 /// Contours as an SVG document of width x height user units (one per pixel, y down, as SVG).
-std::string contours_to_svg(const std::vector<Contour>& contours, int width, int height);
+std::string contours_to_svg(const std::vector<Contour>& contours, int width, int height, int precision = -1);
 
 /// Contours as GeoJSON (RFC 7946): one Feature per outer ring, a Polygon whose first ring is the
 /// outer ring and the others its holes (the rings whose parent it is). Orientation follows the sign
 /// of the shoelace area of the coordinates as written: exterior rings positive (counter-clockwise),
 /// holes negative (clockwise); each ring repeats its first point at the end. Coordinates are
 /// pixel coordinates [x, y], not longitude and latitude. Rings with fewer than 3 points are left out.
-std::string contours_to_geojson(const std::vector<Contour>& contours);
+std::string contours_to_geojson(const std::vector<Contour>& contours, int precision = -1);
 
 /// One of the three above, as `format` says.
-std::string format_contours(const std::vector<Contour>& contours, int width, int height, ContourFormat format);
+std::string format_contours(const std::vector<Contour>& contours, int width, int height, ContourFormat format,
+                            int precision = -1);
 
 /// Statistics of a smoothing as JSON: {"energy", "seconds", "lambda", "vertices", "stop", "width",
 /// "height", "pixel_size", "radius_px", "contours", "cycles": [{"vertices", "triangles", "min_size",

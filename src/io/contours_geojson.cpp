@@ -1,5 +1,7 @@
 #include <curvesmooth/export.hpp>
 
+#include "io/rounded_coordinate.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <vector>
@@ -9,20 +11,22 @@ namespace curvesmooth {
 namespace {
 
 // A closed GeoJSON linear ring with the wanted orientation (shoelace sign as written).
-nlohmann::ordered_json linear_ring(const Ring& ring, bool counter_clockwise) {
+// The orientation is the unrounded ring's, so rounding never flips it.
+nlohmann::ordered_json linear_ring(const Ring& ring, bool counter_clockwise, int precision) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   const bool reverse = (signed_area(ring) > 0.0) != counter_clockwise;
   const std::size_t n = ring.size();
   for (std::size_t k = 0; k <= n; ++k) {
     const Point2& p = ring[reverse ? (n - k % n) % n : k % n];
-    out.push_back({p.x, p.y});
+    out.push_back({rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)});
   }
   return out;
 }
 
 }  // namespace
 
-std::string contours_to_geojson(const std::vector<Contour>& contours) {
+std::string contours_to_geojson(const std::vector<Contour>& contours, int precision) {
+  check_precision(precision);
   const std::size_t count = contours.size();
   std::vector<std::vector<std::size_t>> holes(count);
   for (std::size_t k = 0; k < count; ++k) {
@@ -34,9 +38,9 @@ std::string contours_to_geojson(const std::vector<Contour>& contours) {
   for (std::size_t k = 0; k < count; ++k) {
     if (contours[k].hole || contours[k].points.size() < 3) continue;
     nlohmann::ordered_json rings = nlohmann::ordered_json::array();
-    rings.push_back(linear_ring(contours[k].points, true));
+    rings.push_back(linear_ring(contours[k].points, true, precision));
     for (std::size_t hole : holes[k])
-      if (contours[hole].points.size() >= 3) rings.push_back(linear_ring(contours[hole].points, false));
+      if (contours[hole].points.size() >= 3) rings.push_back(linear_ring(contours[hole].points, false, precision));
     features.push_back({{"type", "Feature"},
                         {"properties", {{"contour", k}}},
                         {"geometry", {{"type", "Polygon"}, {"coordinates", std::move(rings)}}}});

@@ -1,6 +1,8 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/export.hpp>
 
+#include "io/rounded_coordinate.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -20,26 +22,29 @@ ContourFormat contour_format_for(const std::string& path) {
   throw InvalidInput(path + ": contours file must end in .svg, .json or .geojson");
 }
 
-std::string contours_to_json(const std::vector<Contour>& contours, int width, int height) {
+std::string contours_to_json(const std::vector<Contour>& contours, int width, int height, int precision) {
+  check_precision(precision);
   // ordered_json keeps the documented key order (width, height, contours; points, hole, parent).
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const Contour& contour : contours) {
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
-    for (const Point2& p : contour.points) points.push_back({p.x, p.y});
+    for (const Point2& p : contour.points)
+      points.push_back({rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)});
     list.push_back({{"points", std::move(points)}, {"hole", contour.hole}, {"parent", contour.parent}});
   }
   const nlohmann::ordered_json document{{"width", width}, {"height", height}, {"contours", std::move(list)}};
   return document.dump() + "\n";
 }
 
-std::string format_contours(const std::vector<Contour>& contours, int width, int height, ContourFormat format) {
+std::string format_contours(const std::vector<Contour>& contours, int width, int height, ContourFormat format,
+                            int precision) {
   switch (format) {
     case ContourFormat::Json:
-      return contours_to_json(contours, width, height);
+      return contours_to_json(contours, width, height, precision);
     case ContourFormat::Svg:
-      return contours_to_svg(contours, width, height);
+      return contours_to_svg(contours, width, height, precision);
     case ContourFormat::GeoJson:
-      return contours_to_geojson(contours);
+      return contours_to_geojson(contours, precision);
   }
   throw InvalidInput("unknown contour format");
 }

@@ -1,5 +1,7 @@
 #include <curvesmooth/export.hpp>
 
+#include "io/rounded_coordinate.hpp"
+
 #include <charconv>
 #include <string>
 #include <vector>
@@ -9,25 +11,26 @@ namespace curvesmooth {
 namespace {
 
 // Shortest decimal form that reads back to the same double.
-void append_number(std::string& out, double value) {
+void append_number(std::string& out, double value, int precision) {
   char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, rounded_coordinate(value, precision)).ptr;
   out.append(buffer, end);
 }
 
-void append_ring(std::string& out, const Ring& ring) {
+void append_ring(std::string& out, const Ring& ring, int precision) {
   for (std::size_t k = 0; k < ring.size(); ++k) {
     out += k == 0 ? "M" : "L";
-    append_number(out, ring[k].x);
+    append_number(out, ring[k].x, precision);
     out += ' ';
-    append_number(out, ring[k].y);
+    append_number(out, ring[k].y, precision);
   }
   out += "Z";
 }
 
 }  // namespace
 
-std::string contours_to_svg(const std::vector<Contour>& contours, int width, int height) {
+std::string contours_to_svg(const std::vector<Contour>& contours, int width, int height, int precision) {
+  check_precision(precision);
   const std::string w = std::to_string(width), h = std::to_string(height);
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " +
@@ -47,9 +50,9 @@ std::string contours_to_svg(const std::vector<Contour>& contours, int width, int
         contour.hole && parent >= 0 && parent < static_cast<int>(contours.size()) && !contours[parent].hole;
     if (attached || contour.points.empty()) continue;
     out += "<path d=\"";
-    append_ring(out, contour.points);
+    append_ring(out, contour.points, precision);
     for (std::size_t hole : holes[k])
-      if (!contours[hole].points.empty()) append_ring(out, contours[hole].points);
+      if (!contours[hole].points.empty()) append_ring(out, contours[hole].points, precision);
     out += "\"/>\n";
   }
   out += "</g>\n</svg>\n";
