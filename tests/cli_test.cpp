@@ -522,6 +522,25 @@ TEST_CASE("a folder run gives each file the same bytes as a run on that file alo
   }
 }
 
+TEST_CASE("--threads N gives the same bytes for every N", "[cli][determinism]") {
+  Folder folder("threads");
+  fs::copy_file(fs::path(CURVESMOOTH_SAMPLES_DIR) / "noisy_shape.png", folder / "in.png");
+  std::vector<std::string> masks, contours;
+  for (const char* threads : {"1", "2", "0"}) {
+    INFO("--threads " << threads);
+    const std::string name = std::string("t") + threads;
+    REQUIRE(folder.run("in.png -o " + name + ".png --contours " + name + ".json -q --threads " + threads).status == 0);
+    masks.push_back(read_text(folder / (name + ".png")));
+    contours.push_back(read_text(folder / (name + ".json")));
+  }
+  CHECK(masks[0] == masks[1]);
+  CHECK(masks[0] == masks[2]);
+  CHECK(contours[0] == contours[1]);
+  CHECK(contours[0] == contours[2]);
+  const Run bad = folder.run("in.png -o bad.png --threads -1");
+  CHECK(bad.status == 2);
+}
+
 // --- hostile input (issue 18) ---
 
 TEST_CASE("--jobs beyond the machine's cores is clamped with one warning line", "[cli][reliability]") {

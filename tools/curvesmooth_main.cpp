@@ -690,6 +690,10 @@ int run(int argc, char** argv) {
   app.add_option("--simplify", simplify, "reduce contour vertices, at most PX pixels off, keeping the geometry valid");
   app.add_option("--jobs", jobs, "parallel files (folder mode) or threads (one file); 0 = all cores")
       ->capture_default_str();
+  int threads = curvesmooth::Options{}.threads;
+  app.add_option("--threads", threads,
+                 "threads of the level-set solver per file; 0 = all cores; the results are the same bits for every N")
+      ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
   long long max_pixels = curvesmooth::Options{}.max_pixels;
   app.add_option("--max-pixels", max_pixels,
@@ -784,6 +788,11 @@ int run(int argc, char** argv) {
       print_warning("--jobs " + std::to_string(jobs) + ": this machine has " + std::to_string(cores) +
                     " cores; using " + std::to_string(cores));
     settings.jobs = jobs > 0 ? std::min(jobs, cores) : cores;
+    require(threads >= 0, "--threads " + std::to_string(threads) + ": must be >= 0");
+    if (threads > cores)
+      print_warning("--threads " + std::to_string(threads) + ": this machine has " + std::to_string(cores) +
+                    " cores; using " + std::to_string(cores));
+    settings.options.threads = threads > 0 ? std::min(threads, cores) : cores;
     settings.folder_contour_format = curvesmooth::contour_format_for("." + contours_format);
     try {
       curvesmooth::validate(settings.options);
