@@ -33,9 +33,23 @@ target_link_libraries(bench_paper PRIVATE curvesmooth_baselines curvesmooth_synt
 target_compile_definitions(bench_paper PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_paper PRIVATE -Wall -Wextra -Wpedantic)
 
-# Accuracy against peers (issue 8): synthetic shapes with ground truth, four noise models, peers swept.
-add_executable(bench_accuracy bench_accuracy.cpp)
-target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs)
+# Accuracy against peers (issues 8 and 14): synthetic and thin-part shapes with ground truth, four noise models at
+# three levels, peers (potrace included, run as Debian's command) at their best setting per level.
+add_executable(bench_accuracy
+  bench/accuracy/main.cpp
+  bench/accuracy/cases.cpp
+  bench/accuracy/metrics.cpp
+  bench/accuracy/tables.cpp
+  ${PROJECT_SOURCE_DIR}/src/synthetic/boundary_noise.cpp
+  ${PROJECT_SOURCE_DIR}/src/synthetic/shape_union.cpp
+  ${PROJECT_SOURCE_DIR}/src/synthetic/silhouette.cpp
+  ${PROJECT_SOURCE_DIR}/src/synthetic/specks.cpp
+  ${PROJECT_SOURCE_DIR}/src/synthetic/thin_shapes.cpp
+  ${PROJECT_SOURCE_DIR}/src/baselines/potrace_trace.cpp)
+target_include_directories(bench_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs
+                                             nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_accuracy PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_accuracy PRIVATE -Wall -Wextra -Wpedantic)
 
 # Issue 13: the adaptive loop against a uniform mesh at its finest size, to the solver's gap rule.
