@@ -19,6 +19,8 @@
 //
 //   bench_accuracy [--shapes N|NAME[,NAME]|thin] [--noise NAME[,NAME]] [--level F[,F]] [--size PX]
 //                  [--no-ours-sweep] [--only-default] [--no-potrace] [--write-cases DIR]
+//                  [--polish SIGMA[,SIGMA]] [--data-sigma SIGMA[,SIGMA]]
+// --polish and --data-sigma add rows of ours with that one option changed (issue 8's sweeps).
 // --no-ours-sweep drops the radius sweep, --only-default also the paper's model: on the thin-part shapes one
 // smooth() call costs 10 to 50 times what it costs on issue 8's shapes.
 #include "baselines/mask_filters.hpp"
@@ -72,7 +74,8 @@ std::vector<Polyline> contour_curves(const Result& result) {
 
 constexpr const char* kUsage =
     "usage: bench_accuracy [--shapes N|NAME[,NAME]|thin] [--noise radial,zigzag,specks,mix] [--level 0.5,1,2] "
-    "[--size PX] [--no-ours-sweep] [--only-default] [--no-potrace] [--write-cases DIR]\n";
+    "[--size PX] [--no-ours-sweep] [--only-default] [--no-potrace] [--write-cases DIR] "
+    "[--polish SIGMA[,SIGMA]] [--data-sigma SIGMA[,SIGMA]]\n";
 
 }  // namespace
 
@@ -82,6 +85,7 @@ int main(int argc, char** argv) {
   std::vector<NoiseLevel> levels = {{0.5}, {1.0}, {2.0}};
   int size = 512;
   bool ours_sweep = true, with_paper = true, with_potrace = true;
+  std::vector<double> polish_sigmas, data_sigmas;  // extra rows of ours with one option changed
   std::string write_cases;  // folder: the noisy and clean masks are written there as PNG, then nothing is run
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -98,6 +102,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_accuracy: --size must be in [128, 4096]\n");
         return 2;
       }
+    } else if (arg == "--polish" && i + 1 < argc) {
+      for (const std::string& item : split_list(argv[++i])) polish_sigmas.push_back(std::atof(item.c_str()));
+    } else if (arg == "--data-sigma" && i + 1 < argc) {
+      for (const std::string& item : split_list(argv[++i])) data_sigmas.push_back(std::atof(item.c_str()));
     } else if (arg == "--write-cases" && i + 1 < argc) {
       write_cases = argv[++i];
     } else if (arg == "--no-ours-sweep") {
@@ -239,6 +247,16 @@ int main(int argc, char** argv) {
         runs.push_back(run_ours("ours, best single radius", text, o));
       }
     }
+  }
+  for (double sigma : polish_sigmas) {
+    Options o = defaults;
+    o.polish_px = sigma;
+    runs.push_back(run_ours(setting_text("ours, polish %g px", sigma), setting_text("polish %g px", sigma), o));
+  }
+  for (double sigma : data_sigmas) {
+    Options o = defaults;
+    o.data_sigma_px = sigma;
+    runs.push_back(run_ours(setting_text("ours, data sigma %g px", sigma), setting_text("data sigma %g px", sigma), o));
   }
   if (with_paper) {
     Options paper = defaults;
