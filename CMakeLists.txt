@@ -6,6 +6,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(CURVESMOOTH_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(CURVESMOOTH_BUILD_TOOLS "Build the command-line tool and benchmarks" ON)
+option(CURVESMOOTH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; ASan and UBSan)" OFF)
 
 # The Python module (python/) needs pybind11 and a Python with numpy. Debian's /usr/bin/python3 is the
 # default, since that is where Debian's python3-numpy, -pytest and -dask live (another python3 may be first
@@ -117,6 +118,9 @@ endif()
 if(CURVESMOOTH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CURVESMOOTH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(CURVESMOOTH_BUILD_PYTHON)
   if(NOT pybind11_FOUND)

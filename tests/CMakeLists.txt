@@ -55,6 +55,9 @@ add_test(NAME package_example_builds
           ${CMAKE_CURRENT_BINARY_DIR}/package/example
           --build-generator ${CMAKE_GENERATOR}
           --build-options -DCMAKE_PREFIX_PATH=${CURVESMOOTH_TEST_PREFIX} -DCMAKE_BUILD_TYPE=Release
+                          # a sanitized build links its example with the same compiler and flags
+                          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                          "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           --test-command example_smooth ${PROJECT_SOURCE_DIR}/samples/noisy_shape.png
                          ${CMAKE_CURRENT_BINARY_DIR}/package/noisy_shape_smoothed.png)
 set_tests_properties(package_example_builds PROPERTIES FIXTURES_REQUIRED curvesmooth_package)

@@ -1,0 +1,15 @@
+# libFuzzer targets (issue 18), with AddressSanitizer and UBSan: configure with clang and
+# -DCURVESMOOTH_FUZZ=ON; .ci/run runs each for about a minute on the seed corpus in corpus/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "CURVESMOOTH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+set(CURVESMOOTH_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+# The library is instrumented for coverage, so the fuzzer sees its branches.
+target_compile_options(curvesmooth PRIVATE -fsanitize=fuzzer-no-link ${CURVESMOOTH_FUZZ_FLAGS})
+target_link_options(curvesmooth PUBLIC ${CURVESMOOTH_FUZZ_FLAGS})
+foreach(target smooth_fuzz smooth_contours_fuzz)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE curvesmooth)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${CURVESMOOTH_FUZZ_FLAGS})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
