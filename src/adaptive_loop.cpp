@@ -69,22 +69,30 @@ class AdaptiveMesh {
     return size;
   }
 
-  // MODIFY and REFINE to the given sizes, then carry phi over by P1 interpolation and compute psi0 exactly at
-  // new vertices. Returns false when the refinement changed nothing (the sizes are within sqrt(2) of the mesh).
   std::vector<Vec2> dual;  // the solver's dual variable on the current mesh (empty before the first solve)
 
-  bool refine_to(std::vector<double> size, double gradation) {
+  enum class Refined { Changed, Unchanged, OverBudget };
+
+  // MODIFY and REFINE to the given sizes, then carry phi over by P1 interpolation and compute psi0 exactly at
+  // new vertices. Unchanged: the sizes are within sqrt(2) of the mesh. OverBudget: the sizes ask for more
+  // than max_vertices (estimated as the integral of the vertex density 2 / (sqrt(3) size^2) of an equilateral
+  // mesh), and nothing is done.
+  Refined refine_to(std::vector<double> size, double gradation, double max_vertices) {
     limit_gradation(solution_.mesh, size, gradation);
+    double expected = 0.0;
+    for (int i = 0; i < solution_.mesh.vertex_count(); ++i)
+      expected += solution_.mesh.dual_area[i] * 2.0 / (std::sqrt(3.0) * size[i] * size[i]);
+    if (expected > max_vertices) return Refined::OverBudget;
     for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
       v->info().size = size[v->info().index];
     const RefineStats refined = refine_to_sizes(triangulation_, width_, height_);
-    if (refined.splits == 0 && refined.removals == 0) return false;
+    if (refined.splits == 0 && refined.removals == 0) return Refined::Unchanged;
     FlatMesh previous = std::move(solution_.mesh);
     solution_.mesh = flatten(triangulation_, width_, height_);
     solution_.phi = transfer_p1(previous, solution_.phi, solution_.mesh.point);
     if (!dual.empty()) dual = transfer_per_triangle(previous, dual, solution_.mesh);
     solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
-    return true;
+    return Refined::Changed;
   }
 
  private:
@@ -103,8 +111,12 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
   // lands on min_size exactly instead of stalling within sqrt(2) of it.
   const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));
+  const double max_vertices = options.max_vertices > 0
+                                  ? static_cast<double>(options.max_vertices)
+                                  : width * height / (pixel * pixel) + 100000.0;
   LevelSetSolution solution;
   AdaptiveMesh mesh(psi, width, height, h0, solution);
+  bool over_budget = false;
   // The first mesh is graded to the data before any solve: halve in the band of psi0's zero set until all of it
   // is at min_size (no solve needed: psi0 is exact at every vertex). Every component of the data is then seen
   // by the first solve, wherever it sits and however small (issue 13), and the loop skips the coarse cycles.
@@ -113,7 +125,9 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     std::vector<double> data_distance(solution.psi0.size());
     for (std::size_t i = 0; i < data_distance.size(); ++i) data_distance[i] = std::abs(solution.psi0[i]);
     if (halve_sizes_in_band(size, data_distance, options.band_factor, min_size) <= 1.01 * min_size) break;
-    if (!mesh.refine_to(std::move(size), options.gradation)) break;
+    const AdaptiveMesh::Refined refined = mesh.refine_to(std::move(size), options.gradation, max_vertices);
+    over_budget = refined == AdaptiveMesh::Refined::OverBudget;
+    if (refined != AdaptiveMesh::Refined::Changed) break;
   }
   solution.phi = solution.psi0;
   double remesh_seconds = seconds_since(clock);
@@ -170,9 +184,12 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
       break;
     }
     if (!corners.empty()) halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size);
-    if (!mesh.refine_to(std::move(size), options.gradation)) {
+    const AdaptiveMesh::Refined refined = over_budget ? AdaptiveMesh::Refined::OverBudget
+                                                      : mesh.refine_to(std::move(size), options.gradation, max_vertices);
+    if (refined != AdaptiveMesh::Refined::Changed) {
       if (cycle + 1 == phase_start || start_corner_phase(cycle)) continue;  // issue 6: solve with the corner field
-      report.stop = StopReason::MinSize;  // the sizes asked for are within sqrt(2) of the mesh: nothing to do
+      // Unchanged: the sizes asked for are within sqrt(2) of the mesh, nothing to do.
+      report.stop = refined == AdaptiveMesh::Refined::OverBudget ? StopReason::VertexBudget : StopReason::MinSize;
       break;
     }
     remesh_seconds = seconds_since(clock);

@@ -25,6 +25,7 @@ void validate(const Options& o) {
   require(std::isfinite(o.steady_tol) && o.steady_tol > 0.0, "steady_tol", "finite and > 0", o.steady_tol);
   require(std::isfinite(o.gap_tol) && o.gap_tol > 0.0, "gap_tol", "finite and > 0", o.gap_tol);
   require(o.threads >= 0, "threads", ">= 0 (0 = all cores)", o.threads);
+  require(o.max_vertices >= 0, "max_vertices", ">= 0 (0 = automatic)", static_cast<double>(o.max_vertices));
   require(o.max_steps > 0, "max_steps", "> 0", static_cast<double>(o.max_steps));
   require(std::isfinite(o.h) && o.h >= 0.0, "h", "finite and >= 0 (0 = one pixel)", o.h);
   require(std::isfinite(o.h0) && o.h0 > 0.0 && o.h0 <= 1.0, "h0", "in (0, 1]", o.h0);

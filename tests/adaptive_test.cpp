@@ -221,3 +221,23 @@ TEST_CASE("topology changes: near disks merge, a small blob vanishes, a pinhole 
     CHECK(result.mask.at<unsigned char>(64, 64) == 255);
   }
 }
+
+TEST_CASE("the vertex budget bounds the mesh on a noise mask and the stop says so", "[adaptive][budget]") {
+  // Random pixels: boundary everywhere, so the data band asks for the finest size over the whole image. The
+  // estimate integrates the density 2 / (sqrt(3) size^2) of an equilateral mesh; refinement accepts edges
+  // down to 1/sqrt(2) of their size, up to twice that density: the bound checked.
+  cv::Mat noise(200, 200, CV_8UC1);
+  cv::RNG rng(5);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 2);
+  noise *= 255;
+  Options options;
+  options.model = Model::Paper;
+  options.max_vertices = 20000;
+  const Result result = smooth(noise, options);
+  CHECK(result.report.stop == StopReason::VertexBudget);
+  CHECK(result.report.vertices <= 2 * options.max_vertices);
+  CHECK(result.report.vertices > options.max_vertices / 10);
+  options.max_vertices = 0;  // automatic: one per pixel plus 100000, above what this mask needs at 0.5 px?
+  const Result automatic = smooth(noise, options);
+  CHECK(automatic.report.vertices <= 2 * (200 * 200 + 100000));
+}

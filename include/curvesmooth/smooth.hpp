@@ -13,6 +13,7 @@ enum class StopReason {
   MaxCycles,   // cycle cap reached
   UniformMesh, // uniform mode: one solve, no loop
   Trivial,     // nothing to smooth (empty or full mask)
+  VertexBudget,// the next refinement would have gone over Options::max_vertices: solved on the coarser mesh
 };
 
 /// One SOLVE on one mesh: the paper's table columns and more.

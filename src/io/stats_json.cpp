@@ -20,6 +20,8 @@ const char* stop_name(StopReason stop) {
       return "uniform_mesh";
     case StopReason::Trivial:
       return "trivial";
+    case StopReason::VertexBudget:
+      return "vertex_budget";
   }
   return "unknown";
 }

@@ -18,6 +18,7 @@ const char* stop_name(StopReason stop) {
     case StopReason::MaxCycles: return "max_cycles";
     case StopReason::UniformMesh: return "uniform_mesh";
     case StopReason::Trivial: return "trivial";
+    case StopReason::VertexBudget: return "vertex_budget";
   }
   return "unknown";
 }
