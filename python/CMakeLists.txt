@@ -13,6 +13,7 @@ set_target_properties(curvesmooth_python PROPERTIES
   OUTPUT_NAME _curvesmooth
   LIBRARY_OUTPUT_DIRECTORY ${CURVESMOOTH_PYTHON_PACKAGE})
 target_link_libraries(curvesmooth_python PRIVATE curvesmooth opencv_imgcodecs)
+target_include_directories(curvesmooth_python PRIVATE ${PROJECT_SOURCE_DIR}/src)  # io/rounded_coordinate.hpp
 target_compile_definitions(curvesmooth_python PRIVATE CURVESMOOTH_VERSION="${PROJECT_VERSION}")
 target_compile_options(curvesmooth_python PRIVATE -Wall -Wextra -Wpedantic)
 

@@ -29,24 +29,26 @@ def _threshold_keywords(threshold):
         raise ValueError(f"threshold must be 'otsu', 'adaptive' or a number, got {threshold!r}") from None
 
 
-def _contour_text(result, path):
+def _contour_text(result, path, precision):
     lower = os.fspath(path).lower()
     for extension, writer in _CONTOUR_WRITERS.items():
         if lower.endswith(extension):
             if writer == "to_svg" and isinstance(result, _curvesmooth.LabelResult):
                 raise ValueError(f"{path}: label mode writes .json or .geojson contours")
-            return getattr(result, writer)()
+            return getattr(result, writer)(precision=precision)
     raise ValueError(f"{path}: contours file must end in .json, .geojson or .svg")
 
 
-def smooth_file(input, output, *, contours=None, stats=None, coco=None, labelme=None, labels=False, threshold="otsu",
-                invert=False, blur=0.0, **keywords):
+def smooth_file(input, output, *, contours=None, stats=None, coco=None, labelme=None, precision=3, labels=False,
+                threshold="otsu", invert=False, blur=0.0, **keywords):
     """Smooths one image file and writes the outputs the command line writes for it.
 
     input: an image file (anything OpenCV reads). output: the smoothed mask (8-bit 0/255) or, with
     labels=True, the label image in the input's type. contours: a .json, .geojson or .svg file, or None.
     stats: a .json file of the report, or None. coco, labelme: COCO and labelme JSON files, or None (the
-    input's file name is the COCO file_name, its path relative to the labelme file the imagePath). threshold ('otsu', 'adaptive' or a value), invert and
+    input's file name is the COCO file_name, its path relative to the labelme file the imagePath).
+    precision: decimals of the coordinates in all of them (the command line's --precision, default 3;
+    -1 = exact). threshold ('otsu', 'adaptive' or a value), invert and
     blur turn a grey-level image into a mask, as the command line's flags (not in label mode).
     Other keywords go to smooth() or smooth_labels().
     All outputs are written together and atomically. Returns a summary dict.
@@ -61,12 +63,12 @@ def smooth_file(input, output, *, contours=None, stats=None, coco=None, labelme=
         result = _curvesmooth.smooth(mask, **keywords)
         outputs = {output: _curvesmooth._encode_image(result.mask, os.path.splitext(output)[1])}
     if contours is not None:
-        outputs[os.fspath(contours)] = _contour_text(result, contours).encode()
+        outputs[os.fspath(contours)] = _contour_text(result, contours, precision).encode()
     if coco is not None:
-        outputs[os.fspath(coco)] = result.to_coco(file_name=os.path.basename(input)).encode()
+        outputs[os.fspath(coco)] = result.to_coco(file_name=os.path.basename(input), precision=precision).encode()
     if labelme is not None:
         image_path = os.path.relpath(input, os.path.dirname(os.path.abspath(os.fspath(labelme))))
-        outputs[os.fspath(labelme)] = result.to_labelme(image_path=image_path).encode()
+        outputs[os.fspath(labelme)] = result.to_labelme(image_path=image_path, precision=precision).encode()
     report = result.report
     report["input"] = input
     if stats is not None:

@@ -95,6 +95,8 @@ const std::vector<std::pair<const char*, Setter>>& smoothing_keywords() {
       {"band_factor", [](Options& o, const py::handle& v) { o.band_factor = as_number(v, "band_factor"); }},
       {"gradation", [](Options& o, const py::handle& v) { o.gradation = as_number(v, "gradation"); }},
       {"energy_rel_tol", [](Options& o, const py::handle& v) { o.energy_rel_tol = as_number(v, "energy_rel_tol"); }},
+      {"threads", [](Options& o, const py::handle& v) { o.threads = static_cast<int>(as_integer(v, "threads")); }},
+      {"max_pixels", [](Options& o, const py::handle& v) { o.max_pixels = as_integer(v, "max_pixels"); }},
       {"max_cycles",
        [](Options& o, const py::handle& v) { o.max_cycles = static_cast<int>(as_integer(v, "max_cycles")); }},
   };
@@ -123,7 +125,9 @@ std::string smoothing_keywords_doc() {
          "    min_size=" + number(d.min_size_px) + "  the adaptive mesh's smallest edge near the curve, pixels\n"
          "    scheme='" + (d.scheme == Scheme::Fast ? "fast" : "paper") + "'  'fast' (primal-dual) or 'paper' (the paper's explicit scheme, slow)\n"
          "    eps, paper_dt, reinit_every, steady_window, steady_tol, gap_tol, max_steps, band_factor, gradation,\n"
-         "    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp)\n";
+         "    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp)\n"
+         "    threads=" + std::to_string(d.threads) + "  the solver's threads (0 = all cores; the same bits for any value)\n"
+         "    max_pixels=" + std::to_string(d.max_pixels) + "  larger images are refused (ValueError)\n";
 }
 
 Options options_from_keywords(py::dict& kwargs) {

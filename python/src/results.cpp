@@ -2,6 +2,7 @@
 
 #include "arrays.hpp"
 #include "pickling.hpp"
+#include "io/rounded_coordinate.hpp"
 
 #include <curvesmooth/export.hpp>
 #include <curvesmooth/formats.hpp>
@@ -39,6 +40,15 @@ py::array points_view(const Ring& ring, const py::object& owner) {
 }
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+
+// The label writers take no precision: a copy with rounded points, as the command line writes them.
+LabelResult rounded(const LabelResult& result, int precision) {
+  check_precision(precision);
+  LabelResult copy = result;
+  for (LabelContour& c : copy.contours)
+    for (Point2& p : c.contour.points) p = {rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)};
+  return copy;
+}
 
 CocoOptions coco_options(const std::string& file_name, int image_id, int category_id, const std::string& category_name,
                          int first_annotation_id, int precision) {
@@ -104,12 +114,18 @@ void bind_results(py::module_& module) {
       .def_property_readonly(
           "report", [](const Result& r) { return json_loads(stats_to_json(r)); },
           "dict of the run, as the command line's --stats: energy, seconds, lambda, vertices, stop, cycles, ...")
-      .def("to_json", [](const Result& r) { return contours_to_json(r.contours, r.mask.cols, r.mask.rows); },
-           "the contours as the command line's .json")
-      .def("to_geojson", [](const Result& r) { return contours_to_geojson(r.contours); },
-           "the contours as GeoJSON (RFC 7946 orientation, pixel coordinates)")
-      .def("to_svg", [](const Result& r) { return contours_to_svg(r.contours, r.mask.cols, r.mask.rows); },
-           "the contours as an SVG document")
+      .def(
+          "to_json",
+          [](const Result& r, int precision) { return contours_to_json(r.contours, r.mask.cols, r.mask.rows, precision); },
+          py::kw_only(), py::arg("precision") = -1,
+          "the contours as the command line's .json; precision: decimals (-1 = exact; the command line's default is 3)")
+      .def(
+          "to_geojson", [](const Result& r, int precision) { return contours_to_geojson(r.contours, precision); },
+          py::kw_only(), py::arg("precision") = -1, "the contours as GeoJSON (RFC 7946 orientation, pixel coordinates)")
+      .def(
+          "to_svg",
+          [](const Result& r, int precision) { return contours_to_svg(r.contours, r.mask.cols, r.mask.rows, precision); },
+          py::kw_only(), py::arg("precision") = -1, "the contours as an SVG document")
       .def(
           "to_labelme",
           [](const Result& r, const std::string& image_path, const std::string& label, int precision) {
@@ -165,10 +181,14 @@ void bind_results(py::module_& module) {
       .def_property_readonly(
           "report", [](const LabelsOutput& out) { return json_loads(label_stats_to_json(out.result)); },
           "dict as the command line's --stats in label mode: one entry per input label")
-      .def("to_json", [](const LabelsOutput& out) { return label_contours_to_json(out.result); },
-           "the contours as the command line's .json in label mode")
-      .def("to_geojson", [](const LabelsOutput& out) { return label_contours_to_geojson(out.result); },
-           "the contours as GeoJSON with a 'label' property per feature")
+      .def(
+          "to_json",
+          [](const LabelsOutput& out, int precision) { return label_contours_to_json(rounded(out.result, precision)); },
+          py::kw_only(), py::arg("precision") = -1, "the contours as the command line's .json in label mode")
+      .def(
+          "to_geojson",
+          [](const LabelsOutput& out, int precision) { return label_contours_to_geojson(rounded(out.result, precision)); },
+          py::kw_only(), py::arg("precision") = -1, "the contours as GeoJSON with a 'label' property per feature")
       .def("__repr__", [](const LabelsOutput& out) {
         return "LabelResult(labels " + std::to_string(out.result.height) + "x" + std::to_string(out.result.width) + ", " +
                std::to_string(out.result.contours.size()) + " contours)";

@@ -119,7 +119,7 @@ def run_cli(cli, *args):
 
 def test_the_result_is_the_command_lines_byte_for_byte(cli, samples, tmp_path):
     source = os.path.join(samples, "noisy_shape.png")
-    run_cli(cli, source, "-o", str(tmp_path / "cli.png"), "--contours", str(tmp_path / "cli.json"))
+    run_cli(cli, source, "-o", str(tmp_path / "cli.png"), "--contours", str(tmp_path / "cli.json"), "--precision=-1")
     result = curvesmooth.smooth(curvesmooth.threshold_image(curvesmooth.read_image(source)))
     curvesmooth.write_image(tmp_path / "py.png", result.mask)
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
@@ -132,6 +132,7 @@ def test_the_result_is_the_command_lines_byte_for_byte(cli, samples, tmp_path):
 
 
 def test_smooth_file_writes_the_command_lines_files(cli, samples, tmp_path):
+    # Both at their default precision, 3 decimals.
     source = os.path.join(samples, "bbbc039_crop_image.png")  # a grey image: Otsu and a blur on the way
     run_cli(cli, source, "-o", str(tmp_path / "cli.png"), "--contours", str(tmp_path / "cli.geojson"),
             "--radius", "3", "--blur", "1")
@@ -149,7 +150,7 @@ def test_label_mode_is_the_command_lines_byte_for_byte(cli, samples, tmp_path):
     assert result.labels.dtype == np.uint16
     curvesmooth.write_image(tmp_path / "py.png", result.labels)
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
-    assert result.to_json() == (tmp_path / "cli.json").read_text()
+    assert result.to_json(precision=3) == (tmp_path / "cli.json").read_text()  # the command line's default
     # int64, as skimage.measure.label gives it: the same partition, back in int64
     wide = curvesmooth.smooth_labels(labels.astype(np.int64))
     assert wide.labels.dtype == np.int64 and np.array_equal(wide.labels, result.labels)
