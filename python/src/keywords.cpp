@@ -96,6 +96,7 @@ const std::vector<std::pair<const char*, Setter>>& smoothing_keywords() {
       {"gradation", [](Options& o, const py::handle& v) { o.gradation = as_number(v, "gradation"); }},
       {"energy_rel_tol", [](Options& o, const py::handle& v) { o.energy_rel_tol = as_number(v, "energy_rel_tol"); }},
       {"threads", [](Options& o, const py::handle& v) { o.threads = static_cast<int>(as_integer(v, "threads")); }},
+      {"max_vertices", [](Options& o, const py::handle& v) { o.max_vertices = as_integer(v, "max_vertices"); }},
       {"max_pixels", [](Options& o, const py::handle& v) { o.max_pixels = as_integer(v, "max_pixels"); }},
       {"max_cycles",
        [](Options& o, const py::handle& v) { o.max_cycles = static_cast<int>(as_integer(v, "max_cycles")); }},
@@ -127,6 +128,7 @@ std::string smoothing_keywords_doc() {
          "    eps, paper_dt, reinit_every, steady_window, steady_tol, gap_tol, max_steps, band_factor, gradation,\n"
          "    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp)\n"
          "    threads=" + std::to_string(d.threads) + "  the solver's threads (0 = all cores; the same bits for any value)\n"
+         "    max_vertices=" + std::to_string(d.max_vertices) + "  the adaptive mesh's vertex budget (0 = one per pixel + 100000)\n"
          "    max_pixels=" + std::to_string(d.max_pixels) + "  larger images are refused (ValueError)\n";
 }
 

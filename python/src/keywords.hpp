@@ -11,7 +11,7 @@ namespace curvesmooth::python {
 
 /// Options from the smoothing keywords (radius, lambda_, corners, model, polish, data_sigma, mesh, h, h0,
 /// min_size, scheme, and the solver's eps, paper_dt, reinit_every, steady_window, steady_tol, gap_tol, max_steps,
-/// band_factor, gradation, energy_rel_tol, max_cycles, threads, max_pixels); unset keywords keep Options{}'s defaults.
+/// band_factor, gradation, energy_rel_tol, max_cycles, threads, max_vertices, max_pixels); unset keywords keep Options{}'s defaults.
 /// The keys used are removed from `kwargs`.
 /// \throw pybind11::type_error for a value of the wrong type, pybind11::value_error for a bad choice.
 Options options_from_keywords(pybind11::dict& kwargs);
