@@ -80,9 +80,12 @@ void print_tables(const std::vector<Case>& cases, const std::vector<Run>& runs, 
     for (const Row& row : rows) {
       const Summary s = summarize(row.scores(), at_level), t = summarize(row.scores(), thin),
                     p = summarize(row.scores(), specks);
-      std::printf("| %s | %s | %.2f | %.2f | %.2f | %d (%d) | %.2f / %.2f | %.2f / %d |\n", row.label().c_str(),
-                  row.run->setting.c_str(), s.mean, s.p95, s.turning, s.components_wrong, s.cases_wrong, t.mean, t.p95,
-                  p.mean, p.components_wrong);
+      char thin_text[32] = "-", specks_text[32] = "-";  // "-" when the level has no such case
+      if (!thin.empty()) std::snprintf(thin_text, sizeof thin_text, "%.2f / %.2f", t.mean, t.p95);
+      if (!specks.empty()) std::snprintf(specks_text, sizeof specks_text, "%.2f / %d", p.mean, p.components_wrong);
+      std::printf("| %s | %s | %.2f | %.2f | %.2f | %d (%d) | %s | %s |\n", row.label().c_str(),
+                  row.run->setting.c_str(), s.mean, s.p95, s.turning, s.components_wrong, s.cases_wrong, thin_text,
+                  specks_text);
     }
     std::printf("\nPer noise model at %s, mean / p95 px:\n\n| method |", level.name().c_str());
     for (const std::string& n : noises) std::printf(" %s |", n.c_str());
