@@ -522,7 +522,7 @@ TEST_CASE("a folder run gives each file the same bytes as a run on that file alo
   }
 }
 
-TEST_CASE("--threads N gives the same bytes for every N", "[cli][determinism]") {
+TEST_CASE("the --threads option gives the same bytes for every N", "[cli][determinism]") {
   Folder folder("threads");
   fs::copy_file(fs::path(CURVESMOOTH_SAMPLES_DIR) / "noisy_shape.png", folder / "in.png");
   std::vector<std::string> masks, contours;
@@ -543,7 +543,7 @@ TEST_CASE("--threads N gives the same bytes for every N", "[cli][determinism]") 
 
 // --- hostile input (issue 18) ---
 
-TEST_CASE("--jobs beyond the machine's cores is clamped with one warning line", "[cli][reliability]") {
+TEST_CASE("a --jobs value beyond the machine's cores is clamped with one warning line", "[cli][reliability]") {
   Folder folder("jobs");
   cv::imwrite(folder / "in.png", disks_mask({24, 24}, {{12, 12, 7}}));
   const Run run = folder.run("in.png -o out.png --jobs 100000" + kFast);  // crashed in libgomp (SIGSEGV)
@@ -779,7 +779,7 @@ TEST_CASE("folder mode takes --glob and --recursive and lists what it skips", "[
   CHECK(folder.run("in -o none --glob '*.tif'").status == 3);  // nothing matches
 }
 
-TEST_CASE("--help has examples and no issue numbers", "[cli]") {
+TEST_CASE("the --help text has examples and no issue numbers", "[cli]") {
   Folder folder("helptext");
   const Run help = folder.run("--help");
   CHECK(help.status == 0);
