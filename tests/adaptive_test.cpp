@@ -8,6 +8,7 @@
 #include "solve_cycle.hpp"
 #include "synthetic/noisy_shapes.hpp"
 
+#include <curvesmooth/errors.hpp>
 #include <curvesmooth/smooth.hpp>
 
 #include <catch2/catch.hpp>
@@ -240,4 +241,14 @@ TEST_CASE("the vertex budget bounds the mesh on a noise mask and the stop says s
   options.max_vertices = 0;  // automatic: one per pixel plus 100000, above what this mask needs at 0.5 px?
   const Result automatic = smooth(noise, options);
   CHECK(automatic.report.vertices <= 2 * (200 * 200 + 100000));
+}
+
+TEST_CASE("validate refuses a finest mesh size below 0.1 px, as the command line does", "[adaptive][options]") {
+  Options options;
+  options.min_size_px = 0.1;
+  CHECK_NOTHROW(validate(options));
+  for (const double bad : {0.099, 1e-300, 0.0}) {
+    options.min_size_px = bad;
+    CHECK_THROWS_AS(validate(options), InvalidInput);
+  }
 }
