@@ -1,32 +1,12 @@
 #include <curvesmooth/export.hpp>
 
+#include "io/stop_name.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 
 namespace curvesmooth {
-
-namespace {
-
-const char* stop_name(StopReason stop) {
-  switch (stop) {
-    case StopReason::Converged:
-      return "converged";
-    case StopReason::MinSize:
-      return "min_size";
-    case StopReason::MaxCycles:
-      return "max_cycles";
-    case StopReason::UniformMesh:
-      return "uniform_mesh";
-    case StopReason::Trivial:
-      return "trivial";
-    case StopReason::VertexBudget:
-      return "vertex_budget";
-  }
-  return "unknown";
-}
-
-}  // namespace
 
 std::string stats_to_json(const Result& result) {
   const SmoothReport& report = result.report;

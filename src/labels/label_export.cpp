@@ -1,6 +1,8 @@
 #include <curvesmooth/export.hpp>
 #include <curvesmooth/labels.hpp>
 
+#include "io/stop_name.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -8,22 +10,6 @@
 #include <vector>
 
 namespace curvesmooth {
-
-namespace {
-
-const char* stop_name(StopReason stop) {
-  switch (stop) {
-    case StopReason::Converged: return "converged";
-    case StopReason::MinSize: return "min_size";
-    case StopReason::MaxCycles: return "max_cycles";
-    case StopReason::UniformMesh: return "uniform_mesh";
-    case StopReason::Trivial: return "trivial";
-    case StopReason::VertexBudget: return "vertex_budget";
-  }
-  return "unknown";
-}
-
-}  // namespace
 
 std::string label_contours_to_json(const LabelResult& result) {
   nlohmann::ordered_json contours = nlohmann::ordered_json::array();

@@ -22,6 +22,14 @@ double box_half_width(const std::vector<double>& lambda, double box_factor) {
   return box_factor * 2.0 / lambda_min;
 }
 
+// Vertex i's term of D(y): min over |d| <= B of q (psi0 + d) + w |d|, at d = 0 when |q| <= w, else at the
+// box's end. The solver's loop and relative_duality_gap both use it.
+inline double dual_term(double q, double psi0, double w, double box) {
+  return q * psi0 - box * std::max(0.0, std::abs(q) - w);
+}
+
+double relative_gap(double primal, double dual) { return (primal - dual) / std::max(primal, 1e-300); }
+
 // P(phi) and D(y) of the boxed problem (see relative_duality_gap), given q = K^T y.
 struct GapTerms {
   double primal = 0.0, dual = 0.0;
@@ -35,8 +43,7 @@ GapTerms gap_terms(const FlowProblem& problem, const std::vector<double>& phi, c
   for (int i = 0; i < mesh.vertex_count(); ++i) {
     const double w = mesh.dual_area[i] * problem.lambda[i];
     terms.primal += w * std::abs(phi[i] - problem.psi0[i]);
-    // min over |d| <= B of q (psi0 + d) + w |d|: at d = 0 when |q| <= w, else at the box's end.
-    terms.dual += q[i] * problem.psi0[i] - box * std::max(0.0, std::abs(q[i]) - w);
+    terms.dual += dual_term(q[i], problem.psi0[i], w, box);
   }
   return terms;
 }
@@ -50,7 +57,7 @@ double relative_duality_gap(const FlowProblem& problem, const std::vector<double
   for (int t = 0; t < mesh.triangle_count(); ++t)
     for (int k = 0; k < 3; ++k) q[mesh.triangle[t][k]] += mesh.area[t] * dot(y[t], mesh.grad_hat[t][k]);
   const GapTerms terms = gap_terms(problem, phi, q, box);
-  return (terms.primal - terms.dual) / std::max(terms.primal, 1e-300);
+  return relative_gap(terms.primal, terms.dual);
 }
 
 // The saddle-point form: min over phi in the box, max over |y_T| <= 1 of <K phi, y> + F(phi), where
@@ -169,7 +176,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         if (check) {
           const double w = mesh.dual_area[i] * problem.lambda[i];
           fidelity += w * std::abs(old - psi0);
-          dual_value += q * psi0 - box * std::max(0.0, std::abs(q) - w);
+          dual_value += dual_term(q, psi0, w, box);
           phi_checked[i] = old;
         }
         const double moved = old - tau[i] * q - psi0;
@@ -186,7 +193,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       for (double v : fidelity_sum) primal += v;
       for (double v : dual_sum) dual_total += v;
       if (!std::isfinite(primal)) throw SolverError("primal-dual solver produced non-finite values");
-      result.gap = (primal - dual_total) / std::max(primal, 1e-300);
+      result.gap = relative_gap(primal, dual_total);
       if (result.gap <= settings.gap_tol) {
         phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
         result.steady = true;
