@@ -19,7 +19,14 @@ target_compile_options(corners_gallery PRIVATE -Wall -Wextra -Wpedantic)
 # The command-line tool (installed as `curvesmooth`).
 include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
-add_executable(curvesmooth_cli curvesmooth_main.cpp)
+add_executable(curvesmooth_cli
+  cli/main.cpp
+  cli/command_line.cpp
+  cli/folder_jobs.cpp
+  cli/messages.cpp
+  cli/output_paths.cpp
+  cli/read_image.cpp
+  cli/run_job.cpp)
 set_target_properties(curvesmooth_cli PROPERTIES OUTPUT_NAME curvesmooth)
 target_link_libraries(curvesmooth_cli PRIVATE curvesmooth opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
                                               OpenMP::OpenMP_CXX)

@@ -1,0 +1,47 @@
+#pragma once
+// What the command line asks for: the checked settings, and the files of each input.
+#include "messages.hpp"
+
+#include <curvesmooth/curvesmooth.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace curvesmooth::cli {
+
+namespace fs = std::filesystem;
+
+// Everything the command line sets, already checked.
+struct Settings {
+  curvesmooth::Options options;
+  curvesmooth::ThresholdOptions threshold;
+  std::string threshold_text = "otsu";
+  double simplify_px = 0.0;
+  int overlay_scale = 1;
+  curvesmooth::ContourFormat folder_contour_format = curvesmooth::ContourFormat::Json;
+  int jobs = 0;
+  bool quiet = false;
+  bool labels = false;       // --labels: a label image, each label smoothed on its own (issue 7)
+  int background_label = 0;  // --background-label
+  int precision = 3;         // --precision: decimals of contour coordinates (-1: exact)
+  bool polish_given = false, data_sigma_given = false, threshold_given = false;  // for the warnings
+};
+
+// The outputs of one input; empty paths are not written.
+struct ContourFile {
+  fs::path path;
+  curvesmooth::ContourFormat format = curvesmooth::ContourFormat::Json;
+};
+
+struct Job {
+  std::string input;  // as the user would write it (folder / name)
+  fs::path output, overlay, stats;
+  std::vector<ContourFile> contours;  // --contours may be given several times: one solve, several files
+};
+
+struct Outcome {
+  int status = kOk;
+  std::string message;  // error message, or the success summary
+};
+}  // namespace curvesmooth::cli

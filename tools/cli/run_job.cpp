@@ -1,0 +1,261 @@
+#include "run_job.hpp"
+
+#include "messages.hpp"
+#include "read_image.hpp"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <sstream>
+
+namespace curvesmooth::cli {
+
+namespace {
+
+std::string encode_png_or_other(const fs::path& path, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  const std::string extension = lower(path.extension().string());
+  if (!cv::imencode(extension, image, bytes)) throw Failure{kFailed, path.string() + ": cannot encode the image"};
+  return std::string(bytes.begin(), bytes.end());
+}
+
+std::size_t vertex_count(const std::vector<curvesmooth::Contour>& contours) {
+  std::size_t total = 0;
+  for (const curvesmooth::Contour& contour : contours) total += contour.points.size();
+  return total;
+}
+
+bool is_two_valued(const cv::Mat& image) {
+  if (image.channels() != 1) return false;
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(image, &lo, &hi);
+  return cv::countNonZero(image == lo) + cv::countNonZero(image == hi) == static_cast<int>(image.total());
+}
+
+// `value` rounded to `digits` decimals (-1: as it is), as the contour writers round.
+double round_to(double value, int digits) {
+  if (digits < 0) return value;
+  const double scale = std::pow(10.0, digits);
+  return std::round(value * scale) / scale;
+}
+
+// The number of distinct values of a single-channel integer image that looks like a label image
+// (more than two values, and flat: at least 90 % of horizontal neighbours equal, which a grey photo
+// is not), else 0. Thresholding such an image between ids makes labels vanish (issue 17).
+int label_like_values(const cv::Mat& image) {
+  if (image.channels() != 1 || image.cols < 2 || (image.depth() != CV_8U && image.depth() != CV_16U && image.depth() != CV_32S))
+    return 0;
+  cv::Mat ids;
+  image.convertTo(ids, CV_32S);
+  std::size_t equal = 0;
+  for (int r = 0; r < ids.rows; ++r) {
+    const int* row = ids.ptr<int>(r);
+    for (int c = 1; c < ids.cols; ++c) equal += row[c] == row[c - 1];
+  }
+  if (equal < 0.9 * ids.rows * (ids.cols - 1)) return 0;
+  std::vector<int> values(ids.begin<int>(), ids.end<int>());
+  std::sort(values.begin(), values.end());
+  const int distinct = static_cast<int>(std::unique(values.begin(), values.end()) - values.begin());
+  return distinct > 2 ? distinct : 0;
+}
+
+// One warning line for each option the library applied at another value than asked (issue 17:
+// --polish 10 ran as 6 and --data-sigma 3 as 1, silently). The stats keep both values.
+void warn_if_clamped(const Job& job, const Settings& settings, const curvesmooth::SmoothReport& report) {
+  if (report.stop == curvesmooth::StopReason::Trivial) return;  // nothing was polished or blurred
+  if (settings.polish_given && report.polish_px != settings.options.polish_px)
+    print_warning(job.input + ": --polish " + number(settings.options.polish_px) + ": used " +
+                  number(report.polish_px) + " px (scaled with images above 512 px, at most 1.5 x the radius)");
+  if (settings.data_sigma_given && report.data_sigma_px != settings.options.data_sigma_px)
+    print_warning(job.input + ": --data-sigma " + number(settings.options.data_sigma_px) + ": used " +
+                  number(report.data_sigma_px) + " px (at most a quarter of the radius)");
+}
+
+// Whether the format of `path` writes and reads back a single-channel image of `depth` unchanged.
+// Asked of OpenCV itself (a 1 x 1 round trip), since which depths its writers keep is not public.
+bool format_keeps(const fs::path& path, int depth) {
+  const double value = depth == CV_8U ? 200 : depth == CV_16U ? 40000 : -70000;
+  const cv::Mat probe(1, 1, CV_MAKETYPE(depth, 1), cv::Scalar(value));
+  try {
+    std::vector<unsigned char> bytes;
+    if (!cv::imencode(lower(path.extension().string()), probe, bytes)) return false;
+    const cv::Mat back = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    return back.type() == probe.type() && cv::norm(back, probe, cv::NORM_INF) == 0.0;
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
+// The depth the label image is written in: the input's when the output format keeps it, else a
+// narrower one the format keeps that holds every id. Never a silent clip: PNG used to turn 32-bit
+// ids into 8-bit ones, merging labels (issue 18). Checked before the smoothing.
+int label_output_depth(const Job& job, const cv::Mat& labels) {
+  const int depth = labels.depth();
+  if (format_keeps(job.output, depth)) return depth;
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(labels, &lo, &hi);
+  for (const int narrower : {CV_16U, CV_8U}) {
+    const double top = narrower == CV_8U ? 255.0 : 65535.0;
+    if (narrower < depth && lo >= 0.0 && hi <= top && format_keeps(job.output, narrower)) return narrower;
+  }
+  throw Failure{kBadUsage, job.output.string() + ": labels need " + (depth == CV_32S ? "32" : "16") +
+                               "-bit output: use .tif (ids " + std::to_string(static_cast<long long>(lo)) + " to " +
+                               std::to_string(static_cast<long long>(hi)) + " do not fit " +
+                               lower(job.output.extension().string()) + ")"};
+}
+
+// Label mode (--labels, issue 7): each label smoothed on its own and reassembled as a partition.
+Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image) {
+  const int depth = image.depth();
+  if (image.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
+    throw Failure{kBadInput, job.input + ": --labels needs a single-channel 8-, 16- or 32-bit integer label image"};
+  const int output_depth = job.output.empty() ? depth : label_output_depth(job, image);
+  curvesmooth::LabelOptions options;
+  options.smoothing = settings.options;
+  options.background_label = settings.background_label;
+  curvesmooth::LabelResult result;
+  try {
+    result = curvesmooth::smooth_labels(image, options);
+  } catch (const curvesmooth::InvalidInput& e) {
+    throw Failure{kBadInput, job.input + ": " + e.what()};
+  } catch (const std::bad_alloc&) {
+    throw Failure{kFailed, job.input + ": smoothing failed: out of memory"};
+  } catch (const std::exception& e) {
+    throw Failure{kFailed, job.input + ": smoothing failed: " + e.what()};
+  }
+  std::vector<curvesmooth::PendingFile> files;
+  if (!job.output.empty()) {
+    cv::Mat labels_out = result.labels;
+    if (output_depth != labels_out.depth()) labels_out.convertTo(labels_out, output_depth);  // every id fits
+    files.push_back({job.output.string(), encode_png_or_other(job.output, labels_out)});
+  }
+  if (!job.overlay.empty()) {
+    curvesmooth::OverlayStyle style;
+    style.scale = settings.overlay_scale;
+    style.thickness_px = std::max(1, settings.overlay_scale / 2);
+    style.image_gain = 0.45;
+    style.input_colour = cv::Scalar(110, 110, 110);  // grey: the colours belong to the labels
+    files.push_back({job.overlay.string(),
+                     encode_png_or_other(job.overlay, curvesmooth::draw_label_overlay(image, image, result, style))});
+  }
+  if (!job.contours.empty()) {
+    // The label writers take no precision: round the coordinates here, after the overlay used them.
+    curvesmooth::LabelResult rounded = result;
+    for (curvesmooth::LabelContour& c : rounded.contours)
+      for (curvesmooth::Point2& p : c.contour.points) p = {round_to(p.x, settings.precision), round_to(p.y, settings.precision)};
+    std::vector<curvesmooth::Contour> plain;  // SVG has no label field: the rings as they are
+    for (const curvesmooth::LabelContour& c : rounded.contours) plain.push_back(c.contour);
+    for (const ContourFile& file : job.contours)
+      files.push_back({file.path.string(), file.format == curvesmooth::ContourFormat::Json
+                                               ? curvesmooth::label_contours_to_json(rounded)
+                                           : file.format == curvesmooth::ContourFormat::GeoJson
+                                               ? curvesmooth::label_contours_to_geojson(rounded)
+                                               : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
+  }
+  if (!job.stats.empty()) {
+    nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::label_stats_to_json(result));
+    stats["input"] = job.input;
+    files.push_back({job.stats.string(), stats.dump(1) + "\n"});
+  }
+  try {
+    curvesmooth::write_files_atomically(files);
+  } catch (const curvesmooth::IoError& e) {
+    throw Failure{kFailed, e.what()};
+  }
+  int survivors = 0;
+  for (const curvesmooth::LabelStats& stats : result.per_label) survivors += stats.output_pixels > 0;
+  std::ostringstream summary;
+  summary << job.input << ": " << survivors << " of " << result.per_label.size() << " labels, "
+          << result.contours.size() << " contours, " << std::fixed;
+  summary.precision(2);
+  summary << result.seconds << " s";
+  return {kOk, summary.str()};
+}
+
+}  // namespace
+
+Outcome run_job(const Job& job, const Settings& settings) {
+  Outcome outcome;
+  try {
+    const cv::Mat image = read_image(job.input, settings.options.max_pixels);
+    if (settings.labels) return run_label_job(job, settings, image);
+    const int non_finite = curvesmooth::count_non_finite(image);
+    if (non_finite > 0)
+      print_warning(job.input + ": " + std::to_string(non_finite) +
+                    " non-finite pixels (NaN or inf): left out of the threshold, taken as background");
+    if (!settings.threshold_given)
+      if (const int values = label_like_values(image))
+        print_warning(job.input + ": looks like a label image: " + std::to_string(values) +
+                      " distinct values; use --labels");
+    cv::Mat mask;
+    try {
+      mask = curvesmooth::threshold_image(image, settings.threshold);
+    } catch (const curvesmooth::Error& e) {
+      throw Failure{kBadInput, job.input + ": " + e.what()};
+    }
+    curvesmooth::Result result;
+    try {
+      result = curvesmooth::smooth(mask, settings.options);
+    } catch (const std::bad_alloc&) {
+      throw Failure{kFailed, job.input + ": smoothing failed: out of memory"};
+    } catch (const std::exception& e) {
+      throw Failure{kFailed, job.input + ": smoothing failed: " + e.what()};
+    }
+    if (settings.simplify_px > 0.0) result.contours = curvesmooth::simplify(result.contours, settings.simplify_px);
+
+    warn_if_clamped(job, settings, result.report);
+    std::vector<curvesmooth::PendingFile> files;
+    if (!job.output.empty()) files.push_back({job.output.string(), encode_png_or_other(job.output, result.mask)});
+    if (!job.overlay.empty()) {
+      curvesmooth::OverlayStyle style;
+      style.scale = settings.overlay_scale;
+      style.thickness_px = std::max(1, settings.overlay_scale / 2);
+      if (is_two_valued(image)) style.image_gain = 0.45;  // lines stand out better on a grey mask
+      const cv::Mat overlay =
+          curvesmooth::draw_overlay(image, curvesmooth::mask_contours(mask), result.contours, style);
+      files.push_back({job.overlay.string(), encode_png_or_other(job.overlay, overlay)});
+    }
+    for (const ContourFile& file : job.contours)
+      files.push_back({file.path.string(), curvesmooth::format_contours(result.contours, mask.cols, mask.rows,
+                                                                        file.format, settings.precision)});
+    if (!job.stats.empty()) {
+      nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::stats_to_json(result));
+      stats["input"] = job.input;
+      stats["threshold"] = settings.threshold_text;
+      stats["invert"] = settings.threshold.invert;
+      stats["simplify_px"] = settings.simplify_px;
+      stats["contour_vertices"] = vertex_count(result.contours);
+      stats["non_finite_pixels"] = non_finite;
+      if (settings.polish_given) stats["polish_px_requested"] = settings.options.polish_px;
+      if (settings.data_sigma_given) stats["data_sigma_px_requested"] = settings.options.data_sigma_px;
+      stats["precision"] = settings.precision;
+      stats["foreground_pixels_in"] = cv::countNonZero(mask);
+      stats["foreground_pixels_out"] = cv::countNonZero(result.mask);
+      // replace: a file name that is not UTF-8 must not make the statistics unwritable
+      const auto replace = nlohmann::ordered_json::error_handler_t::replace;
+      files.push_back({job.stats.string(), stats.dump(2, ' ', false, replace) + "\n"});
+    }
+    try {
+      curvesmooth::write_files_atomically(files);
+    } catch (const curvesmooth::IoError& e) {
+      throw Failure{kFailed, e.what()};
+    }
+    std::ostringstream summary;
+    summary << job.input << ": " << result.contours.size() << " contours, " << vertex_count(result.contours)
+            << " points, " << std::fixed;
+    summary.precision(2);
+    summary << result.report.seconds << " s";
+    outcome.message = summary.str();
+  } catch (const Failure& failure) {
+    outcome = {failure.status, failure.message};
+  } catch (const std::bad_alloc&) {
+    outcome = {kFailed, job.input + ": out of memory"};
+  } catch (const std::exception& e) {
+    outcome = {kFailed, job.input + ": " + e.what()};
+  }
+  return outcome;
+}
+}  // namespace curvesmooth::cli
