@@ -39,6 +39,7 @@ add_library(curvesmooth
   src/uniform_solve.cpp
   src/polish_solution.cpp
   src/front/data_mask.cpp
+  src/front/foreground.cpp
   src/front/mask_boundary.cpp
   src/render/diagonal_contacts.cpp
   src/render/rasterize_mesh.cpp

@@ -3,6 +3,7 @@
 
 #include "corners/corners.hpp"
 #include "front/data_mask.hpp"
+#include "front/foreground.hpp"
 #include "front/mask_boundary.hpp"
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
@@ -103,11 +104,7 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   validate(options);
   if (mask.empty()) throw InvalidInput("mask is empty");
   check_pixel_budget(options, mask.cols, mask.rows);
-  if (mask.channels() != 1 || (mask.depth() != CV_8U && mask.depth() != CV_16U))
-    throw InvalidInput("mask must be single-channel 8- or 16-bit unsigned, got " + std::to_string(mask.channels()) +
-                       " channel(s) of depth " + std::to_string(mask.depth()));
-  cv::Mat binary;
-  cv::compare(mask, 0, binary, cv::CMP_NE);  // 255 where foreground
+  cv::Mat binary = foreground(mask);  // 255 where foreground
   // An empty or full mask is its own data mask (mirrored borders) and its own transpose: answered in
   // O(pixels), before the data mask's float blur (4 bytes a pixel) and without a mesh.
   const int before = cv::countNonZero(binary);

@@ -24,6 +24,7 @@ add_executable(curvesmooth_tests
   formats_test.cpp
   reliability_test.cpp
   rings_test.cpp
+  mask_types_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)

@@ -11,7 +11,7 @@ namespace curvesmooth {
 /// convention of geometry.hpp), with hole flags and parents; outside the image counts as background.
 /// These are the "before" curves of an overlay and what smooth() starts from. Diagonal neighbours
 /// give separate rings that touch at a corner.
-/// \pre mask is non-empty, single-channel, 8 or 16 bit; non-zero = foreground.
+/// \pre mask is non-empty and single-channel; foreground as smooth() reads it (non-zero, or > 0.5 for float).
 /// \throw InvalidInput otherwise.
 std::vector<Contour> mask_contours(const cv::Mat& mask);
 

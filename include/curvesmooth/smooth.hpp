@@ -1,4 +1,5 @@
 #pragma once
+#include <curvesmooth/errors.hpp>
 #include <curvesmooth/geometry.hpp>
 #include <curvesmooth/options.hpp>
 #include <opencv2/core.hpp>
@@ -53,9 +54,10 @@ struct Result {
   SmoothReport report;
 };
 
-/// Smooths the boundaries of a binary mask (non-zero = foreground).
-/// \pre mask is non-empty, single-channel, 8 or 16 bit unsigned.
-/// \throw InvalidInput for a bad mask or option.
+/// Smooths the boundaries of a binary mask: a single-channel image of any depth, foreground where non-zero
+/// (8, 16 and 32-bit integers, signed or not) or > 0.5 (float and double: a 0/1 mask or a probability map,
+/// NaN as background).
+/// \throw InvalidInput for an empty or multi-channel mask (the message names its type) or a bad option.
 Result smooth(const cv::Mat& mask, const Options& options = {});
 
 /// Smooths closed curves given in pixel coordinates inside a width x height image.

@@ -2,6 +2,7 @@
 #include <curvesmooth/render.hpp>
 
 #include "front/mask_boundary.hpp"
+#include "front/foreground.hpp"
 #include "geometry/rings.hpp"
 #include "level_set/signed_distance.hpp"
 
@@ -10,13 +11,7 @@
 namespace curvesmooth {
 
 std::vector<Contour> mask_contours(const cv::Mat& mask) {
-  if (mask.empty()) throw InvalidInput("mask is empty");
-  if (mask.channels() != 1 || (mask.depth() != CV_8U && mask.depth() != CV_16U))
-    throw InvalidInput("mask must be single-channel 8- or 16-bit unsigned, got " + std::to_string(mask.channels()) +
-                       " channel(s) of depth " + std::to_string(mask.depth()));
-  cv::Mat binary;
-  cv::compare(mask, 0, binary, cv::CMP_NE);
-  return nest_rings(mask_boundary(binary), 1.0);
+  return nest_rings(mask_boundary(foreground(mask)), 1.0);
 }
 
 cv::Mat rasterize(const std::vector<Contour>& contours, cv::Size size) {
