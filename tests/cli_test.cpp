@@ -788,3 +788,119 @@ TEST_CASE("the --help text has examples and no issue numbers", "[cli]") {
   CHECK(text.find("--max-pixels") != std::string::npos);
   CHECK(text.find("(issue") == std::string::npos);
 }
+
+namespace {
+
+// The pixels of a COCO annotation's segmentation: RLE counts decoded (column-major, background first), or
+// polygons rasterized at pixel centres (even-odd), as pycocotools reads them.
+cv::Mat coco_pixels(const nlohmann::json& segmentation, cv::Size size) {
+  cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+  if (segmentation.is_object()) {
+    long long at = 0;
+    bool foreground = false;
+    for (const nlohmann::json& count : segmentation["counts"]) {
+      for (long long k = 0; k < count.get<long long>(); ++k, ++at)
+        if (foreground) mask.at<unsigned char>(static_cast<int>(at % size.height), static_cast<int>(at / size.height)) = 255;
+      foreground = !foreground;
+    }
+    return mask;
+  }
+  std::vector<curvesmooth::Contour> rings;
+  for (const nlohmann::json& polygon : segmentation) {
+    curvesmooth::Contour ring;
+    for (std::size_t k = 0; k + 1 < polygon.size(); k += 2)
+      ring.points.push_back({polygon[k].get<double>(), polygon[k + 1].get<double>()});
+    rings.push_back(std::move(ring));
+  }
+  return curvesmooth::rasterize(rings, size);
+}
+
+}  // namespace
+
+TEST_CASE("--coco writes one annotation per component whose pixels are the mask's, one file for a folder",
+          "[cli][coco]") {
+  Folder folder("coco");
+  // A disk, and a ring (a disk with a hole): polygons for the first, RLE for the second.
+  cv::Mat mask = disks_mask({64, 40}, {{16, 20, 10}, {46, 20, 13}});
+  cv::circle(mask, {46, 20}, 6, cv::Scalar(0), cv::FILLED);
+  cv::imwrite(folder / "in.png", mask);
+  REQUIRE(folder.run("in.png --coco in.coco.json -o out.png" + kFast).status == 0);
+  const nlohmann::json coco = nlohmann::json::parse(read_text(folder / "in.coco.json"));
+  REQUIRE(coco["images"].size() == 1);
+  CHECK(coco["images"][0]["file_name"] == "in.png");
+  CHECK(coco["images"][0]["width"] == 64);
+  REQUIRE(coco["annotations"].size() == 2);
+  const cv::Mat out = cv::imread(folder / "out.png", cv::IMREAD_UNCHANGED);
+  cv::Mat covered(out.size(), CV_8UC1, cv::Scalar(0));
+  int rle = 0;
+  for (const nlohmann::json& annotation : coco["annotations"]) {
+    const cv::Mat pixels = coco_pixels(annotation["segmentation"], out.size());
+    rle += annotation["segmentation"].is_object();
+    CHECK(annotation["area"] == cv::countNonZero(pixels));
+    CHECK(cv::countNonZero(pixels & covered) == 0);  // no pixel in two annotations
+    covered |= pixels;
+  }
+  CHECK(rle == 1);  // the ring with its hole
+  CHECK(mismatches(covered, out) == 0);
+
+  // Folder mode: one dataset, images in sorted order, annotation ids 1..N, each image's annotations as the
+  // single-file run gives them.
+  fs::create_directories(folder.path() / "masks");
+  cv::imwrite(folder / "masks/a.png", mask);
+  cv::imwrite(folder / "masks/b.png", disks_mask({30, 30}, {{15, 15, 8}}));
+  REQUIRE(folder.run("masks --coco dataset.json --jobs 2" + kFast).status == 0);
+  const nlohmann::json dataset = nlohmann::json::parse(read_text(folder / "dataset.json"));
+  REQUIRE(dataset["images"].size() == 2);
+  CHECK(dataset["images"][0]["file_name"] == "a.png");
+  CHECK(dataset["images"][1]["id"] == 2);
+  REQUIRE(dataset["annotations"].size() == 3);
+  for (int k = 0; k < 3; ++k) CHECK(dataset["annotations"][k]["id"] == k + 1);
+  CHECK(dataset["annotations"][2]["image_id"] == 2);
+  CHECK(dataset["annotations"][0]["segmentation"] == coco["annotations"][0]["segmentation"]);
+}
+
+TEST_CASE("--labelme writes shapes labelme opens next to the image", "[cli][labelme]") {
+  Folder folder("labelme");
+  fs::create_directories(folder.path() / "ann");
+  cv::Mat mask = disks_mask({64, 40}, {{46, 20, 13}});
+  cv::circle(mask, {46, 20}, 6, cv::Scalar(0), cv::FILLED);
+  cv::imwrite(folder / "in.png", mask);
+  REQUIRE(folder.run("in.png --labelme ann/in.json" + kFast).status == 0);
+  const nlohmann::json labelme = nlohmann::json::parse(read_text(folder / "ann/in.json"));
+  CHECK(labelme["imagePath"] == "../in.png");  // relative to the JSON file's folder, as labelme resolves it
+  CHECK(labelme["imageWidth"] == 64);
+  REQUIRE(labelme["shapes"].size() == 2);  // the outer ring and its hole, in one group
+  CHECK(labelme["shapes"][0]["flags"]["hole"] == false);
+  CHECK(labelme["shapes"][1]["flags"]["hole"] == true);
+  CHECK(labelme["shapes"][1]["group_id"] == labelme["shapes"][0]["group_id"]);
+
+  fs::create_directories(folder.path() / "masks");
+  cv::imwrite(folder / "masks/a.png", mask);
+  REQUIRE(folder.run("masks --labelme out" + kFast).status == 0);
+  CHECK(folder.files("out") == std::vector<std::string>{"a.json"});
+  CHECK(nlohmann::json::parse(read_text(folder / "out/a.json"))["imagePath"] == "../masks/a.png");
+}
+
+TEST_CASE("--overlay-on draws the overlay on another image of the input's size, checked before the work",
+          "[cli][overlay]") {
+  Folder folder("overlay_on");
+  cv::imwrite(folder / "in.png", disks_mask({40, 30}, {{20, 15, 9}}));
+  cv::Mat photo(30, 40, CV_8UC3, cv::Scalar(20, 140, 60));
+  cv::imwrite(folder / "photo.png", photo);
+  REQUIRE(folder.run("in.png --overlay plain.png" + kFast).status == 0);
+  REQUIRE(folder.run("in.png --overlay on.png --overlay-on photo.png" + kFast).status == 0);
+  const cv::Mat plain = cv::imread(folder / "plain.png"), on = cv::imread(folder / "on.png");
+  // A corner pixel far from every curve is the background image's, at the overlay's gain.
+  CHECK(plain.at<cv::Vec3b>(0, 0) != on.at<cv::Vec3b>(0, 0));
+  CHECK(on.at<cv::Vec3b>(0, 0)[1] > on.at<cv::Vec3b>(0, 0)[0]);  // the photo's green shows
+
+  cv::imwrite(folder / "small.png", cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)));
+  const Run wrong = folder.run("in.png --overlay bad.png -o bad_mask.png --overlay-on small.png" + kFast);
+  CHECK(wrong.status == 3);
+  check_one_error_line(wrong, "10 x 10");
+  CHECK(!fs::exists(folder / "bad.png"));
+  CHECK(!fs::exists(folder / "bad_mask.png"));
+  const Run alone = folder.run("in.png -o x.png --overlay-on photo.png" + kFast);
+  CHECK(alone.status == 2);
+  check_one_error_line(alone, "--overlay-on needs --overlay");
+}

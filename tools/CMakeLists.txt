@@ -21,6 +21,7 @@ include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
 add_executable(curvesmooth_cli
   cli/main.cpp
+  cli/coco_dataset.cpp
   cli/command_line.cpp
   cli/folder_jobs.cpp
   cli/messages.cpp

@@ -52,15 +52,18 @@ CommandLine parse_command_line(int argc, char** argv) {
                "--radius pixels vanish; larger shapes keep their place and lose their jagged edges.",
                "curvesmooth"};
   app.footer(
-      "INPUT may be a folder: then -o, --overlay, --contours and --stats name folders (created if\n"
-      "missing), outputs are NAME.png, NAME.overlay.png, NAME.contours.EXT and NAME.stats.json, files\n"
-      "run in parallel (--jobs) and one bad file does not stop the others.\n"
+      "INPUT may be a folder: then -o, --overlay, --contours, --labelme and --stats name folders (created\n"
+      "if missing), outputs are NAME.png, NAME.overlay.png, NAME.contours.EXT, NAME.json and\n"
+      "NAME.stats.json; --coco is one file for all inputs (image ids in sorted order). Files run in\n"
+      "parallel (--jobs) and one bad file does not stop the others.\n"
       "Exit status: 0 success; 2 bad usage or option value; 3 input missing, unreadable or not an\n"
       "image; 4 processing or writing failed (folder mode: the worst status of any file).\n"
       "\n"
       "Examples:\n"
       "  curvesmooth mask.png -o smooth.png --overlay overlay.png\n"
       "  curvesmooth mask.png --contours shapes.geojson --contours shapes.svg --radius 6\n"
+      "  curvesmooth masks/ --coco dataset.json --labelme annotations/\n"
+      "  curvesmooth mask.png --overlay check.png --overlay-on photo.jpg\n"
       "  curvesmooth photo.jpg -o mask.png --threshold otsu --blur 1.5 --stats stats.json\n"
       "  curvesmooth cells_labels.tif --labels -o smoothed_labels.tif --contours cells.json\n"
       "  curvesmooth masks/ -o out/ --glob '*_mask.png' --recursive --jobs 2");
@@ -77,6 +80,14 @@ CommandLine parse_command_line(int argc, char** argv) {
   app.add_option("-o,--output", output,
                  "smoothed mask, 8-bit 0/255, same size as the input, lossless (.png, .tif, ...); a folder in folder mode");
   app.add_option("--overlay", overlay, "image with the input boundary (orange) and the smoothed one (cyan)");
+  std::string overlay_on, coco, labelme;
+  app.add_option("--overlay-on", overlay_on,
+                 "draw the overlay on this image (same size as the input; a folder of images with the inputs' names "
+                 "in folder mode) instead of the input");
+  app.add_option("--coco", coco,
+                 "COCO instance-segmentation JSON: polygons, RLE for objects with holes; one file for all inputs "
+                 "in folder mode");
+  app.add_option("--labelme", labelme, "labelme JSON (a folder in folder mode: NAME.json)");
   app.add_option("--overlay-scale", overlay_scale, "draw the overlay N times larger (close-ups)")
       ->capture_default_str();
   app.add_option("--contours", contours,
@@ -208,8 +219,10 @@ CommandLine parse_command_line(int argc, char** argv) {
               std::string(option) + " does not apply in label mode (--labels smooths each label's own mask)");
     require(precision >= -1 && precision <= 17,
             "--precision " + std::to_string(precision) + ": must be -1 (exact) or 0 to 17 decimals");
-    require(!output.empty() || !overlay.empty() || !contours.empty() || !stats.empty(),
-            "nothing to write: give -o/--output, --overlay, --contours or --stats");
+    require(!output.empty() || !overlay.empty() || !contours.empty() || !stats.empty() || !coco.empty() ||
+                !labelme.empty(),
+            "nothing to write: give -o/--output, --overlay, --contours, --coco, --labelme or --stats");
+    require(overlay_on.empty() || !overlay.empty(), "--overlay-on needs --overlay");
 
     curvesmooth::Options& options = settings.options;
     if (lambda_option->count() > 0) options.lambda = lambda;
@@ -265,8 +278,16 @@ CommandLine parse_command_line(int argc, char** argv) {
     require(!folder_mode || contours.size() <= 1,
             "--contours: once in folder mode (a folder; the format comes from --contours-format)");
     if (folder_mode) {
-      jobs_to_run = folder_jobs(input, output, overlay, contours.empty() ? std::string() : contours.front(), stats,
-                                settings, FolderScan{glob, recursive});
+      const FolderOutputs outputs{output, overlay, contours.empty() ? std::string() : contours.front(), stats, labelme,
+                                  overlay_on};
+      require(overlay_on.empty() || fs::is_directory(overlay_on, error),
+              "--overlay-on " + overlay_on + ": must be a folder of images in folder mode");
+      if (!coco.empty()) {  // one file for the whole folder, checked before any work
+        check_parent_folder("--coco", coco);
+        check_writable("--coco", coco);
+        command.coco = coco;
+      }
+      jobs_to_run = folder_jobs(input, outputs, !coco.empty(), settings, FolderScan{glob, recursive});
     } else {
       Job job;
       job.input = input;
@@ -292,6 +313,9 @@ CommandLine parse_command_line(int argc, char** argv) {
         named.emplace_back("--contours", file.path);
       }
       if (!stats.empty()) named.emplace_back("--stats", job.stats);
+      if (!coco.empty()) job.coco = coco, named.emplace_back("--coco", job.coco);
+      if (!labelme.empty()) job.labelme = labelme, named.emplace_back("--labelme", job.labelme);
+      job.overlay_on = overlay_on;
       for (const auto& [option, path] : named) check_parent_folder(option, path);
       for (const auto& [option, path] : named) check_writable(option, path);
       // Every output is a different file, and none is the input.

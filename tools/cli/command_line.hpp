@@ -13,6 +13,7 @@ struct CommandLine {
   std::vector<Job> jobs;  // one per input file
   bool folder_mode = false;
   int cores = 1;  // of this machine
+  std::string coco;  // folder mode: the one COCO file of all inputs (each job's outcome carries its part)
 };
 
 /// \throw Failure (kBadUsage, kBadInput or kFailed) with one line naming the option or path.

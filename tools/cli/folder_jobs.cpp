@@ -33,9 +33,10 @@ std::string contour_extension(curvesmooth::ContourFormat format) {
 
 // Folder mode: the images in `input` (hidden entries skipped), sorted by relative path. Each skipped
 // entry is one note line (not with --quiet): why it was not taken.
-std::vector<Job> folder_jobs(const std::string& input, const std::string& output, const std::string& overlay,
-                             const std::string& contours, const std::string& stats, const Settings& settings,
-                             const FolderScan& scan) {
+std::vector<Job> folder_jobs(const std::string& input, const FolderOutputs& outputs, bool coco,
+                             const Settings& settings, const FolderScan& scan) {
+  const std::string &output = outputs.output, &overlay = outputs.overlay, &contours = outputs.contours,
+                    &stats = outputs.stats, &labelme = outputs.labelme;
   std::vector<fs::path> names;  // relative to input
   std::vector<std::string> skipped;
   std::error_code error;
@@ -78,7 +79,7 @@ std::vector<Job> folder_jobs(const std::string& input, const std::string& output
   std::sort(names.begin(), names.end());
 
   const std::pair<std::string, std::string> folders[] = {
-      {"-o", output}, {"--overlay", overlay}, {"--contours", contours}, {"--stats", stats}};
+      {"-o", output}, {"--overlay", overlay}, {"--contours", contours}, {"--stats", stats}, {"--labelme", labelme}};
   for (const auto& [option, folder] : folders) {
     if (folder.empty()) continue;
     require(!same_file(in_folder, folder), option + " " + folder + ": must not be the input folder");
@@ -105,6 +106,9 @@ std::vector<Job> folder_jobs(const std::string& input, const std::string& output
       job.contours.push_back({place("--contours", contours, ".contours" + contour_extension(settings.folder_contour_format)),
                               settings.folder_contour_format});
     if (!stats.empty()) job.stats = place("--stats", stats, ".stats.json");
+    if (!labelme.empty()) job.labelme = place("--labelme", labelme, ".json");  // labelme's own naming
+    if (!outputs.overlay_on.empty()) job.overlay_on = fs::path(outputs.overlay_on) / name;
+    if (coco) job.coco_image_id = static_cast<int>(jobs.size()) + 1;
     jobs.push_back(std::move(job));
   }
   return jobs;

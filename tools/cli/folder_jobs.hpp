@@ -15,12 +15,17 @@ struct FolderScan {
   bool recursive = false;  // walk subfolders too; outputs mirror them
 };
 
+/// Folder mode's output folders, as given on the command line (empty: not written), and --overlay-on's
+/// folder of images (the overlay of IN/a/b.png is drawn on OVERLAY_ON/a/b.png).
+struct FolderOutputs {
+  std::string output, overlay, contours, stats, labelme, overlay_on;
+};
+
 /// Folder mode: the images in `input` (hidden entries skipped), sorted by relative path, each with its
 /// outputs in the given folders (created if missing), named by the input's stem. Each skipped entry is one
-/// note line (not with --quiet). \throw Failure for an unreadable or empty folder, or an output folder that
-/// is the input.
-std::vector<Job> folder_jobs(const std::string& input, const std::string& output, const std::string& overlay,
-                             const std::string& contours, const std::string& stats, const Settings& settings,
-                             const FolderScan& scan);
+/// note line (not with --quiet). With `coco`, job k carries coco_image_id k + 1. \throw Failure for an
+/// unreadable or empty folder, or an output folder that is the input.
+std::vector<Job> folder_jobs(const std::string& input, const FolderOutputs& outputs, bool coco,
+                             const Settings& settings, const FolderScan& scan);
 
 }  // namespace curvesmooth::cli

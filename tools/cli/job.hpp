@@ -38,10 +38,15 @@ struct Job {
   std::string input;  // as the user would write it (folder / name)
   fs::path output, overlay, stats;
   std::vector<ContourFile> contours;  // --contours may be given several times: one solve, several files
+  fs::path overlay_on;  // --overlay-on: the image the overlay is drawn on (empty: the input)
+  fs::path labelme;     // --labelme: labelme JSON; its imagePath is the input relative to the file's folder
+  fs::path coco;        // --coco, one file: COCO JSON of this input alone
+  int coco_image_id = 0;  // --coco, folder mode: > 0 when the outcome carries this input's COCO part
 };
 
 struct Outcome {
   int status = kOk;
   std::string message;  // error message, or the success summary
+  std::string coco;     // folder mode with --coco: this input's COCO JSON (image coco_image_id), merged by main
 };
 }  // namespace curvesmooth::cli

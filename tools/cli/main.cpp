@@ -1,6 +1,7 @@
 // curvesmooth: the command line. One file or a folder of files in; smoothed masks, overlays,
 // contours and statistics out. Every error is one line on stderr naming the file; outputs are
 // written to temporary files and renamed, so no half-written file is ever left behind.
+#include "coco_dataset.hpp"
 #include "command_line.hpp"
 #include "messages.hpp"
 #include "run_job.hpp"
@@ -62,6 +63,16 @@ int run(int argc, char** argv) {
   for (std::thread& thread : pool) thread.join();
 
   int status = kOk;
+  if (!command.coco.empty()) {  // one COCO file of every input that succeeded
+    std::vector<std::string> parts;
+    for (const Outcome& outcome : outcomes) parts.push_back(outcome.coco);
+    try {
+      curvesmooth::write_files_atomically({{command.coco, merge_coco(parts)}});
+    } catch (const curvesmooth::IoError& e) {
+      print_error(e.what());
+      status = kFailed;
+    }
+  }
   std::string failed;
   std::size_t failures = 0;
   for (std::size_t k = 0; k < outcomes.size(); ++k) {

@@ -107,8 +107,36 @@ int label_output_depth(const Job& job, const cv::Mat& labels) {
                                lower(job.output.extension().string()) + ")"};
 }
 
+// The image an overlay is drawn on: the input, or --overlay-on's image, which must have the input's size.
+cv::Mat overlay_background(const Job& job, const Settings& settings, const cv::Mat& input) {
+  if (job.overlay_on.empty()) return input;
+  const cv::Mat image = read_image(job.overlay_on.string(), settings.options.max_pixels);
+  if (image.size() != input.size())
+    throw Failure{kBadInput, job.overlay_on.string() + ": --overlay-on image is " + std::to_string(image.cols) + " x " +
+                                 std::to_string(image.rows) + ", the input " + job.input + " is " +
+                                 std::to_string(input.cols) + " x " + std::to_string(input.rows)};
+  return image;
+}
+
+// labelme's imagePath: the input relative to the JSON file's folder (labelme opens it from there).
+std::string labelme_image_path(const Job& job) {
+  const fs::path folder = job.labelme.parent_path().empty() ? fs::path(".") : job.labelme.parent_path();
+  std::error_code error;
+  const fs::path relative = fs::relative(fs::absolute(job.input, error), fs::absolute(folder, error), error);
+  return error || relative.empty() ? fs::path(job.input).filename().string() : relative.generic_string();
+}
+
+// The COCO options of the job: its image's file name and id, the contours' precision.
+curvesmooth::CocoOptions coco_options(const Job& job, const Settings& settings) {
+  curvesmooth::CocoOptions options;
+  options.file_name = fs::path(job.input).filename().string();
+  options.image_id = job.coco_image_id > 0 ? job.coco_image_id : 1;
+  options.precision = settings.precision;
+  return options;
+}
+
 // Label mode (--labels, issue 7): each label smoothed on its own and reassembled as a partition.
-Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image) {
+Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image, const cv::Mat& background) {
   const int depth = image.depth();
   if (image.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
     throw Failure{kBadInput, job.input + ": --labels needs a single-channel 8-, 16- or 32-bit integer label image"};
@@ -139,7 +167,7 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
     style.image_gain = 0.45;
     style.input_colour = cv::Scalar(110, 110, 110);  // grey: the colours belong to the labels
     files.push_back({job.overlay.string(),
-                     encode_png_or_other(job.overlay, curvesmooth::draw_label_overlay(image, image, result, style))});
+                     encode_png_or_other(job.overlay, curvesmooth::draw_label_overlay(background, image, result, style))});
   }
   if (!job.contours.empty()) {
     // The label writers take no precision: round the coordinates here, after the overlay used them.
@@ -154,6 +182,15 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
                                            : file.format == curvesmooth::ContourFormat::GeoJson
                                                ? curvesmooth::label_contours_to_geojson(rounded)
                                                : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
+  }
+  std::string coco;
+  if (!job.coco.empty() || job.coco_image_id > 0) coco = curvesmooth::labels_to_coco(result, coco_options(job, settings));
+  if (!job.coco.empty()) files.push_back({job.coco.string(), coco + "\n"});
+  if (!job.labelme.empty()) {
+    curvesmooth::LabelmeOptions labelme;
+    labelme.image_path = labelme_image_path(job);
+    labelme.precision = settings.precision;
+    files.push_back({job.labelme.string(), curvesmooth::labels_to_labelme(result, labelme) + "\n"});
   }
   if (!job.stats.empty()) {
     nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::label_stats_to_json(result));
@@ -172,7 +209,7 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
           << result.contours.size() << " contours, " << std::fixed;
   summary.precision(2);
   summary << result.seconds << " s";
-  return {kOk, summary.str()};
+  return {kOk, summary.str(), job.coco_image_id > 0 ? coco : std::string()};
 }
 
 }  // namespace
@@ -181,7 +218,9 @@ Outcome run_job(const Job& job, const Settings& settings) {
   Outcome outcome;
   try {
     const cv::Mat image = read_image(job.input, settings.options.max_pixels);
-    if (settings.labels) return run_label_job(job, settings, image);
+    // --overlay-on's image is read and its size checked before the work.
+    const cv::Mat background = job.overlay.empty() ? cv::Mat() : overlay_background(job, settings, image);
+    if (settings.labels) return run_label_job(job, settings, image, background);
     const int non_finite = curvesmooth::count_non_finite(image);
     if (non_finite > 0)
       print_warning(job.input + ": " + std::to_string(non_finite) +
@@ -213,14 +252,23 @@ Outcome run_job(const Job& job, const Settings& settings) {
       curvesmooth::OverlayStyle style;
       style.scale = settings.overlay_scale;
       style.thickness_px = std::max(1, settings.overlay_scale / 2);
-      if (is_two_valued(image)) style.image_gain = 0.45;  // lines stand out better on a grey mask
-      const cv::Mat overlay =
-          curvesmooth::draw_overlay(image, curvesmooth::mask_contours(mask), result.contours, style);
+      if (is_two_valued(background)) style.image_gain = 0.45;  // lines stand out better on a grey mask
+      const cv::Mat overlay = curvesmooth::draw_overlay(background, curvesmooth::mask_contours(mask),
+                                                        result.contours, style);
       files.push_back({job.overlay.string(), encode_png_or_other(job.overlay, overlay)});
     }
     for (const ContourFile& file : job.contours)
       files.push_back({file.path.string(), curvesmooth::format_contours(result.contours, mask.cols, mask.rows,
                                                                         file.format, settings.precision)});
+    if (!job.coco.empty() || job.coco_image_id > 0) outcome.coco = curvesmooth::result_to_coco(result, coco_options(job, settings));
+    if (!job.coco.empty()) files.push_back({job.coco.string(), outcome.coco + "\n"});
+    if (job.coco_image_id == 0) outcome.coco.clear();
+    if (!job.labelme.empty()) {
+      curvesmooth::LabelmeOptions labelme;
+      labelme.image_path = labelme_image_path(job);
+      labelme.precision = settings.precision;
+      files.push_back({job.labelme.string(), curvesmooth::result_to_labelme(result, labelme) + "\n"});
+    }
     if (!job.stats.empty()) {
       nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::stats_to_json(result));
       stats["input"] = job.input;
