@@ -37,6 +37,7 @@ CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, 
   stats.steady = flow.steady;
   stats.gap = flow.gap;
   stats.solve_seconds = flow.seconds;
+  if (options.on_cycle) options.on_cycle(stats);
   return stats;
 }
 

@@ -817,7 +817,7 @@ cv::Mat coco_pixels(const nlohmann::json& segmentation, cv::Size size) {
 
 }  // namespace
 
-TEST_CASE("--coco writes one annotation per component whose pixels are the mask's, one file for a folder",
+TEST_CASE("COCO output (--coco) writes one annotation per component whose pixels are the mask's, one file for a folder",
           "[cli][coco]") {
   Folder folder("coco");
   // A disk, and a ring (a disk with a hole): polygons for the first, RLE for the second.
@@ -859,7 +859,7 @@ TEST_CASE("--coco writes one annotation per component whose pixels are the mask'
   CHECK(dataset["annotations"][0]["segmentation"] == coco["annotations"][0]["segmentation"]);
 }
 
-TEST_CASE("--labelme writes shapes labelme opens next to the image", "[cli][labelme]") {
+TEST_CASE("labelme output (--labelme) writes shapes labelme opens next to the image", "[cli][labelme]") {
   Folder folder("labelme");
   fs::create_directories(folder.path() / "ann");
   cv::Mat mask = disks_mask({64, 40}, {{46, 20, 13}});
@@ -881,7 +881,7 @@ TEST_CASE("--labelme writes shapes labelme opens next to the image", "[cli][labe
   CHECK(nlohmann::json::parse(read_text(folder / "out/a.json"))["imagePath"] == "../masks/a.png");
 }
 
-TEST_CASE("--overlay-on draws the overlay on another image of the input's size, checked before the work",
+TEST_CASE("an overlay on another image (--overlay-on) is drawn on another image of the input's size, checked before the work",
           "[cli][overlay]") {
   Folder folder("overlay_on");
   cv::imwrite(folder / "in.png", disks_mask({40, 30}, {{20, 15, 9}}));
@@ -903,4 +903,21 @@ TEST_CASE("--overlay-on draws the overlay on another image of the input's size, 
   const Run alone = folder.run("in.png -o x.png --overlay-on photo.png" + kFast);
   CHECK(alone.status == 2);
   check_one_error_line(alone, "--overlay-on needs --overlay");
+}
+
+TEST_CASE("progress lines per cycle with --progress, none when stderr is not a terminal", "[cli][progress]") {
+  Folder folder("progress");
+  cv::imwrite(folder / "in.png", disks_mask({60, 40}, {{20, 20, 9}, {42, 20, 7}}));
+  const Run quiet = folder.run("in.png -o a.png");  // stderr is a file here: no cycle lines, the summary only
+  CHECK(quiet.status == 0);
+  CHECK(quiet.lines().size() == 1);
+  const Run loud = folder.run("in.png -o b.png --progress");
+  CHECK(loud.status == 0);
+  const std::vector<std::string> lines = loud.lines();
+  REQUIRE(lines.size() >= 2);
+  CHECK(lines[0].find("in.png: cycle 1: ") != std::string::npos);
+  CHECK(lines[0].find(" vertices, ") != std::string::npos);
+  CHECK(lines.back().find("contours") != std::string::npos);  // the summary stays last
+  CHECK(read_text(folder / "a.png") == read_text(folder / "b.png"));
+  CHECK(folder.run("in.png -o c.png --progress -q").status == 2);
 }

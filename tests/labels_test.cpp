@@ -235,3 +235,54 @@ TEST_CASE("label images: bad input is rejected with a message", "[labels][errors
   CHECK(cv::countNonZero(result.labels) == 0);
   CHECK(result.contours.empty());
 }
+
+TEST_CASE("label GeoJSON: one MultiPolygon per label, and shared edges with the same points on both sides",
+          "[labels][geojson]") {
+  // Labels 1 and 2 meet along a wavy line; label 3 is in two pieces. Crops of different origins used to give
+  // the shared edge points that differed in the last bits (slivers of 1e-15 px^2).
+  cv::Mat labels(70, 90, CV_16UC1, cv::Scalar(0));
+  for (int y = 8; y < 62; ++y)
+    for (int x = 6; x < 60; ++x) {
+      const double boundary = 30.0 + 5.0 * std::sin(y / 6.0);
+      labels.at<unsigned short>(y, x) = x + 0.5 < boundary ? 1 : 2;
+    }
+  cv::rectangle(labels, cv::Rect(70, 10, 12, 12), cv::Scalar(3), cv::FILLED);
+  cv::rectangle(labels, cv::Rect(70, 45, 12, 12), cv::Scalar(3), cv::FILLED);
+  const LabelResult result = smooth_labels(labels, Options{});
+
+  const nlohmann::json geojson = nlohmann::json::parse(label_contours_to_geojson(result));
+  REQUIRE(geojson["features"].size() == 3);
+  std::map<int, nlohmann::json> by_label;
+  for (const auto& feature : geojson["features"]) {
+    CHECK(feature["geometry"]["type"] == "MultiPolygon");
+    by_label[feature["properties"]["label"].get<int>()] = feature["geometry"]["coordinates"];
+  }
+  CHECK(by_label[1].size() == 1);
+  CHECK(by_label[3].size() == 2);  // two pieces, one feature
+
+  // Directed edges of each label's rings, as exact doubles.
+  using Point = std::pair<double, double>;
+  const auto edges_of = [&](int label) {
+    std::set<std::pair<Point, Point>> edges;
+    for (const LabelContour& c : result.contours) {
+      if (c.label != label) continue;
+      const auto& p = c.contour.points;
+      for (std::size_t k = 0; k < p.size(); ++k)
+        edges.insert({{p[k].x, p[k].y}, {p[(k + 1) % p.size()].x, p[(k + 1) % p.size()].y}});
+    }
+    return edges;
+  };
+  const auto one = edges_of(1), two = edges_of(2);
+  // An edge of label 1 away from the background (x well inside the shapes' span) is on the shared line; it must
+  // be label 2's edge reversed, to the bit.
+  int shared = 0;
+  for (const auto& [a, b] : one) {
+    const bool interior = a.second > 12 && a.second < 58 && b.second > 12 && b.second < 58 && a.first > 20 &&
+                          a.first < 40;
+    if (!interior) continue;
+    ++shared;
+    INFO("edge (" << a.first << ", " << a.second << ") -> (" << b.first << ", " << b.second << ")");
+    CHECK(two.count({b, a}) == 1);
+  }
+  CHECK(shared > 60);  // the shared line is about 50 px long, a point every pixel or less
+}

@@ -77,8 +77,9 @@ LabelResult smooth_labels(const cv::Mat& labels, const Options& options);
 /// {"width": W, "height": H, "contours": [{"points": [[x, y], ...], "hole": b, "parent": i, "label": k}, ...]}.
 std::string label_contours_to_json(const LabelResult& result);
 
-/// The contours of a LabelResult as GeoJSON (RFC 7946, as contours_to_geojson): one Polygon Feature
-/// per outer ring with its holes, properties {"label": k, "contour": index in result.contours}.
+/// The contours of a LabelResult as GeoJSON (RFC 7946, as contours_to_geojson): one Feature per label,
+/// in label order, properties {"label": k}, geometry a MultiPolygon of its pieces (each an outer ring with
+/// its holes). Where two labels touch, both sides of the shared edge have the same points, bit for bit.
 std::string label_contours_to_geojson(const LabelResult& result);
 
 /// Per-label statistics as JSON: {"width", "height", "lambda", "radius_px", "seconds", "background_label",

@@ -1,6 +1,9 @@
 #pragma once
+#include <functional>
 
 namespace curvesmooth {
+
+struct CycleStats;  // smooth.hpp
 
 /// How the level-set flow is integrated in pseudo-time (SPEC.md section 3).
 enum class Scheme {
@@ -66,6 +69,12 @@ struct Options {
                                // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
                                // (src/front/data_mask.cpp); 0 = the raw mask. Masks only: smooth_contours()
                                // takes its curves as they are
+
+  // --- progress ---
+  std::function<void(const CycleStats&)> on_cycle;  // when set, called after each solve (one cycle of the
+                                                    // adaptive loop) with its statistics, on the thread that
+                                                    // ran it: smooth_labels() solves labels on several threads
+                                                    // at once. An exception it throws ends the smoothing.
 
   // --- limits ---
   long long max_pixels = 256LL << 20;  // pixel budget: smooth(), smooth_contours() and smooth_labels() refuse an

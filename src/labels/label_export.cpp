@@ -27,8 +27,8 @@ std::string label_contours_to_json(const LabelResult& result) {
 }
 
 std::string label_contours_to_geojson(const LabelResult& result) {
-  // Each label's rings go through contours_to_geojson (one writer of rings, orientation and closure);
-  // its features then get the label and the global contour index as properties.
+  // One Feature per label, a MultiPolygon of its pieces. Each label's rings go through contours_to_geojson
+  // (one writer of rings, orientation and closure); its polygons are then gathered.
   nlohmann::ordered_json features = nlohmann::ordered_json::array();
   std::size_t begin = 0;
   while (begin < result.contours.size()) {
@@ -42,11 +42,13 @@ std::string label_contours_to_geojson(const LabelResult& result) {
       ++end;
     }
     nlohmann::ordered_json part = nlohmann::ordered_json::parse(contours_to_geojson(local));
-    for (nlohmann::ordered_json& feature : part["features"]) {
-      const std::size_t index = begin + feature["properties"]["contour"].get<std::size_t>();
-      feature["properties"] = {{"label", label}, {"contour", index}};
-      features.push_back(std::move(feature));
-    }
+    nlohmann::ordered_json polygons = nlohmann::ordered_json::array();
+    for (nlohmann::ordered_json& feature : part["features"])
+      polygons.push_back(std::move(feature["geometry"]["coordinates"]));
+    if (!polygons.empty())
+      features.push_back({{"type", "Feature"},
+                          {"properties", {{"label", label}}},
+                          {"geometry", {{"type", "MultiPolygon"}, {"coordinates", std::move(polygons)}}}});
     begin = end;
   }
   const nlohmann::ordered_json document{{"type", "FeatureCollection"}, {"features", std::move(features)}};

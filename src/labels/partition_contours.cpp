@@ -45,13 +45,8 @@ std::vector<Contour> field_contours(const cv::Mat& d, cv::Point origin) {
       triangle.push_back({a, c, e});
     }
   const FlatMesh mesh = make_flat_mesh(w, h, std::move(point), std::move(triangle));
-  std::vector<Contour> contours = nest_rings(zero_contour(mesh, value), 1.0);
-  for (Contour& contour : contours)
-    for (Point2& p : contour.points) {
-      p.x += origin.x;
-      p.y += origin.y;
-    }
-  return contours;
+  // Translated inside zero_contour, so that neighbouring labels' crops give their shared edges the same bits.
+  return nest_rings(zero_contour(mesh, value, Vec2{static_cast<double>(origin.x), static_cast<double>(origin.y)}), 1.0);
 }
 
 }  // namespace curvesmooth

@@ -11,13 +11,20 @@ namespace {
 
 bool is_inside(double phi) { return phi < 0.0; }
 
-// The crossing on edge (inside vertex a, outside vertex b): phi_a < 0 <= phi_b, t in (0, 1].
-Vec2 crossing(Vec2 pa, Vec2 pb, double phi_a, double phi_b) {
+// The crossing on edge (inside vertex a, outside vertex b): phi_a < 0 <= phi_b, translated by `offset`.
+// Interpolated from the edge's lexicographically smaller end u, t = phi_u / (phi_u - phi_v): the same bits for
+// phi and -phi (negation is exact and rounding symmetric) and for either orientation, and offset is added to u
+// before the step, so two fields on two crops that are each other's negatives (the labels of a partition)
+// give their shared boundary the same points.
+Vec2 crossing(Vec2 pa, Vec2 pb, double phi_a, double phi_b, Vec2 offset) {
   // phi_b == 0: the crossing is the vertex b itself, exactly, so that the crossings of all the edges at b
   // coincide bit for bit (pa + 1 * (pb - pa) can miss pb by an ulp).
-  if (phi_b == 0.0) return pb;
-  const double t = phi_a / (phi_a - phi_b);
-  return pa + t * (pb - pa);
+  if (phi_b == 0.0) return pb + offset;
+  const bool a_first = pa.x < pb.x || (pa.x == pb.x && pa.y < pb.y);
+  const Vec2 u = a_first ? pa : pb, v = a_first ? pb : pa;
+  const double phi_u = a_first ? phi_a : phi_b, phi_v = a_first ? phi_b : phi_a;
+  const double t = phi_u / (phi_u - phi_v);
+  return (u + offset) + t * (v - u);
 }
 
 // Walks every sign-changing triangle and calls emit(edge_from, edge_to) with the two crossed edges,
@@ -74,8 +81,8 @@ ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi)
   for_each_zero_segment(mesh, phi, [&](int i0, int o0, int i1, int o1) {
     // The first pair is written (inside, outside) or (outside, inside); normalize.
     auto point = [&](int p, int q) {
-      return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q])
-                               : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p]);
+      return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
+                               : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
     };
     segments.a.push_back(point(i0, o0));
     segments.b.push_back(point(i1, o1));
@@ -83,10 +90,11 @@ ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi)
   return segments;
 }
 
-std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<double>& phi) {
-  // One node per crossed edge, keyed by its (inside, outside) vertex pair.
+std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<double>& phi, Vec2 offset) {
+  // One node per crossed edge, keyed by its (inside, outside) vertex pair: its point in the mesh's frame (for
+  // the walk along the sides) and translated (the output).
   std::unordered_map<std::uint64_t, int> node_of_edge;
-  std::vector<Vec2> node_point;
+  std::vector<Vec2> node_point, node_output;
   std::vector<int> node_inside;  // the edge's inside vertex
   std::vector<int> next, has_incoming;
   auto node = [&](int p, int q) {
@@ -94,7 +102,8 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
     const std::uint64_t key = (static_cast<std::uint64_t>(inside) << 32) | static_cast<std::uint32_t>(outside);
     auto [it, added] = node_of_edge.emplace(key, static_cast<int>(node_point.size()));
     if (added) {
-      node_point.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside]));
+      node_output.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], offset));
+      node_point.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], {0.0, 0.0}));
       node_inside.push_back(inside);
       next.push_back(-1);
       has_incoming.push_back(0);
@@ -121,7 +130,7 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
             [](const auto& a, const auto& b) { return a.first < b.first || (!(b.first < a.first) && a.second < b.second); });
   const double perimeter = 2.0 * (w + h);
   const double corner_parameter[4] = {0.0, w, w + h, 2.0 * w + h};
-  const Vec2 corner_point[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  const Vec2 corner_point[4] = {Vec2{0, 0} + offset, Vec2{w, 0} + offset, Vec2{w, h} + offset, Vec2{0, h} + offset};
   for (const auto& [unused, first] : starts) {
     if (used[first]) continue;
     Polyline ring;
@@ -131,7 +140,7 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
       int last = n;
       while (n >= 0) {
         used[n] = 1;
-        ring.push_back(node_point[n]);
+        ring.push_back(node_output[n]);
         last = n;
         n = next[n];
       }
@@ -166,7 +175,7 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
     Polyline ring;
     for (int n = n0; n >= 0 && !used[n]; n = next[n]) {
       used[n] = 1;
-      ring.push_back(node_point[n]);
+      ring.push_back(node_output[n]);
     }
     rings.push_back(std::move(ring));
   }

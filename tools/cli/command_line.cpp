@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -156,6 +158,10 @@ CommandLine parse_command_line(int argc, char** argv) {
                  "threads of the level-set solver per file; 0 = all cores; the results are the same bits for every N")
       ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
+  bool progress = false;
+  app.add_flag("--progress", progress,
+               "a progress line per adaptive cycle from the start, even when stderr is not a terminal (without it: "
+               "on a terminal, once a single file has taken 2 s)");
   long long max_pixels = curvesmooth::Options{}.max_pixels;
   app.add_option("--max-pixels", max_pixels,
                  "pixel budget: an input with more than N pixels (width x height, read from the file's header "
@@ -213,6 +219,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     require(jobs >= 0, "--jobs " + std::to_string(jobs) + ": must be >= 0");
     require(max_pixels > 0, "--max-pixels " + std::to_string(max_pixels) + ": must be > 0");
     require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
+    require(!(progress && quiet), "--progress and --quiet contradict each other");
     // Options that would be ignored are errors, never silent (issue 17).
     for (const char* option : {"--simplify", "--invert", "--threshold", "--blur"})
       require(!labels || app.count(option) == 0,
@@ -277,6 +284,10 @@ CommandLine parse_command_line(int argc, char** argv) {
             std::string(glob.empty() ? "--recursive" : "--glob") + " applies in folder mode only (INPUT is a file)");
     require(!folder_mode || contours.size() <= 1,
             "--contours: once in folder mode (a folder; the format comes from --contours-format)");
+    // Progress per cycle for one file in binary mode (folder mode has a line per file; label mode solves
+    // labels in parallel).
+    if (!folder_mode && !labels && !quiet) settings.progress = progress ? 2 : ::isatty(STDERR_FILENO) ? 1 : 0;
+    require(!progress || (!folder_mode && !labels), "--progress applies to a single file in binary mode");
     if (folder_mode) {
       const FolderOutputs outputs{output, overlay, contours.empty() ? std::string() : contours.front(), stats, labelme,
                                   overlay_on};

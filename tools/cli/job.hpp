@@ -25,6 +25,9 @@ struct Settings {
   bool labels = false;       // --labels: a label image, each label smoothed on its own (issue 7)
   int background_label = 0;  // --background-label
   int precision = 3;         // --precision: decimals of contour coordinates (-1: exact)
+  // A progress line per adaptive cycle: 0 none, 1 once a file has taken kProgressAfterSeconds (a single file
+  // with stderr on a terminal), 2 from the first cycle (--progress).
+  int progress = 0;
   bool polish_given = false, data_sigma_given = false, threshold_given = false;  // for the warnings
 };
 

@@ -7,6 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <memory>
 #include <cmath>
 #include <new>
 #include <sstream>
@@ -135,6 +137,29 @@ curvesmooth::CocoOptions coco_options(const Job& job, const Settings& settings) 
   return options;
 }
 
+// Per-cycle progress lines (issue 17): one file can take minutes, and silence looks like a hang.
+constexpr double kProgressAfterSeconds = 2.0;
+
+curvesmooth::Options with_progress(const Job& job, const Settings& settings) {
+  curvesmooth::Options options = settings.options;
+  if (settings.progress == 0) return options;
+  const auto start = std::chrono::steady_clock::now();
+  auto cycle = std::make_shared<int>(0);
+  const bool always = settings.progress == 2;
+  options.on_cycle = [input = job.input, start, cycle, always](const curvesmooth::CycleStats& stats) {
+    ++*cycle;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!always && seconds < kProgressAfterSeconds) return;
+    std::ostringstream line;
+    line << input << ": cycle " << *cycle << ": " << stats.vertices << " vertices, " << stats.steps
+         << " steps, gap " << stats.gap << ", " << std::fixed;
+    line.precision(1);
+    line << seconds << " s";
+    print_note(line.str());
+  };
+  return options;
+}
+
 // Label mode (--labels, issue 7): each label smoothed on its own and reassembled as a partition.
 Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image, const cv::Mat& background) {
   const int depth = image.depth();
@@ -237,7 +262,7 @@ Outcome run_job(const Job& job, const Settings& settings) {
     }
     curvesmooth::Result result;
     try {
-      result = curvesmooth::smooth(mask, settings.options);
+      result = curvesmooth::smooth(mask, with_progress(job, settings));
     } catch (const std::bad_alloc&) {
       throw Failure{kFailed, job.input + ": smoothing failed: out of memory"};
     } catch (const std::exception& e) {
