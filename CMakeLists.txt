@@ -70,6 +70,7 @@ add_library(curvesmooth
   src/render/rasterize_contours.cpp
   src/render/overlay.cpp
   src/geometry/simplify.cpp
+  src/geometry/simplify_rings.cpp
   src/io/contours_json.cpp
   src/io/contours_svg.cpp
   src/io/contours_geojson.cpp

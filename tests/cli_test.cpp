@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -667,7 +668,8 @@ TEST_CASE("options that do not apply in the chosen mode exit 2 naming the option
     const char* names;
   };
   const Case cases[] = {
-      {"in.png --labels -o out.png --simplify 1", "--simplify does not apply in label mode"},
+      {"in.png --progress --labels -o out.png", "--progress applies to a single file in binary mode"},
+      {"in.png -o out.png --overlay-on in.png", "--overlay-on needs --overlay"},
       {"in.png --labels -o out.png --invert", "--invert does not apply in label mode"},
       {"in.png --labels -o out.png --threshold 5", "--threshold does not apply in label mode"},
       {"in.png --labels -o out.png --blur 1", "--blur does not apply in label mode"},
@@ -920,4 +922,33 @@ TEST_CASE("progress lines per cycle with --progress, none when stderr is not a t
   CHECK(lines.back().find("contours") != std::string::npos);  // the summary stays last
   CHECK(read_text(folder / "a.png") == read_text(folder / "b.png"));
   CHECK(folder.run("in.png -o c.png --progress -q").status == 2);
+}
+
+TEST_CASE("label mode with --simplify: fewer points, one MultiPolygon per label, shared edges still shared",
+          "[cli][labels][simplify]") {
+  Folder folder("labels_simplify");
+  cv::Mat labels(60, 80, CV_16UC1, cv::Scalar(0));
+  for (int y = 6; y < 54; ++y)
+    for (int x = 6; x < 74; ++x) labels.at<unsigned short>(y, x) = x + 0.5 < 40.0 + 6.0 * std::sin(y / 7.0) ? 1 : 2;
+  cv::imwrite(folder / "labels.png", labels);
+  REQUIRE(folder.run("labels.png --labels --contours full.geojson -q").status == 0);
+  REQUIRE(folder.run("labels.png --labels --contours simple.geojson --simplify 0.3 -q").status == 0);
+  const nlohmann::json full = nlohmann::json::parse(read_text(folder / "full.geojson"));
+  const nlohmann::json simple = nlohmann::json::parse(read_text(folder / "simple.geojson"));
+  REQUIRE(simple["features"].size() == 2);
+  const auto points = [](const nlohmann::json& document, std::size_t feature) {
+    std::set<std::pair<double, double>> out;
+    for (const auto& polygon : document["features"][feature]["geometry"]["coordinates"])
+      for (const auto& ring : polygon)
+        for (const auto& p : ring) out.insert({p[0].get<double>(), p[1].get<double>()});
+    return out;
+  };
+  CHECK(points(simple, 0).size() < points(full, 0).size() / 2);
+  // The shared line's points (x between 30 and 50, away from the top and bottom) are the same in both labels.
+  const auto one = points(simple, 0), two = points(simple, 1);
+  int shared = 0, missing = 0;
+  for (const auto& p : one)
+    if (p.first > 30 && p.first < 50 && p.second > 10 && p.second < 50) ++shared, missing += two.count(p) == 0;
+  CHECK(shared >= 4);
+  CHECK(missing == 0);
 }

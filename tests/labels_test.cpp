@@ -286,3 +286,40 @@ TEST_CASE("label GeoJSON: one MultiPolygon per label, and shared edges with the 
   }
   CHECK(shared > 60);  // the shared line is about 50 px long, a point every pixel or less
 }
+
+TEST_CASE("simplifying a partition keeps shared edges shared and labels apart", "[labels][simplify]") {
+  cv::Mat labels(70, 90, CV_16UC1, cv::Scalar(0));
+  for (int y = 8; y < 62; ++y)
+    for (int x = 6; x < 80; ++x) {
+      const double first = 30.0 + 5.0 * std::sin(y / 6.0), second = 55.0 + 4.0 * std::cos(y / 5.0);
+      labels.at<unsigned short>(y, x) = x + 0.5 < first ? 1 : x + 0.5 < second ? 2 : 3;
+    }
+  const LabelResult result = smooth_labels(labels, Options{});
+  for (const double tolerance : {0.25, 1.0, 3.0}) {
+    INFO("tolerance " << tolerance);
+    const LabelResult simple = simplify(result, tolerance);
+    REQUIRE(simple.contours.size() == result.contours.size());
+    std::size_t before = 0, after = 0;
+    for (std::size_t k = 0; k < result.contours.size(); ++k) {
+      before += result.contours[k].contour.points.size();
+      after += simple.contours[k].contour.points.size();
+      CHECK(simple.contours[k].label == result.contours[k].label);
+    }
+    CHECK(after < before / 2);
+    // Every pixel centre lies in at most one label's simplified rings: no overlap, and no gap opens between
+    // two labels (a pixel inside the union before is inside some label after, away from the outer border).
+    std::map<int, std::vector<Contour>> per_label;
+    for (const LabelContour& c : simple.contours) per_label[c.label].push_back(c.contour);
+    cv::Mat count(labels.size(), CV_8UC1, cv::Scalar(0));
+    for (const auto& [label, rings] : per_label) {
+      CHECK(validity_problem(rings).empty());
+      count += rasterize(rings, labels.size()) / 255;
+    }
+    double most = 0.0;
+    cv::minMaxLoc(count, nullptr, &most);
+    CHECK(most == 1.0);
+    cv::Mat inner = count(cv::Rect(12, 14, 62, 42));
+    CHECK(cv::countNonZero(inner == 0) == 0);
+  }
+  CHECK_THROWS_AS(simplify(result, -1.0), InvalidInput);
+}

@@ -1,6 +1,8 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/simplify.hpp>
 
+#include "geometry/simplify_rings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -43,14 +45,6 @@ bool segments_meet(const Point2& a, const Point2& b, const Point2& c, const Poin
 // Edge a -> b folds back over its neighbour b -> c (collinear, pointing back).
 bool folds_back(const Point2& a, const Point2& b, const Point2& c) {
   return orientation(a, b, c) == 0 && (a.x - b.x) * (c.x - b.x) + (a.y - b.y) * (c.y - b.y) > 0;
-}
-
-double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double length2 = dx * dx + dy * dy;
-  double t = length2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / length2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
 }
 
 // Uniform bucket grid over the points' bounding box. Items are ids; a segment is entered in every
@@ -145,125 +139,6 @@ struct RingSet {
   int size(int ring) const { return offset[ring + 1] - offset[ring]; }
 };
 
-class Simplifier {
- public:
-  Simplifier(const std::vector<Contour>& contours, double tolerance)
-      : set_(contours),
-        tolerance_(tolerance),
-        segments_(set_.point, set_.point.size()),
-        vertices_(set_.point, set_.point.size()),
-        kept_(contours.size()) {
-    for (std::size_t g = 0; g < set_.point.size(); ++g) {
-      segments_.insert_segment(set_.point[g], set_.point[set_.next[g]], static_cast<int>(g));
-      vertices_.insert_point(set_.point[g], static_cast<int>(g));
-    }
-    for (std::size_t r = 0; r < contours.size(); ++r) kept_[r] = set_.size(static_cast<int>(r));
-  }
-
-  void run_ring(int ring) {
-    const int n = set_.size(ring);
-    if (n < 4) return;
-    const int first = set_.offset[ring];
-    const auto local = [&](int k) { return first + ((k % n) + n) % n; };
-    // Anchors: the lexicographically smallest point and the point farthest from it.
-    int a = 0;
-    for (int k = 1; k < n; ++k) {
-      const Point2 &p = set_.point[first + k], &q = set_.point[first + a];
-      if (p.x < q.x || (p.x == q.x && p.y < q.y)) a = k;
-    }
-    int b = a;
-    double far = -1.0;
-    for (int k = 0; k < n; ++k) {
-      const double d = std::hypot(set_.point[first + k].x - set_.point[first + a].x,
-                                  set_.point[first + k].y - set_.point[first + a].y);
-      if (d > far) far = d, b = k;
-    }
-    // Chains are (start, count of edges) in local indices; the two top-level halves always split,
-    // so a ring keeps at least its two anchors plus one point per non-empty half.
-    struct Chain {
-      int start, edges;
-      bool top;
-    };
-    std::vector<Chain> stack{{a, (b - a + n) % n, true}, {b, (a - b + n) % n, true}};
-    while (!stack.empty()) {
-      const Chain chain = stack.back();
-      stack.pop_back();
-      if (chain.edges < 2) continue;
-      const int gi = local(chain.start), gj = local(chain.start + chain.edges);
-      int farthest = -1;
-      double deviation = -1.0;
-      for (int e = 1; e < chain.edges; ++e) {
-        const double d = distance_to_segment(set_.point[local(chain.start + e)], set_.point[gi], set_.point[gj]);
-        if (d > deviation) deviation = d, farthest = e;
-      }
-      if (!chain.top && deviation <= tolerance_ && shortcut_allowed(ring, chain.start, chain.edges, gi, gj, local)) {
-        for (int e = 1; e < chain.edges; ++e) set_.alive[local(chain.start + e)] = 0;
-        set_.next[gi] = gj;
-        set_.prev[gj] = gi;
-        kept_[ring] -= chain.edges - 1;
-        segments_.insert_segment(set_.point[gi], set_.point[gj], gi);
-        continue;
-      }
-      stack.push_back({chain.start + farthest, chain.edges - farthest, false});
-      stack.push_back({chain.start, farthest, false});
-    }
-  }
-
-  std::vector<Contour> result(const std::vector<Contour>& contours) const {
-    std::vector<Contour> out(contours.size());
-    for (std::size_t r = 0; r < contours.size(); ++r) {
-      out[r].hole = contours[r].hole;
-      out[r].parent = contours[r].parent;
-      out[r].points.reserve(kept_[r]);
-      for (int g = set_.offset[r]; g < set_.offset[r + 1]; ++g)
-        if (set_.alive[g]) out[r].points.push_back(set_.point[g]);
-    }
-    return out;
-  }
-
- private:
-  template <class Local>
-  bool shortcut_allowed(int ring, int start, int edges, int gi, int gj, const Local& local) {
-    if (kept_[ring] - (edges - 1) < 3) return false;
-    const Point2 &pi = set_.point[gi], &pj = set_.point[gj];
-    const int n = set_.size(ring), first = set_.offset[ring];
-    const auto in_chain = [&](int g) {  // g is a point of this ring strictly inside the chain
-      return set_.ring_of[g] == ring && ((g - first) - start + n) % n > 0 && ((g - first) - start + n) % n < edges;
-    };
-    // (2) the shortcut meets no other edge; its two neighbours only at the shared end points.
-    const int before = set_.prev[gi], after = set_.next[gj];
-    if (folds_back(set_.point[before], pi, pj) || folds_back(pi, pj, set_.point[after])) return false;
-    segments_.collect(pi, pj, 0.0, candidates_);
-    for (int g : candidates_) {
-      if (!set_.alive[g] || g == before || g == gj || g == gi || in_chain(g)) continue;
-      if (segments_meet(pi, pj, set_.point[g], set_.point[set_.next[g]])) return false;
-    }
-    // (3) no vertex between the chain and the shortcut. That region lies within `tolerance_` of the
-    // shortcut (the chain does), so only nearby vertices can be in it.
-    vertices_.collect(pi, pj, tolerance_ * (1.0 + 1e-9) + 1e-12, candidates_);
-    for (int g : candidates_) {
-      if (!set_.alive[g] || g == gi || g == gj || in_chain(g)) continue;
-      const Point2& p = set_.point[g];
-      if (distance_to_segment(p, pi, pj) > tolerance_ * (1.0 + 1e-9) + 1e-12) continue;
-      bool odd = false;  // even-odd test against the closed chain gi .. gj -> gi
-      for (int e = 0; e <= edges; ++e) {
-        const Point2& u = set_.point[local(start + e)];
-        const Point2& v = e == edges ? pi : set_.point[local(start + e + 1)];
-        if ((u.y > p.y) != (v.y > p.y) && p.x < u.x + (p.y - u.y) / (v.y - u.y) * (v.x - u.x)) odd = !odd;
-      }
-      if (odd) return false;
-    }
-    (void)local;
-    return true;
-  }
-
-  RingSet set_;
-  double tolerance_;
-  Grid segments_, vertices_;
-  std::vector<int> kept_;
-  std::vector<int> candidates_;
-};
-
 std::string format_point(const Point2& p) {
   std::ostringstream out;
   out << "(" << p.x << ", " << p.y << ")";
@@ -279,18 +154,38 @@ bool point_in_ring(const Point2& p, const Ring& ring) {
   return odd;
 }
 
-}  // namespace
-
-std::vector<Contour> simplify(const std::vector<Contour>& contours, double tolerance_px) {
+void check_tolerance(double tolerance_px) {
   if (!std::isfinite(tolerance_px) || tolerance_px < 0.0) {
     std::ostringstream message;
     message << "simplify tolerance must be finite and >= 0, got " << tolerance_px;
     throw InvalidInput(message.str());
   }
+}
+
+}  // namespace
+
+std::vector<Contour> simplify(const std::vector<Contour>& contours, double tolerance_px) {
+  check_tolerance(tolerance_px);
   if (tolerance_px == 0.0 || contours.empty()) return contours;
-  Simplifier simplifier(contours, tolerance_px);
-  for (std::size_t r = 0; r < contours.size(); ++r) simplifier.run_ring(static_cast<int>(r));
-  return simplifier.result(contours);
+  std::vector<Ring> rings;
+  rings.reserve(contours.size());
+  for (const Contour& contour : contours) rings.push_back(contour.points);
+  std::vector<Ring> simple = simplify_rings(rings, tolerance_px);
+  std::vector<Contour> result = contours;
+  for (std::size_t r = 0; r < result.size(); ++r) result[r].points = std::move(simple[r]);
+  return result;
+}
+
+LabelResult simplify(const LabelResult& result, double tolerance_px) {
+  check_tolerance(tolerance_px);
+  if (tolerance_px == 0.0 || result.contours.empty()) return result;
+  std::vector<Ring> rings;
+  rings.reserve(result.contours.size());
+  for (const LabelContour& labelled : result.contours) rings.push_back(labelled.contour.points);
+  std::vector<Ring> simple = simplify_rings(rings, tolerance_px);
+  LabelResult out = result;
+  for (std::size_t r = 0; r < out.contours.size(); ++r) out.contours[r].contour.points = std::move(simple[r]);
+  return out;
 }
 
 std::string validity_problem(const std::vector<Contour>& contours) {

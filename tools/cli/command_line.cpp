@@ -221,7 +221,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
     require(!(progress && quiet), "--progress and --quiet contradict each other");
     // Options that would be ignored are errors, never silent (issue 17).
-    for (const char* option : {"--simplify", "--invert", "--threshold", "--blur"})
+    for (const char* option : {"--invert", "--threshold", "--blur"})
       require(!labels || app.count(option) == 0,
               std::string(option) + " does not apply in label mode (--labels smooths each label's own mask)");
     require(precision >= -1 && precision <= 17,

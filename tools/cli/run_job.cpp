@@ -172,6 +172,8 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
   curvesmooth::LabelResult result;
   try {
     result = curvesmooth::smooth_labels(image, options);
+    // One set of rings: edges two labels share stay shared.
+    if (settings.simplify_px > 0.0) result = curvesmooth::simplify(result, settings.simplify_px);
   } catch (const curvesmooth::InvalidInput& e) {
     throw Failure{kBadInput, job.input + ": " + e.what()};
   } catch (const std::bad_alloc&) {
