@@ -99,19 +99,23 @@ target_compile_options(curvesmooth PRIVATE -Wall -Wextra -Wpedantic)
 # Header-only and used in src/io only: kept out of the exported link interface.
 target_link_libraries(curvesmooth PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
-# Synthetic noisy shapes for the tests and benchmarks (not installed).
-add_library(curvesmooth_synthetic STATIC src/synthetic/noisy_shapes.cpp src/synthetic/corner_shapes.cpp)
+# Scaffolding of the tests and benchmarks, outside the library's tree (not installed): synthetic noisy
+# shapes, and the peers the benchmarks compare with. They may use the library's private headers (src/).
+set(CURVESMOOTH_SUPPORT ${PROJECT_SOURCE_DIR}/tools/bench/support)
+add_library(curvesmooth_synthetic STATIC
+  ${CURVESMOOTH_SUPPORT}/synthetic/noisy_shapes.cpp
+  ${CURVESMOOTH_SUPPORT}/synthetic/corner_shapes.cpp)
 target_link_libraries(curvesmooth_synthetic PUBLIC curvesmooth)
-target_include_directories(curvesmooth_synthetic PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(curvesmooth_synthetic PUBLIC ${CURVESMOOTH_SUPPORT} ${PROJECT_SOURCE_DIR}/src)
 
-# The paper's uniform-grid scheme and the simple mask smoothers, as baselines for tools/bench_paper (not installed).
+# The paper's uniform-grid scheme and the simple mask smoothers, as baselines for tools/bench_paper.
 add_library(curvesmooth_baselines STATIC
-  src/baselines/grid_flow.cpp
-  src/baselines/mask_filters.cpp
-  src/baselines/curve_distance.cpp
+  ${CURVESMOOTH_SUPPORT}/baselines/grid_flow.cpp
+  ${CURVESMOOTH_SUPPORT}/baselines/mask_filters.cpp
+  ${CURVESMOOTH_SUPPORT}/baselines/curve_distance.cpp
 )
 target_link_libraries(curvesmooth_baselines PUBLIC curvesmooth)
-target_include_directories(curvesmooth_baselines PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(curvesmooth_baselines PUBLIC ${CURVESMOOTH_SUPPORT} ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(curvesmooth_baselines PRIVATE -Wall -Wextra -Wpedantic)
 
 if(CURVESMOOTH_BUILD_TOOLS)

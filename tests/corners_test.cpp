@@ -1,5 +1,5 @@
 // Corner keeping (issue 6): corner detection, the corner lambda field, and the issue's bars on noisy
-// shapes of known geometry at 512 px (src/synthetic/corner_shapes.hpp; noise: outline samples every
+// shapes of known geometry at 512 px (tools/bench/support/synthetic/corner_shapes.hpp; noise: outline samples every
 // 2 px moved radially by uniform noise in [-1.5, 1.5] px).
 #include "corners/corners.hpp"
 #include "synthetic/corner_shapes.hpp"

@@ -48,12 +48,12 @@ add_executable(bench_accuracy
   bench/accuracy/cases.cpp
   bench/accuracy/metrics.cpp
   bench/accuracy/tables.cpp
-  ${PROJECT_SOURCE_DIR}/src/synthetic/boundary_noise.cpp
-  ${PROJECT_SOURCE_DIR}/src/synthetic/shape_union.cpp
-  ${PROJECT_SOURCE_DIR}/src/synthetic/silhouette.cpp
-  ${PROJECT_SOURCE_DIR}/src/synthetic/specks.cpp
-  ${PROJECT_SOURCE_DIR}/src/synthetic/thin_shapes.cpp
-  ${PROJECT_SOURCE_DIR}/src/baselines/potrace_trace.cpp)
+  ${CURVESMOOTH_SUPPORT}/synthetic/boundary_noise.cpp
+  ${CURVESMOOTH_SUPPORT}/synthetic/shape_union.cpp
+  ${CURVESMOOTH_SUPPORT}/synthetic/silhouette.cpp
+  ${CURVESMOOTH_SUPPORT}/synthetic/specks.cpp
+  ${CURVESMOOTH_SUPPORT}/synthetic/thin_shapes.cpp
+  ${CURVESMOOTH_SUPPORT}/baselines/potrace_trace.cpp)
 target_include_directories(bench_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs
                                              nlohmann_json::nlohmann_json)
