@@ -69,6 +69,7 @@ add_library(curvesmooth
   src/front/threshold.cpp
   src/render/rasterize_contours.cpp
   src/render/overlay.cpp
+  src/geometry/polyline.cpp
   src/geometry/simplify.cpp
   src/geometry/simplify_rings.cpp
   src/io/contours_json.cpp

@@ -55,12 +55,6 @@ std::vector<double> corner_lambda(const std::vector<Vec2>& points, const std::ve
 double ring_lambda(const Polyline& ring, const std::vector<Corner>& corners, double lambda, double pixel,
                    const CornerSettings& settings = {});
 
-/// Diffusivity of the polish near sharp turns (issue 8, level_set/polish.hpp), per point:
-/// w(x) = min(1, (d(x) / radius)^2), d(x) = distance to the nearest of `centres`, so the heat flow that
-/// evens out the wiggle stops at a tip, where it would round it off, and has its full strength `radius`
-/// away. 1 everywhere without centres. A bucket grid of cell `radius` keeps it to about one pass.
-std::vector<double> distance_guard(const std::vector<Vec2>& points, const std::vector<Vec2>& centres, double radius);
-
 /// The samples (every 0.5 px) of the rings where the chords over the corner window turn by more than
 /// settings.angle_deg: corners and tips, and also the ends of parts too thin or short for
 /// detect_corners to fit sides to (the end of a thin bar turns by 180 degrees within one window).

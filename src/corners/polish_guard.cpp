@@ -1,24 +1,10 @@
 #include "corners/chord_turns.hpp"
 #include "corners/corners.hpp"
-#include "geometry/point_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace curvesmooth {
-
-std::vector<double> distance_guard(const std::vector<Vec2>& points, const std::vector<Vec2>& centres, double radius) {
-  std::vector<double> weight(points.size(), 1.0);
-  if (centres.empty() || !(radius > 0.0)) return weight;
-  const PointGrid grid(centres, radius);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    double nearest = radius;
-    grid.nearest(points[i], &nearest);
-    const double ratio = nearest / radius;
-    weight[i] = ratio * ratio;
-  }
-  return weight;
-}
 
 std::vector<Vec2> sharp_turn_points(const std::vector<Polyline>& rings, double pixel, double lambda,
                                     const CornerSettings& settings) {

@@ -1,7 +1,7 @@
 #pragma once
 #include <curvesmooth/geometry.hpp>
 
-#include "level_set/signed_distance.hpp"
+#include "geometry/polyline.hpp"
 
 #include <opencv2/core.hpp>
 

@@ -1,5 +1,7 @@
 #include "level_set/polish.hpp"
 
+#include "geometry/point_grid.hpp"
+
 #include "level_set/flow.hpp"
 
 #include <curvesmooth/errors.hpp>
@@ -69,6 +71,19 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
     const double signed_d = signed_distance_at(phi[i], d[i]);
     phi[i] = std::clamp(u[i], signed_d - max_shift, signed_d + max_shift);
   }
+}
+
+std::vector<double> distance_guard(const std::vector<Vec2>& points, const std::vector<Vec2>& centres, double radius) {
+  std::vector<double> weight(points.size(), 1.0);
+  if (centres.empty() || !(radius > 0.0)) return weight;
+  const PointGrid grid(centres, radius);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double nearest = radius;
+    grid.nearest(points[i], &nearest);
+    const double ratio = nearest / radius;
+    weight[i] = ratio * ratio;
+  }
+  return weight;
 }
 
 }  // namespace curvesmooth

@@ -47,4 +47,10 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
                       const std::vector<double>& diffusivity = {},
                       double truncate = std::numeric_limits<double>::infinity(), int steps = kPolishSteps);
 
+/// Diffusivity of the polish near sharp turns (issue 8), per point:
+/// w(x) = min(1, (d(x) / radius)^2), d(x) = distance to the nearest of `centres`, so the heat flow that
+/// evens out the wiggle stops at a tip, where it would round it off, and has its full strength `radius`
+/// away. 1 everywhere without centres. A bucket grid of cell `radius` keeps it to about one pass.
+std::vector<double> distance_guard(const std::vector<Vec2>& points, const std::vector<Vec2>& centres, double radius);
+
 }  // namespace curvesmooth

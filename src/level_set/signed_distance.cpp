@@ -55,49 +55,6 @@ double SegmentDistance::operator()(Vec2 p) const {
   return std::sqrt(tree_->tree.squared_distance(AabbKernel::Point_3(p.x, p.y, 0.0)));
 }
 
-EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Polyline& ring : rings) {
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-      Vec2 a = ring[k], b = ring[(k + 1) % ring.size()];
-      if (!std::isfinite(a.x) || !std::isfinite(a.y)) throw InvalidInput("curve has a non-finite point");
-      if (a.y == b.y) continue;  // horizontal edges never cross a horizontal ray
-      if (a.y > b.y) std::swap(a, b);
-      edge_.push_back({a, b});
-      lo = std::min(lo, a.y);
-      hi = std::max(hi, b.y);
-    }
-  }
-  if (edge_.empty()) return;
-  // About two edges per slab on average keeps both the table and a query small.
-  const int slabs = std::max(1, static_cast<int>(edge_.size() / 2));
-  y0_ = lo;
-  slab_height_ = std::max((hi - lo) / slabs, 1e-300);
-  slab_.resize(slabs);
-  for (int e = 0; e < static_cast<int>(edge_.size()); ++e) {
-    const int first = std::clamp(static_cast<int>((edge_[e].a.y - y0_) / slab_height_), 0, slabs - 1);
-    const int last = std::clamp(static_cast<int>((edge_[e].b.y - y0_) / slab_height_), 0, slabs - 1);
-    for (int s = first; s <= last; ++s) slab_[s].push_back(e);
-  }
-}
-
-bool EvenOddRule::inside(Vec2 p) const {
-  if (slab_.empty()) return false;
-  const double position = (p.y - y0_) / slab_height_;
-  if (position < 0.0 || position >= static_cast<double>(slab_.size()) + 1.0) return false;
-  const int s = std::min(static_cast<int>(position), static_cast<int>(slab_.size()) - 1);
-  bool odd = false;
-  for (int e : slab_[s]) {
-    const Edge& edge = edge_[e];
-    if (p.y < edge.a.y || p.y >= edge.b.y) continue;
-    // x of the edge at height p.y; the crossing counts when it lies to the right of p.
-    const double t = (p.y - edge.a.y) / (edge.b.y - edge.a.y);
-    const double x = edge.a.x + t * (edge.b.x - edge.a.x);
-    if (x > p.x) odd = !odd;
-  }
-  return odd;
-}
-
 namespace {
 SegmentDistance ring_segments(const std::vector<Polyline>& rings) {
   std::vector<Vec2> a, b;

@@ -1,12 +1,11 @@
 #pragma once
+#include "geometry/polyline.hpp"
 #include "mesh/vec2.hpp"
 
 #include <memory>
 #include <vector>
 
 namespace curvesmooth {
-
-using Polyline = std::vector<Vec2>;  // closed: the edge back() -> front() is implied
 
 /// Exact unsigned distance to a set of segments, through a CGAL AABB tree
 /// (Debian's CGAL 5.5 has the 3D tree only, so the segments live at z = 0).
@@ -25,24 +24,6 @@ class SegmentDistance {
  private:
   struct Tree;
   std::unique_ptr<Tree> tree_;
-};
-
-/// Even-odd inside test against closed polylines, with the segments bucketed into horizontal slabs
-/// so a query costs the segments of one slab.
-class EvenOddRule {
- public:
-  explicit EvenOddRule(const std::vector<Polyline>& rings);
-  /// True when a ray from p towards +x crosses the rings an odd number of times
-  /// (half-open rule y0 <= y < y1, so a ray through a vertex counts once).
-  bool inside(Vec2 p) const;
-
- private:
-  struct Edge {
-    Vec2 a, b;  // a.y < b.y
-  };
-  std::vector<Edge> edge_;
-  std::vector<std::vector<int>> slab_;  // edges overlapping each slab
-  double y0_ = 0.0, slab_height_ = 1.0;
 };
 
 /// psi0: signed distance to closed polylines, negative inside (even-odd rule), positive outside.

@@ -4,7 +4,7 @@
 #include "front/mask_boundary.hpp"
 #include "front/foreground.hpp"
 #include "geometry/rings.hpp"
-#include "level_set/signed_distance.hpp"
+#include "geometry/polyline.hpp"
 
 #include <string>
 

@@ -1,0 +1,29 @@
+#pragma once
+// Closed polylines in normalized or pixel coordinates, and the even-odd rule that says what they enclose.
+#include "mesh/vec2.hpp"
+
+#include <vector>
+
+namespace curvesmooth {
+
+using Polyline = std::vector<Vec2>;  // closed: the edge back() -> front() is implied
+
+/// Even-odd inside test against closed polylines, with the segments bucketed into horizontal slabs
+/// so a query costs the segments of one slab.
+class EvenOddRule {
+ public:
+  explicit EvenOddRule(const std::vector<Polyline>& rings);
+  /// True when a ray from p towards +x crosses the rings an odd number of times
+  /// (half-open rule y0 <= y < y1, so a ray through a vertex counts once).
+  bool inside(Vec2 p) const;
+
+ private:
+  struct Edge {
+    Vec2 a, b;  // a.y < b.y
+  };
+  std::vector<Edge> edge_;
+  std::vector<std::vector<int>> slab_;  // edges overlapping each slab
+  double y0_ = 0.0, slab_height_ = 1.0;
+};
+
+}  // namespace curvesmooth
