@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -951,4 +952,103 @@ TEST_CASE("label mode with --simplify: fewer points, one MultiPolygon per label,
     if (p.first > 30 && p.first < 50 && p.second > 10 && p.second < 50) ++shared, missing += two.count(p) == 0;
   CHECK(shared >= 4);
   CHECK(missing == 0);
+}
+
+namespace {
+
+// A minimal GeoTIFF written byte by byte (little-endian, one uncompressed 8-bit strip), independent of the
+// libtiff code under test: pixel scale 10 m, the corner of pixel (0, 0) at (500000, 6000000), EPSG 32633.
+std::string handmade_geotiff(const cv::Mat& mask) {
+  std::string out;
+  const auto u16 = [&](unsigned v) { out += static_cast<char>(v & 255), out += static_cast<char>(v >> 8 & 255); };
+  const auto u32 = [&](unsigned v) { u16(v & 65535), u16(v >> 16); };
+  const auto f64 = [&](double v) {
+    unsigned char b[8];
+    std::memcpy(b, &v, 8);
+    out.append(reinterpret_cast<char*>(b), 8);
+  };
+  const unsigned w = mask.cols, h = mask.rows, pixels = w * h;
+  const std::vector<unsigned> keys = {1, 1, 0, 3, 1024, 0, 1, 1, 1025, 0, 1, 1, 3072, 0, 1, 32633};
+  const unsigned entries = 12, ifd = 8, data = ifd + 2 + entries * 12 + 4;
+  const unsigned scale_at = data, tie_at = scale_at + 24, keys_at = tie_at + 48, strip_at = keys_at + 2 * 16;
+  out += "II";
+  u16(42), u32(ifd);
+  u16(entries);
+  const auto entry = [&](unsigned tag, unsigned type, unsigned count, unsigned value) { u16(tag), u16(type), u32(count), u32(value); };
+  entry(256, 4, 1, w), entry(257, 4, 1, h), entry(258, 3, 1, 8), entry(259, 3, 1, 1), entry(262, 3, 1, 1);
+  entry(273, 4, 1, strip_at), entry(277, 3, 1, 1), entry(278, 4, 1, h), entry(279, 4, 1, pixels);
+  entry(33550, 12, 3, scale_at), entry(33922, 12, 6, tie_at), entry(34735, 3, 16, keys_at);
+  u32(0);
+  f64(10), f64(10), f64(0);
+  f64(0), f64(0), f64(0), f64(500000), f64(6000000), f64(0);
+  for (unsigned k : keys) u16(k);
+  for (int r = 0; r < mask.rows; ++r) out.append(reinterpret_cast<const char*>(mask.ptr(r)), w);
+  return out;
+}
+
+// The DOUBLE values of a tag in a little-endian TIFF's first IFD (empty when absent).
+std::vector<double> tiff_doubles(const std::string& file, unsigned tag) {
+  const auto u16 = [&](std::size_t at) { return static_cast<unsigned>(static_cast<unsigned char>(file[at])) | static_cast<unsigned>(static_cast<unsigned char>(file[at + 1])) << 8; };
+  const auto u32 = [&](std::size_t at) { return u16(at) | u16(at + 2) << 16; };
+  if (file.size() < 8 || file.compare(0, 2, "II") != 0) return {};
+  const std::size_t ifd = u32(4);
+  for (unsigned k = 0, n = u16(ifd); k < n; ++k) {
+    const std::size_t e = ifd + 2 + 12 * k;
+    if (u16(e) != tag || u16(e + 2) != 12) continue;
+    std::vector<double> values(u32(e + 4));
+    std::memcpy(values.data(), file.data() + u32(e + 8), 8 * values.size());
+    return values;
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("a GeoTIFF keeps its place: --world GeoJSON in map coordinates with the CRS, and a georeferenced -o",
+          "[cli][geotiff]") {
+  Folder folder("geotiff");
+  const cv::Mat mask = disks_mask({40, 30}, {{20, 15, 9}});
+  {
+    std::ofstream file(folder / "geo.tif", std::ios::binary);
+    file << handmade_geotiff(mask);
+  }
+  REQUIRE(mismatches(cv::imread(folder / "geo.tif", cv::IMREAD_UNCHANGED), mask) == 0);  // the writer is sound
+  const Run run = folder.run("geo.tif --world --contours world.geojson --contours pixels.json -o out.tif" + kFast);
+  REQUIRE(run.status == 2);  // a JSON contour file has no map coordinates
+  check_one_error_line(run, "--world needs GeoJSON contours");
+  REQUIRE(folder.run("geo.tif --world --contours world.geojson -o out.tif" + kFast).status == 0);
+  REQUIRE(folder.run("geo.tif --contours pixel.geojson" + kFast).status == 0);
+
+  const nlohmann::json world = nlohmann::json::parse(read_text(folder / "world.geojson"));
+  CHECK(world["crs"]["properties"]["name"] == "urn:ogc:def:crs:EPSG::32633");
+  const nlohmann::json pixel = nlohmann::json::parse(read_text(folder / "pixel.geojson"));
+  CHECK(!pixel.contains("crs"));
+  const auto& w_ring = world["features"][0]["geometry"]["coordinates"][0];
+  const auto& p_ring = pixel["features"][0]["geometry"]["coordinates"][0];
+  REQUIRE(w_ring.size() == p_ring.size());
+  double twice_area = 0.0;
+  const std::size_t m = w_ring.size() - 1;  // closed rings; the map flips y, so the world ring runs backwards
+  for (std::size_t k = 0; k < w_ring.size(); ++k) {
+    // x = 500000 + 10 px, y = 6000000 - 10 py, to the 3 decimals of a pixel kept (a thousandth of 10 m)
+    const auto& q = p_ring[(m - k % m) % m];
+    CHECK(std::abs(w_ring[k][0].get<double>() - (500000 + 10 * q[0].get<double>())) <= 0.011);
+    CHECK(std::abs(w_ring[k][1].get<double>() - (6000000 - 10 * q[1].get<double>())) <= 0.011);
+    const auto& a = w_ring[k];
+    const auto& b = w_ring[(k + 1) % w_ring.size()];
+    twice_area += a[0].get<double>() * b[1].get<double>() - b[0].get<double>() * a[1].get<double>();
+  }
+  CHECK(twice_area > 0.0);  // RFC 7946: the exterior ring is counter-clockwise on the map (y up)
+
+  const std::string out = read_text(folder / "out.tif");
+  CHECK(tiff_doubles(out, 33550) == std::vector<double>{10, 10, 0});
+  CHECK(tiff_doubles(out, 33922) == std::vector<double>{0, 0, 0, 500000, 6000000, 0});
+  const cv::Mat smoothed = cv::imread(folder / "out.tif", cv::IMREAD_UNCHANGED);
+  CHECK(smoothed.size() == mask.size());
+  CHECK(mismatches(smoothed, mask) < 40);
+
+  cv::imwrite(folder / "plain.png", mask);
+  const Run plain = folder.run("plain.png --world --contours x.geojson" + kFast);
+  CHECK(plain.status == 3);
+  check_one_error_line(plain, "no georeference");
+  CHECK(!fs::exists(folder / "x.geojson"));
 }

@@ -24,13 +24,15 @@ add_executable(curvesmooth_cli
   cli/coco_dataset.cpp
   cli/command_line.cpp
   cli/folder_jobs.cpp
+  cli/georeference.cpp
   cli/messages.cpp
   cli/output_paths.cpp
   cli/read_image.cpp
   cli/run_job.cpp)
 set_target_properties(curvesmooth_cli PROPERTIES OUTPUT_NAME curvesmooth)
+find_package(TIFF REQUIRED)  # GeoTIFF tags (--world, georeferenced -o); Debian's libtiff-dev, which OpenCV pulls in
 target_link_libraries(curvesmooth_cli PRIVATE curvesmooth opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
-                                              OpenMP::OpenMP_CXX)
+                                              OpenMP::OpenMP_CXX TIFF::TIFF)
 target_compile_definitions(curvesmooth_cli PRIVATE CURVESMOOTH_VERSION="${PROJECT_VERSION}")
 target_compile_options(curvesmooth_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS curvesmooth_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

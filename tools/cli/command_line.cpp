@@ -90,6 +90,10 @@ CommandLine parse_command_line(int argc, char** argv) {
                  "COCO instance-segmentation JSON: polygons, RLE for objects with holes; one file for all inputs "
                  "in folder mode");
   app.add_option("--labelme", labelme, "labelme JSON (a folder in folder mode: NAME.json)");
+  bool world = false;
+  app.add_flag("--world", world,
+               "GeoJSON contours in the map coordinates of a GeoTIFF input, with its CRS (a TIFF -o keeps the "
+               "georeference with or without this flag)");
   app.add_option("--overlay-scale", overlay_scale, "draw the overlay N times larger (close-ups)")
       ->capture_default_str();
   app.add_option("--contours", contours,
@@ -220,6 +224,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     require(max_pixels > 0, "--max-pixels " + std::to_string(max_pixels) + ": must be > 0");
     require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
     require(!(progress && quiet), "--progress and --quiet contradict each other");
+    settings.world = world;
     // Options that would be ignored are errors, never silent (issue 17).
     for (const char* option : {"--invert", "--threshold", "--blur"})
       require(!labels || app.count(option) == 0,
@@ -288,6 +293,13 @@ CommandLine parse_command_line(int argc, char** argv) {
     // labels in parallel).
     if (!folder_mode && !labels && !quiet) settings.progress = progress ? 2 : ::isatty(STDERR_FILENO) ? 1 : 0;
     require(!progress || (!folder_mode && !labels), "--progress applies to a single file in binary mode");
+    if (world) {
+      const bool geojson = folder_mode ? contours_format == "geojson" && !contours.empty()
+                                       : !contours.empty() && std::all_of(contours.begin(), contours.end(), [](const std::string& c) {
+                                           return lower(fs::path(c).extension().string()) == ".geojson";
+                                         });
+      require(geojson, "--world needs GeoJSON contours (--contours FILE.geojson; --contours-format geojson in folder mode)");
+    }
     if (folder_mode) {
       const FolderOutputs outputs{output, overlay, contours.empty() ? std::string() : contours.front(), stats, labelme,
                                   overlay_on};

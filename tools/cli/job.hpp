@@ -28,6 +28,7 @@ struct Settings {
   // A progress line per adaptive cycle: 0 none, 1 once a file has taken kProgressAfterSeconds (a single file
   // with stderr on a terminal), 2 from the first cycle (--progress).
   int progress = 0;
+  bool world = false;  // --world: GeoJSON contours in the input's map coordinates, with its CRS
   bool polish_given = false, data_sigma_given = false, threshold_given = false;  // for the warnings
 };
 

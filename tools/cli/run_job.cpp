@@ -1,6 +1,7 @@
 #include "run_job.hpp"
 
 #include "messages.hpp"
+#include "georeference.hpp"
 #include "read_image.hpp"
 
 #include <nlohmann/json.hpp>
@@ -11,11 +12,28 @@
 #include <memory>
 #include <cmath>
 #include <new>
+#include <optional>
 #include <sstream>
 
 namespace curvesmooth::cli {
 
 namespace {
+
+std::string encode_png_or_other(const fs::path& path, const cv::Mat& image);
+
+// A mask or label image output: a GeoTIFF with the input's georeference when there is one and the output is
+// a TIFF, so that the result stays where the input was on the map; else in the format the name asks for.
+std::string encode_output(const fs::path& path, const cv::Mat& image, const std::optional<Georeference>& geo) {
+  const std::string extension = lower(path.extension().string());
+  if (geo && (extension == ".tif" || extension == ".tiff")) {
+    try {
+      return encode_geotiff(image, *geo);
+    } catch (const std::exception& e) {
+      throw Failure{kFailed, path.string() + ": " + e.what()};
+    }
+  }
+  return encode_png_or_other(path, image);
+}
 
 std::string encode_png_or_other(const fs::path& path, const cv::Mat& image) {
   std::vector<unsigned char> bytes;
@@ -161,7 +179,8 @@ curvesmooth::Options with_progress(const Job& job, const Settings& settings) {
 }
 
 // Label mode (--labels, issue 7): each label smoothed on its own and reassembled as a partition.
-Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image, const cv::Mat& background) {
+Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& image, const cv::Mat& background,
+                      const std::optional<Georeference>& geo) {
   const int depth = image.depth();
   if (image.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
     throw Failure{kBadInput, job.input + ": --labels needs a single-channel 8-, 16- or 32-bit integer label image"};
@@ -185,7 +204,7 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
   if (!job.output.empty()) {
     cv::Mat labels_out = result.labels;
     if (output_depth != labels_out.depth()) labels_out.convertTo(labels_out, output_depth);  // every id fits
-    files.push_back({job.output.string(), encode_png_or_other(job.output, labels_out)});
+    files.push_back({job.output.string(), encode_output(job.output, labels_out, geo)});
   }
   if (!job.overlay.empty()) {
     curvesmooth::OverlayStyle style;
@@ -203,12 +222,23 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
       for (curvesmooth::Point2& p : c.contour.points) p = {round_to(p.x, settings.precision), round_to(p.y, settings.precision)};
     std::vector<curvesmooth::Contour> plain;  // SVG has no label field: the rings as they are
     for (const curvesmooth::LabelContour& c : rounded.contours) plain.push_back(c.contour);
+    // --world: GeoJSON in map coordinates, rounded at the same fraction of a pixel.
+    curvesmooth::LabelResult world;
+    if (settings.world) {
+      world = result;
+      const int digits = world_precision(*geo, settings.precision);
+      for (curvesmooth::LabelContour& c : world.contours) {
+        c.contour = to_world({c.contour}, *geo).front();
+        for (curvesmooth::Point2& p : c.contour.points) p = {round_to(p.x, digits), round_to(p.y, digits)};
+      }
+    }
     for (const ContourFile& file : job.contours)
-      files.push_back({file.path.string(), file.format == curvesmooth::ContourFormat::Json
-                                               ? curvesmooth::label_contours_to_json(rounded)
-                                           : file.format == curvesmooth::ContourFormat::GeoJson
-                                               ? curvesmooth::label_contours_to_geojson(rounded)
-                                               : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
+      files.push_back({file.path.string(),
+                       file.format == curvesmooth::ContourFormat::Json ? curvesmooth::label_contours_to_json(rounded)
+                       : file.format == curvesmooth::ContourFormat::GeoJson
+                           ? (settings.world ? with_crs(curvesmooth::label_contours_to_geojson(world), *geo)
+                                             : curvesmooth::label_contours_to_geojson(rounded))
+                           : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
   }
   std::string coco;
   if (!job.coco.empty() || job.coco_image_id > 0) coco = curvesmooth::labels_to_coco(result, coco_options(job, settings));
@@ -245,9 +275,12 @@ Outcome run_job(const Job& job, const Settings& settings) {
   Outcome outcome;
   try {
     const cv::Mat image = read_image(job.input, settings.options.max_pixels);
+    const std::optional<Georeference> geo = read_georeference(job.input);
+    if (settings.world && !geo)
+      throw Failure{kBadInput, job.input + ": no georeference (GeoTIFF model tags) for --world"};
     // --overlay-on's image is read and its size checked before the work.
     const cv::Mat background = job.overlay.empty() ? cv::Mat() : overlay_background(job, settings, image);
-    if (settings.labels) return run_label_job(job, settings, image, background);
+    if (settings.labels) return run_label_job(job, settings, image, background, geo);
     const int non_finite = curvesmooth::count_non_finite(image);
     if (non_finite > 0)
       print_warning(job.input + ": " + std::to_string(non_finite) +
@@ -274,7 +307,7 @@ Outcome run_job(const Job& job, const Settings& settings) {
 
     warn_if_clamped(job, settings, result.report);
     std::vector<curvesmooth::PendingFile> files;
-    if (!job.output.empty()) files.push_back({job.output.string(), encode_png_or_other(job.output, result.mask)});
+    if (!job.output.empty()) files.push_back({job.output.string(), encode_output(job.output, result.mask, geo)});
     if (!job.overlay.empty()) {
       curvesmooth::OverlayStyle style;
       style.scale = settings.overlay_scale;
@@ -285,8 +318,13 @@ Outcome run_job(const Job& job, const Settings& settings) {
       files.push_back({job.overlay.string(), encode_png_or_other(job.overlay, overlay)});
     }
     for (const ContourFile& file : job.contours)
-      files.push_back({file.path.string(), curvesmooth::format_contours(result.contours, mask.cols, mask.rows,
-                                                                        file.format, settings.precision)});
+      files.push_back({file.path.string(),
+                       settings.world && file.format == curvesmooth::ContourFormat::GeoJson
+                           ? with_crs(curvesmooth::contours_to_geojson(to_world(result.contours, *geo),
+                                                                       world_precision(*geo, settings.precision)),
+                                      *geo)
+                           : curvesmooth::format_contours(result.contours, mask.cols, mask.rows, file.format,
+                                                          settings.precision)});
     if (!job.coco.empty() || job.coco_image_id > 0) outcome.coco = curvesmooth::result_to_coco(result, coco_options(job, settings));
     if (!job.coco.empty()) files.push_back({job.coco.string(), outcome.coco + "\n"});
     if (job.coco_image_id == 0) outcome.coco.clear();
@@ -304,6 +342,8 @@ Outcome run_job(const Job& job, const Settings& settings) {
       stats["simplify_px"] = settings.simplify_px;
       stats["contour_vertices"] = vertex_count(result.contours);
       stats["non_finite_pixels"] = non_finite;
+      stats["georeferenced"] = geo.has_value();
+      if (geo && geo->epsg > 0) stats["epsg"] = geo->epsg;
       if (settings.polish_given) stats["polish_px_requested"] = settings.options.polish_px;
       if (settings.data_sigma_given) stats["data_sigma_px_requested"] = settings.options.data_sigma_px;
       stats["precision"] = settings.precision;
@@ -325,11 +365,11 @@ Outcome run_job(const Job& job, const Settings& settings) {
     summary << result.report.seconds << " s";
     outcome.message = summary.str();
   } catch (const Failure& failure) {
-    outcome = {failure.status, failure.message};
+    outcome = {failure.status, failure.message, {}};
   } catch (const std::bad_alloc&) {
-    outcome = {kFailed, job.input + ": out of memory"};
+    outcome = {kFailed, job.input + ": out of memory", {}};
   } catch (const std::exception& e) {
-    outcome = {kFailed, job.input + ": " + e.what()};
+    outcome = {kFailed, job.input + ": " + e.what(), {}};
   }
   return outcome;
 }
