@@ -31,3 +31,24 @@ if(CURVESMOOTH_BUILD_TESTS)
       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;CURVESMOOTH_SAMPLES_DIR=${PROJECT_SOURCE_DIR}/samples;CURVESMOOTH_CLI=$<$<TARGET_EXISTS:curvesmooth_cli>:$<TARGET_FILE:curvesmooth_cli>>")
   endforeach()
 endif()
+
+include(GNUInstallDirs)
+# Installed with the library: `cmake --install build` puts the package where Debian's python3 looks under the
+# prefix (/usr/local/lib/python3.X/dist-packages for the default prefix).
+set(CURVESMOOTH_PYTHON_INSTALL_DIR
+    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where `cmake --install` puts the Python package, relative to the prefix")
+install(TARGETS curvesmooth_python LIBRARY DESTINATION ${CURVESMOOTH_PYTHON_INSTALL_DIR}/curvesmooth)
+list(TRANSFORM CURVESMOOTH_PYTHON_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/curvesmooth/ OUTPUT_VARIABLE
+     CURVESMOOTH_PYTHON_FILES)
+install(FILES ${CURVESMOOTH_PYTHON_FILES} DESTINATION ${CURVESMOOTH_PYTHON_INSTALL_DIR}/curvesmooth)
+
+if(CURVESMOOTH_BUILD_TESTS)
+  # The installed package imports and smooths (after tests/CMakeLists.txt's package_install into its prefix).
+  set(CURVESMOOTH_INSTALLED_PYTHON ${PROJECT_BINARY_DIR}/tests/package/prefix/${CURVESMOOTH_PYTHON_INSTALL_DIR})
+  add_test(NAME python_installed_package WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/tests
+    COMMAND ${Python3_EXECUTABLE} -c
+      "import curvesmooth, numpy; assert curvesmooth.__file__.startswith('${CURVESMOOTH_INSTALLED_PYTHON}'), curvesmooth.__file__; m = numpy.zeros((32, 32), bool); m[8:24, 8:24] = True; r = curvesmooth.smooth(m, radius=3); assert r.mask.shape == (32, 32) and len(r.contours) == 1")
+  set_tests_properties(python_installed_package PROPERTIES FIXTURES_REQUIRED curvesmooth_package
+    ENVIRONMENT "PYTHONPATH=${CURVESMOOTH_INSTALLED_PYTHON};PYTHONDONTWRITEBYTECODE=1")
+endif()
