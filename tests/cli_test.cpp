@@ -1052,3 +1052,24 @@ TEST_CASE("a GeoTIFF keeps its place: --world GeoJSON in map coordinates with th
   check_one_error_line(plain, "no georeference");
   CHECK(!fs::exists(folder / "x.geojson"));
 }
+
+TEST_CASE("the stats count components and holes in and out, and the summary says what went below the radius",
+          "[cli][surprises]") {
+  Folder folder("components");
+  // Two disks well above the radius, two specks below it, and an annulus whose 1.5 px hole closes.
+  cv::Mat mask = disks_mask({96, 64}, {{20, 20, 10}, {20, 46, 9}, {50, 14, 1.5}, {50, 50, 1.5}, {75, 32, 14}});
+  cv::circle(mask, {75, 32}, 1, cv::Scalar(0), cv::FILLED);
+  cv::imwrite(folder / "in.png", mask);
+  const Run run = folder.run("in.png -o out.png --stats stats.json");
+  REQUIRE(run.status == 0);
+  const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "stats.json"));
+  CHECK(stats["components_in"] == 5);
+  CHECK(stats["holes_in"] == 1);
+  CHECK(stats["components_removed"] == 2);
+  CHECK(stats["components_out"] == 3);
+  CHECK(stats["holes_filled"] == 1);
+  CHECK(stats["holes_out"] == 0);
+  INFO(run.err);
+  CHECK(run.err.find("2 of 5 components removed") != std::string::npos);
+  CHECK(run.err.find("1 of 1 holes filled") != std::string::npos);
+}

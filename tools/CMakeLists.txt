@@ -23,6 +23,7 @@ add_executable(curvesmooth_cli
   cli/main.cpp
   cli/coco_dataset.cpp
   cli/command_line.cpp
+  cli/component_counts.cpp
   cli/folder_jobs.cpp
   cli/georeference.cpp
   cli/messages.cpp

@@ -1,6 +1,7 @@
 #include "run_job.hpp"
 
 #include "messages.hpp"
+#include "component_counts.hpp"
 #include "georeference.hpp"
 #include "read_image.hpp"
 
@@ -306,6 +307,7 @@ Outcome run_job(const Job& job, const Settings& settings) {
     if (settings.simplify_px > 0.0) result.contours = curvesmooth::simplify(result.contours, settings.simplify_px);
 
     warn_if_clamped(job, settings, result.report);
+    const ComponentCounts counts = count_components(mask, result.mask);
     std::vector<curvesmooth::PendingFile> files;
     if (!job.output.empty()) files.push_back({job.output.string(), encode_output(job.output, result.mask, geo)});
     if (!job.overlay.empty()) {
@@ -349,6 +351,12 @@ Outcome run_job(const Job& job, const Settings& settings) {
       stats["precision"] = settings.precision;
       stats["foreground_pixels_in"] = cv::countNonZero(mask);
       stats["foreground_pixels_out"] = cv::countNonZero(result.mask);
+      stats["components_in"] = counts.components_in;
+      stats["holes_in"] = counts.holes_in;
+      stats["components_out"] = counts.components_out;
+      stats["holes_out"] = counts.holes_out;
+      stats["components_removed"] = counts.components_removed;
+      stats["holes_filled"] = counts.holes_filled;
       // replace: a file name that is not UTF-8 must not make the statistics unwritable
       const auto replace = nlohmann::ordered_json::error_handler_t::replace;
       files.push_back({job.stats.string(), stats.dump(2, ' ', false, replace) + "\n"});
@@ -360,7 +368,11 @@ Outcome run_job(const Job& job, const Settings& settings) {
     }
     std::ostringstream summary;
     summary << job.input << ": " << result.contours.size() << " contours, " << vertex_count(result.contours)
-            << " points, " << std::fixed;
+            << " points, ";
+    if (counts.components_removed > 0)  // never silent: what went below the radius
+      summary << counts.components_removed << " of " << counts.components_in << " components removed, ";
+    if (counts.holes_filled > 0) summary << counts.holes_filled << " of " << counts.holes_in << " holes filled, ";
+    summary << std::fixed;
     summary.precision(2);
     summary << result.report.seconds << " s";
     outcome.message = summary.str();
