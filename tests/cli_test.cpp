@@ -367,6 +367,7 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   const std::vector<curvesmooth::Contour> contours = contours_of(document);
   REQUIRE(!contours.empty());
   CHECK(curvesmooth::validity_problem(contours).empty());
+  // Coordinates are rounded to 3 decimals: a pixel centre within 0.0005 px of the curve may change sides.
   CHECK(mismatches(curvesmooth::rasterize(contours, in.size()), out) <= 2);
 
   const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
@@ -378,7 +379,7 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   CHECK(stats["cycles"][0]["triangles"].get<int>() > 0);
   CHECK(stats["model"] == "polished");  // the default model (issue 8)
   CHECK(stats["polish_px"].get<double>() == curvesmooth::Options{}.polish_px);
-  CHECK(stats["polish_guard_points"].get<int>() >= 0);
+  CHECK(stats["polish_guard_points"].get<int>() > 0);  // Voronoi cells meet at sharp corners: the polish holds off
   CHECK(stats["data_sigma_px"].get<double>() == curvesmooth::Options{}.data_sigma_px);
 
   const cv::Mat overlay = cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED);

@@ -84,7 +84,7 @@ TEST_CASE("the corner lambda is the base lambda far from tips and c / d near the
 }
 
 TEST_CASE("with corners, each corner of a noisy polygon is kept within 2 px, and without them it is rounded",
-          "[corners][smooth]") {
+          "[corners][smooth][slow]") {
   const synthetic::CornerShape shape = GENERATE(synthetic::noisy_square(512, kNoisePx),
                                                 synthetic::noisy_triangle(512, kNoisePx),
                                                 synthetic::noisy_l_shape(512, kNoisePx));
@@ -145,7 +145,7 @@ TEST_CASE("a noisy circle comes out no worse with corners than without", "[corne
   }
 }
 
-TEST_CASE("the uniform mesh keeps corners too", "[corners][uniform]") {
+TEST_CASE("the uniform mesh keeps corners too", "[corners][uniform][slow]") {
   const synthetic::CornerShape shape = synthetic::noisy_square(256, kNoisePx);
   Options options;
   options.mesh = MeshMode::Uniform;

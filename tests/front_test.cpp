@@ -253,10 +253,9 @@ TEST_CASE("mask_contours nests holes and islands and round-trips 1x1, border and
 
   CHECK(mismatches(rasterize(mask_contours(cv::Mat(1, 1, CV_8UC1, cv::Scalar(255))), {1, 1}),
                    cv::Mat(1, 1, CV_8UC1, cv::Scalar(255))) == 0);
-  std::mt19937 random(5);
   for (int trial = 0; trial < 10; ++trial) {
     cv::Mat noise(23, 31, CV_16UC1);
-    cv::randu(noise, 0, 4);
+    cv::RNG(5 + trial).fill(noise, cv::RNG::UNIFORM, 0, 4);  // seeded: the same masks on every run
     const cv::Mat mask = noise > 1;  // touches the border everywhere, diagonal contacts everywhere
     INFO("trial " << trial);
     CHECK(mismatches(rasterize(mask_contours(noise > 1), mask.size()), mask) == 0);
@@ -267,7 +266,7 @@ TEST_CASE("mask_contours nests holes and islands and round-trips 1x1, border and
 
 TEST_CASE("the smoothed mask and the smoothed contours agree at every pixel centre", "[front][smooth][sign]") {
   // Both come from the same P1 phi: the mask from its sign at pixel centres, the contours from its
-  // exact zero set, so the even-odd raster of the contours is the mask (round-off ties aside).
+  // exact zero set, so the even-odd raster of the contours is the mask.
   const cv::Mat image = cv::imread(kSamples + "/cellmigration_voronoi_otsu_t00.png", cv::IMREAD_UNCHANGED);
   REQUIRE(!image.empty());
   Options options;
@@ -275,7 +274,7 @@ TEST_CASE("the smoothed mask and the smoothed contours agree at every pixel cent
   options.h = 1.0 / 64.0;
   const Result result = smooth(threshold_image(image), options);
   REQUIRE(!result.contours.empty());
-  CHECK(mismatches(rasterize(result.contours, result.mask.size()), result.mask) <= 2);
+  CHECK(mismatches(rasterize(result.contours, result.mask.size()), result.mask) == 0);
   CHECK(validity_problem(result.contours).empty());
 }
 

@@ -6,7 +6,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <random>
 
 using namespace curvesmooth;
 
@@ -55,10 +54,9 @@ TEST_CASE("diagonal neighbours become two rings touching at a corner", "[front][
 }
 
 TEST_CASE("random masks round-trip exactly through their boundary rings", "[front][boundary][sign]") {
-  std::mt19937 random(11);
   for (int trial = 0; trial < 20; ++trial) {
     cv::Mat noise(37, 53, CV_8UC1);
-    cv::randu(noise, 0, 256);
+    cv::RNG(11 + trial).fill(noise, cv::RNG::UNIFORM, 0, 256);  // seeded: the same masks on every run
     cv::Mat mask = noise > 128;  // salt and pepper, foreground touching the border
     INFO("trial " << trial);
     check_round_trip(mask);
