@@ -2,6 +2,7 @@
 #include <curvesmooth/smooth.hpp>
 
 #include "corners/corners.hpp"
+#include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/foreground.hpp"
 #include "front/mask_boundary.hpp"
@@ -58,11 +59,11 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   // base radius when it is smaller): near a kept corner the two terms leave nothing, and a star's tip,
   // pinched by the polish, left a one-pixel island there (1024 px, --corners).
   const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
-  const double floor_px = std::min(1.0, 2.0 / (lambda * pixel));
+  const double floor_px = std::min(1.0, critical_radius_px(lambda, pixel));
   drop_subcritical_rings(result.contours, result.mask, [&](const Ring& ring_px) {
     Polyline ring;
     for (const Point2& p : ring_px) ring.push_back({p.x * pixel, p.y * pixel});
-    const double radius_px = 2.0 / (ring_lambda(ring, solution.corners, lambda, pixel) * pixel);
+    const double radius_px = critical_radius_px(ring_lambda(ring, solution.corners, lambda, pixel), pixel);
     return std::max(floor_px, radius_px - polish_shift_px);
   });
   // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.
@@ -117,6 +118,7 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   const bool flip = solve_transposed(binary);
   if (flip) binary = binary.t();
   const double lambda = effective_lambda(options, binary.cols, binary.rows);
+  // The radius as 2 max(w, h) / lambda: the bits data_sigma_applied's clamp at radius / 4 was measured with.
   const double data_sigma = data_sigma_applied(options, 2.0 * std::max(binary.cols, binary.rows) / lambda);
   binary = data_mask(binary, data_sigma);
   const int foreground = cv::countNonZero(binary);

@@ -17,7 +17,7 @@ enum class MeshMode {
   Uniform,   // one near-uniform mesh of size `h`, as in the paper's uniform tables
 };
 
-/// Which model the smoother minimizes (issue 8; SPEC.md section 2 for the paper's).
+/// Which model the smoother minimizes (docs/SPEC.md; section 2 for the paper's).
 enum class Model {
   Polished,  // the paper's TV-L1 model, then a heat-flow polish of its signed distance (sigma polish_px), held
              // off at sharp turns: removes the pixel-scale wiggle TV-L1 leaves; our default
@@ -31,7 +31,7 @@ struct Options {
   double lambda = 0.0;     // fidelity weight, normalized units; when <= 0 it comes from radius_px
   double radius_px = 4.0;  // blobs thinner than about this radius (pixels) vanish: lambda = 2 / (R * p)
   double eps = 1e-6;       // regularizes |grad phi| and |phi - psi0| (SPEC.md section 2)
-  bool corners = false;    // keep corners (issue 6): after a first solve, corners of its curve are detected and
+  bool corners = false;    // keep corners: after a first solve, corners of its curve are detected and
                            // lambda is raised towards each tip as c / distance, with the mesh refined there
 
   // --- solver ---
@@ -60,14 +60,14 @@ struct Options {
                                  // loop stops on the mesh it has (stop "vertex_budget"); 0 = one per image pixel plus
                                  // 100000 (a uniform mesh at about a pixel; measured inputs need 0.05 to 0.25 of that)
 
-  // --- model (issue 8) ---
+  // --- model ---
   Model model = Model::Polished;
   double polish_px = 4.0;  // Model::Polished: after the solve, phi's signed distance is smoothed by a heat flow of
                            // Gaussian scale sigma = polish_px pixels on images up to 512 px, the same fraction
-                           // of the image above, at most 1.5 * radius (src/polish_solution.cpp); 0 = no polish
+                           // of the image above, at most 1.5 * radius; 0 = no polish
   double data_sigma_px = 1.0;  // Model::Polished: the fidelity compares with the data mask seen at this Gaussian
                                // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
-                               // (src/front/data_mask.cpp); 0 = the raw mask. Masks only: smooth_contours()
+                               // (docs/SPEC.md); 0 = the raw mask. Masks only: smooth_contours()
                                // takes its curves as they are
 
   // --- progress ---

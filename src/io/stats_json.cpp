@@ -1,5 +1,6 @@
 #include <curvesmooth/export.hpp>
 
+#include "critical_radius.hpp"
 #include "io/stop_name.hpp"
 
 #include <nlohmann/json.hpp>
@@ -36,7 +37,7 @@ std::string stats_to_json(const Result& result) {
       {"width", width},
       {"height", height},
       {"pixel_size", pixel},
-      {"radius_px", report.lambda > 0 && pixel > 0 ? 2.0 / (report.lambda * pixel) : 0.0},
+      {"radius_px", critical_radius_px(report.lambda, pixel)},
       {"contours", result.contours.size()},
       {"model", report.polish_px > 0 || report.data_sigma_px > 0 ? "polished" : "paper"},
       {"polish_px", report.polish_px},

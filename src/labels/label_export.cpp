@@ -1,6 +1,7 @@
 #include <curvesmooth/export.hpp>
 #include <curvesmooth/labels.hpp>
 
+#include "critical_radius.hpp"
 #include "io/stop_name.hpp"
 
 #include <nlohmann/json.hpp>
@@ -74,7 +75,7 @@ std::string label_stats_to_json(const LabelResult& result) {
   const nlohmann::ordered_json document{{"width", result.width},
                                         {"height", result.height},
                                         {"lambda", result.lambda},
-                                        {"radius_px", result.lambda > 0 ? 2.0 / (result.lambda * pixel) : 0.0},
+                                        {"radius_px", critical_radius_px(result.lambda, pixel)},
                                         {"seconds", result.seconds},
                                         {"background_label", result.background_label},
                                         {"labels_in", result.per_label.size()},

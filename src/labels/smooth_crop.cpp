@@ -1,5 +1,6 @@
 #include "labels/smooth_crop.hpp"
 
+#include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/mask_boundary.hpp"
 #include "level_set_solver.hpp"
@@ -15,7 +16,7 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
   const auto start = std::chrono::steady_clock::now();
   CropLevelSet crop;
   crop.report.lambda = lambda;
-  const double data_sigma = data_sigma_applied(options, 2.0 / (lambda * pixel));
+  const double data_sigma = data_sigma_applied(options, critical_radius_px(lambda, pixel));
   crop.report.data_sigma_px = data_sigma;
   const cv::Mat binary = data_mask(label_mask, data_sigma);
   const int inside = cv::countNonZero(binary);

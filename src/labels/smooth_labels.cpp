@@ -1,6 +1,7 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/labels.hpp>
 
+#include "critical_radius.hpp"
 #include "labels/partition_contours.hpp"
 #include "labels/smooth_crop.hpp"
 #include "pixel_budget.hpp"
@@ -82,7 +83,7 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   result.background_label = background;
   result.lambda = effective_lambda(options.smoothing, width, height);
   const double pixel = 1.0 / std::max(width, height);
-  const double radius_px = 2.0 / (result.lambda * pixel);
+  const double radius_px = critical_radius_px(result.lambda, pixel);
   const double margin_real = std::ceil(options.margin_radii * radius_px) + 2.0;
   const int margin = static_cast<int>(std::min<double>(margin_real, std::max(width, height)));
 
