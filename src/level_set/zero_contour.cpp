@@ -95,6 +95,7 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
   // the walk along the sides) and translated (the output).
   std::unordered_map<std::uint64_t, int> node_of_edge;
   std::vector<Vec2> node_point, node_output;
+  const bool translated = offset.x != 0.0 || offset.y != 0.0;
   std::vector<int> node_inside;  // the edge's inside vertex
   std::vector<int> next, has_incoming;
   auto node = [&](int p, int q) {
@@ -102,8 +103,9 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
     const std::uint64_t key = (static_cast<std::uint64_t>(inside) << 32) | static_cast<std::uint32_t>(outside);
     auto [it, added] = node_of_edge.emplace(key, static_cast<int>(node_point.size()));
     if (added) {
-      node_output.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], offset));
       node_point.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], {0.0, 0.0}));
+      node_output.push_back(translated ? crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], offset)
+                                       : node_point.back());
       node_inside.push_back(inside);
       next.push_back(-1);
       has_incoming.push_back(0);

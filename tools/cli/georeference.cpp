@@ -50,13 +50,12 @@ void register_geotiff_tags() {
   });
 }
 
+// The values of an array tag registered with count TIFF_VARIABLE (-1), which libtiff passes as a uint16.
 template <class T>
 std::vector<T> array_tag(TIFF* tif, ttag_t tag) {
-  uint32_t count = 0;  // libtiff passes TIFF_VARIABLE counts as uint16 for SHORT/DOUBLE custom fields up to 4.x
+  uint16_t count = 0;
   T* data = nullptr;
-  uint16_t short_count = 0;
-  if (TIFFGetField(tif, tag, &short_count, &data) != 1 || data == nullptr) return {};
-  count = short_count;
+  if (TIFFGetField(tif, tag, &count, &data) != 1 || data == nullptr) return {};
   return std::vector<T>(data, data + count);
 }
 
@@ -117,11 +116,14 @@ std::optional<Georeference> read_georeference(const std::string& path) {
   return g;
 }
 
+Point2 world_point(const Georeference& g, Point2 p) {
+  return {g.affine[0] + g.affine[1] * p.x + g.affine[2] * p.y, g.affine[3] + g.affine[4] * p.x + g.affine[5] * p.y};
+}
+
 std::vector<Contour> to_world(const std::vector<Contour>& contours, const Georeference& g) {
   std::vector<Contour> world = contours;
   for (Contour& contour : world)
-    for (Point2& p : contour.points)
-      p = {g.affine[0] + g.affine[1] * p.x + g.affine[2] * p.y, g.affine[3] + g.affine[4] * p.x + g.affine[5] * p.y};
+    for (Point2& p : contour.points) p = world_point(g, p);
   return world;
 }
 

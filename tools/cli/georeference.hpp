@@ -28,6 +28,9 @@ struct Georeference {
 /// pixel scale with a tiepoint, or a model transformation).
 std::optional<Georeference> read_georeference(const std::string& path);
 
+/// A point in pixel coordinates mapped to world coordinates (the affine map above).
+Point2 world_point(const Georeference& georeference, Point2 pixel);
+
 /// Contours mapped to world coordinates. Hole flags and parents stay; orientation follows the map (a
 /// north-up raster flips y), which the GeoJSON writer corrects to RFC 7946's rule.
 std::vector<Contour> to_world(const std::vector<Contour>& contours, const Georeference& georeference);

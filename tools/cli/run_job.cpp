@@ -1,8 +1,8 @@
 #include "run_job.hpp"
 
-#include "messages.hpp"
 #include "component_counts.hpp"
 #include "georeference.hpp"
+#include "messages.hpp"
 #include "read_image.hpp"
 
 #include <nlohmann/json.hpp>
@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <new>
 #include <optional>
 #include <sstream>
@@ -20,7 +20,12 @@ namespace curvesmooth::cli {
 
 namespace {
 
-std::string encode_png_or_other(const fs::path& path, const cv::Mat& image);
+std::string encode_png_or_other(const fs::path& path, const cv::Mat& image) {
+  std::vector<unsigned char> bytes;
+  const std::string extension = lower(path.extension().string());
+  if (!cv::imencode(extension, image, bytes)) throw Failure{kFailed, path.string() + ": cannot encode the image"};
+  return std::string(bytes.begin(), bytes.end());
+}
 
 // A mask or label image output: a GeoTIFF with the input's georeference when there is one and the output is
 // a TIFF, so that the result stays where the input was on the map; else in the format the name asks for.
@@ -34,13 +39,6 @@ std::string encode_output(const fs::path& path, const cv::Mat& image, const std:
     }
   }
   return encode_png_or_other(path, image);
-}
-
-std::string encode_png_or_other(const fs::path& path, const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  const std::string extension = lower(path.extension().string());
-  if (!cv::imencode(extension, image, bytes)) throw Failure{kFailed, path.string() + ": cannot encode the image"};
-  return std::string(bytes.begin(), bytes.end());
 }
 
 std::size_t vertex_count(const std::vector<curvesmooth::Contour>& contours) {
@@ -147,6 +145,17 @@ std::string labelme_image_path(const Job& job) {
   return error || relative.empty() ? fs::path(job.input).filename().string() : relative.generic_string();
 }
 
+// Whether the job writes COCO: its own file, or its part of the folder's dataset.
+bool writes_coco(const Job& job) { return !job.coco.empty() || job.coco_image_id > 0; }
+
+// The labelme options of the job: the image path labelme opens, the contours' precision.
+curvesmooth::LabelmeOptions labelme_options(const Job& job, const Settings& settings) {
+  curvesmooth::LabelmeOptions options;
+  options.image_path = labelme_image_path(job);
+  options.precision = settings.precision;
+  return options;
+}
+
 // The COCO options of the job: its image's file name and id, the contours' precision.
 curvesmooth::CocoOptions coco_options(const Job& job, const Settings& settings) {
   curvesmooth::CocoOptions options;
@@ -229,8 +238,10 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
       world = result;
       const int digits = world_precision(*geo, settings.precision);
       for (curvesmooth::LabelContour& c : world.contours) {
-        c.contour = to_world({c.contour}, *geo).front();
-        for (curvesmooth::Point2& p : c.contour.points) p = {round_to(p.x, digits), round_to(p.y, digits)};
+        for (curvesmooth::Point2& p : c.contour.points) {
+          p = world_point(*geo, p);
+          p = {round_to(p.x, digits), round_to(p.y, digits)};
+        }
       }
     }
     for (const ContourFile& file : job.contours)
@@ -242,14 +253,10 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
                            : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
   }
   std::string coco;
-  if (!job.coco.empty() || job.coco_image_id > 0) coco = curvesmooth::labels_to_coco(result, coco_options(job, settings));
+  if (writes_coco(job)) coco = curvesmooth::labels_to_coco(result, coco_options(job, settings));
   if (!job.coco.empty()) files.push_back({job.coco.string(), coco + "\n"});
-  if (!job.labelme.empty()) {
-    curvesmooth::LabelmeOptions labelme;
-    labelme.image_path = labelme_image_path(job);
-    labelme.precision = settings.precision;
-    files.push_back({job.labelme.string(), curvesmooth::labels_to_labelme(result, labelme) + "\n"});
-  }
+  if (!job.labelme.empty())
+    files.push_back({job.labelme.string(), curvesmooth::labels_to_labelme(result, labelme_options(job, settings)) + "\n"});
   if (!job.stats.empty()) {
     nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::label_stats_to_json(result));
     stats["input"] = job.input;
@@ -327,15 +334,11 @@ Outcome run_job(const Job& job, const Settings& settings) {
                                       *geo)
                            : curvesmooth::format_contours(result.contours, mask.cols, mask.rows, file.format,
                                                           settings.precision)});
-    if (!job.coco.empty() || job.coco_image_id > 0) outcome.coco = curvesmooth::result_to_coco(result, coco_options(job, settings));
+    if (writes_coco(job)) outcome.coco = curvesmooth::result_to_coco(result, coco_options(job, settings));
     if (!job.coco.empty()) files.push_back({job.coco.string(), outcome.coco + "\n"});
     if (job.coco_image_id == 0) outcome.coco.clear();
-    if (!job.labelme.empty()) {
-      curvesmooth::LabelmeOptions labelme;
-      labelme.image_path = labelme_image_path(job);
-      labelme.precision = settings.precision;
-      files.push_back({job.labelme.string(), curvesmooth::result_to_labelme(result, labelme) + "\n"});
-    }
+    if (!job.labelme.empty())
+      files.push_back({job.labelme.string(), curvesmooth::result_to_labelme(result, labelme_options(job, settings)) + "\n"});
     if (!job.stats.empty()) {
       nlohmann::ordered_json stats = nlohmann::ordered_json::parse(curvesmooth::stats_to_json(result));
       stats["input"] = job.input;
