@@ -102,6 +102,21 @@ class AdaptiveMesh {
   LevelSetSolution& solution_;
 };
 
+// The automatic vertex budget: the smaller of an image term, one vertex per pixel plus 100000 (a uniform mesh
+// at about a pixel: it binds on noise, where the boundary is everywhere), and a boundary term, so that the mesh,
+// and the memory, follow the boundary. At the finest size the band |psi0| < band_factor * min_size holds
+// 4 band_factor / sqrt(3) vertices per min_size of boundary; the graded layers around it and phi's own band
+// bring that to 14 to 18 at band_factor 3 on the samples (BENCHMARKS.md, "Vertex budget"). The boundary
+// term allows 16 band_factor per min_size, 2.7 times the most measured, plus the same 100000 for the
+// coarse mesh.
+double automatic_vertex_budget(double boundary_length, double width, double height, double pixel, double min_size,
+                               double band_factor) {
+  constexpr double kBase = 100000.0;
+  const double image = width * height / (pixel * pixel) + kBase;
+  const double boundary = 16.0 * band_factor * boundary_length / min_size + kBase;
+  return std::min(image, boundary);
+}
+
 }  // namespace
 
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
@@ -111,10 +126,12 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
   // lands on min_size exactly instead of stalling within sqrt(2) of it.
   const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));
-  const double max_vertices = options.max_vertices > 0
-                                  ? static_cast<double>(options.max_vertices)
-                                  : width * height / (pixel * pixel) + 100000.0;
+  const double max_vertices =
+      options.max_vertices > 0
+          ? static_cast<double>(options.max_vertices)
+          : automatic_vertex_budget(psi.length(), width, height, pixel, min_size, options.band_factor);
   LevelSetSolution solution;
+  solution.report.vertex_budget = static_cast<long>(max_vertices);
   AdaptiveMesh mesh(psi, width, height, h0, solution);
   bool over_budget = false;
   // The first mesh is graded to the data before any solve: halve in the band of psi0's zero set until all of it

@@ -238,9 +238,26 @@ TEST_CASE("the vertex budget bounds the mesh on a noise mask and the stop says s
   CHECK(result.report.stop == StopReason::VertexBudget);
   CHECK(result.report.vertices <= 2 * options.max_vertices);
   CHECK(result.report.vertices > options.max_vertices / 10);
-  options.max_vertices = 0;  // automatic: one per pixel plus 100000, above what this mask needs at 0.5 px?
+  options.max_vertices = 0;  // automatic: on noise the image term (one per pixel plus 100000) is the smaller
   const Result automatic = smooth(noise, options);
-  CHECK(automatic.report.vertices <= 2 * (200 * 200 + 100000));
+  CHECK(automatic.report.vertex_budget == 200 * 200 + 100000);
+  CHECK(automatic.report.vertices <= 2 * automatic.report.vertex_budget);
+}
+
+TEST_CASE("the automatic vertex budget follows the boundary, not the image, and does not bind on a real shape",
+          "[adaptive][budget]") {
+  // One disk of radius 100 px on a 2048^2 image: 628 px of boundary, 4.2 million pixels.
+  const int n = 2048;
+  cv::Mat disk(n, n, CV_8UC1, cv::Scalar(0));
+  cv::circle(disk, {900, 700}, 100, cv::Scalar(255), cv::FILLED);
+  const Result result = smooth(disk, Options{});
+  // The data's boundary is the pixel staircase: 4 / pi times the circle's length, 800 px.
+  const double boundary_over_min_size = 4.0 / std::acos(-1.0) * 2.0 * std::acos(-1.0) * 100.0 / Options{}.min_size_px;
+  // 48 vertices per min_size of boundary plus 100000 (options.hpp): far below one per pixel.
+  CHECK(result.report.vertex_budget < 100000 + 50 * boundary_over_min_size);
+  CHECK(result.report.vertex_budget < n * n / 10);
+  CHECK(result.report.stop != StopReason::VertexBudget);
+  CHECK(result.report.vertices < result.report.vertex_budget);
 }
 
 TEST_CASE("validate refuses a finest mesh size below 0.1 px, as the command line does", "[adaptive][options]") {

@@ -124,13 +124,6 @@ double total_area(const std::vector<Polyline>& curves) {
   return std::abs(0.5 * area);  // one outer ring per shape here
 }
 
-double total_length(const std::vector<Polyline>& curves) {
-  double length = 0.0;
-  for (const Polyline& ring : curves)
-    for (std::size_t k = 0; k < ring.size(); ++k) length += distance(ring[k], ring[(k + 1) % ring.size()]);
-  return length;
-}
-
 // The paper's noise, moved along the curve's normal instead of the ray from a centre: each point by a uniform
 // amount in [-amplitude, amplitude], fixed seed. On a shape that is not star-shaped (a horse's tail and legs run
 // nearly radially from its centre) radial moves slide points along the curve, where they are no noise at all and

@@ -57,8 +57,9 @@ struct Options {
   double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
   int max_cycles = 10;           // adaptive mode: cycle cap
   long max_vertices = 0;         // adaptive mode: a refinement that would make more vertices is not done, and the
-                                 // loop stops on the mesh it has (stop "vertex_budget"); 0 = one per image pixel plus
-                                 // 100000 (a uniform mesh at about a pixel; measured inputs need 0.05 to 0.25 of that)
+                                 // loop stops on the mesh it has (stop "vertex_budget"); 0 = automatic, the smaller of
+                                 // one per image pixel plus 100000 and 16 band_factor (48) per min_size of the data's boundary plus
+                                 // 100000 (measured inputs need 14 to 18 per min_size; noise binds the first)
 
   // --- model ---
   Model model = Model::Polished;

@@ -39,6 +39,7 @@ struct SmoothReport {
   double energy = 0.0;   // final energy, normalized units
   double seconds = 0.0;  // wall time of the whole smoothing
   int vertices = 0;      // vertices of the final mesh
+  long vertex_budget = 0;  // adaptive mesh: the budget the loop ran under (Options::max_vertices or the automatic one)
   std::vector<CycleStats> cycles;
   double polish_px = 0.0;       // sigma of the polish applied, pixels (0: none, as with Model::Paper)
   int polish_guard_points = 0;  // where the polish was held off: curve samples (every 0.5 px) at sharp turns,

@@ -40,7 +40,7 @@ py::tuple report_state(const SmoothReport& r) {
   py::list cycles;
   for (const CycleStats& c : r.cycles) cycles.append(cycle_state(c));
   return py::make_tuple(static_cast<int>(r.stop), r.lambda, r.energy, r.seconds, r.vertices, cycles, r.polish_px,
-                        r.polish_guard_points, r.polish_seconds, r.data_sigma_px);
+                        r.polish_guard_points, r.polish_seconds, r.data_sigma_px, r.vertex_budget);
 }
 
 SmoothReport report_from_state(const py::tuple& s) {
@@ -55,6 +55,7 @@ SmoothReport report_from_state(const py::tuple& s) {
   r.polish_guard_points = s[7].cast<int>();
   r.polish_seconds = s[8].cast<double>();
   r.data_sigma_px = s[9].cast<double>();
+  r.vertex_budget = s[10].cast<long>();
   return r;
 }
 

@@ -8,6 +8,13 @@
 
 namespace curvesmooth {
 
+double total_length(const std::vector<Polyline>& rings) {
+  double length = 0.0;
+  for (const Polyline& ring : rings)
+    for (std::size_t k = 0; k < ring.size(); ++k) length += distance(ring[k], ring[(k + 1) % ring.size()]);
+  return length;
+}
+
 EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Polyline& ring : rings) {

@@ -8,6 +8,9 @@ namespace curvesmooth {
 
 using Polyline = std::vector<Vec2>;  // closed: the edge back() -> front() is implied
 
+/// Total length of closed polylines, closing edges included.
+double total_length(const std::vector<Polyline>& rings);
+
 /// Even-odd inside test against closed polylines, with the segments bucketed into horizontal slabs
 /// so a query costs the segments of one slab.
 class EvenOddRule {

@@ -33,6 +33,7 @@ std::string stats_to_json(const Result& result) {
       {"seconds", report.seconds},
       {"lambda", report.lambda},
       {"vertices", report.vertices},
+      {"vertex_budget", report.vertex_budget},
       {"stop", stop_name(report.stop)},
       {"width", width},
       {"height", height},

@@ -70,7 +70,7 @@ SegmentDistance ring_segments(const std::vector<Polyline>& rings) {
 }  // namespace
 
 SignedDistance::SignedDistance(const std::vector<Polyline>& rings)
-    : distance_(ring_segments(rings)), rule_(rings) {}
+    : distance_(ring_segments(rings)), rule_(rings), length_(total_length(rings)) {}
 
 double SignedDistance::operator()(Vec2 p) const {
   const double d = distance_(p);

@@ -33,10 +33,13 @@ class SignedDistance {
   double operator()(Vec2 p) const;
   /// Evaluates at every point (runs in parallel).
   std::vector<double> evaluate(const std::vector<Vec2>& points) const;
+  /// Length of the zero set (the rings' total length).
+  double length() const { return length_; }
 
  private:
   SegmentDistance distance_;
   EvenOddRule rule_;
+  double length_;
 };
 
 }  // namespace curvesmooth
