@@ -35,9 +35,11 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(curvesmooth
   src/options.cpp
   src/smooth.cpp
-  src/adaptive_loop.cpp
-  src/uniform_solve.cpp
-  src/polish_solution.cpp
+  src/solve/adaptive_loop.cpp
+  src/solve/uniform_solve.cpp
+  src/solve/solve_level_set.cpp
+  src/model/polish_solution.cpp
+  src/model/model.cpp
   src/front/data_mask.cpp
   src/front/foreground.cpp
   src/front/mask_boundary.cpp
@@ -65,7 +67,7 @@ add_library(curvesmooth
   src/corners/corner_lambda.cpp
   src/corners/chord_turns.cpp
   src/corners/polish_guard.cpp
-  src/corners/corner_solve.cpp
+  src/solve/corner_solve.cpp
   src/front/threshold.cpp
   src/render/rasterize_contours.cpp
   src/render/overlay.cpp

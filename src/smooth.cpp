@@ -10,7 +10,7 @@
 #include "geometry/subcritical_rings.hpp"
 #include "level_set/polish.hpp"
 #include "level_set/zero_contour.hpp"
-#include "level_set_solver.hpp"
+#include "model/model.hpp"
 #include "mesh/triangle_locator.hpp"
 #include "pixel_budget.hpp"
 #include "render/diagonal_contacts.hpp"
@@ -45,11 +45,8 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   const auto start = std::chrono::steady_clock::now();
   const double lambda = effective_lambda(options, width, height);
   const double pixel = 1.0 / std::max(width, height);
-  std::vector<Polyline> curves = curves_px;
-  for (Polyline& ring : curves)
-    for (Vec2& p : ring) p = pixel * p;
-
-  LevelSetSolution solution = solve_level_set(curves, width * pixel, height * pixel, pixel, lambda, options);
+  LevelSetSolution solution =
+      run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options);
   Result result;
   result.mask = rasterize_phi(solution.mesh, solution.phi, width, height, pixel);
   result.contours = nest_rings(zero_contour(solution.mesh, solution.phi), 1.0 / pixel);

@@ -5,7 +5,7 @@
 #include "mesh/refine.hpp"
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
-#include "solve_cycle.hpp"
+#include "solve/solve_cycle.hpp"
 #include "synthetic/noisy_shapes.hpp"
 
 #include <curvesmooth/errors.hpp>

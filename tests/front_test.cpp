@@ -215,10 +215,7 @@ TEST_CASE("real masks from files round-trip exactly: psi0 is negative at exactly
     CHECK(mismatches(rasterize(contours, mask.size()), mask) == 0);
     // psi0 as the solver builds it (normalized units), evaluated at every pixel centre.
     const double pixel = 1.0 / std::max(mask.cols, mask.rows);
-    std::vector<Polyline> rings = mask_boundary(mask);
-    for (Polyline& ring : rings)
-      for (Vec2& p : ring) p = pixel * p;
-    const SignedDistance psi0(rings);
+    const SignedDistance psi0(scaled(mask_boundary(mask), pixel));
     std::vector<Vec2> centres;
     for (int r = 0; r < mask.rows; ++r)
       for (int c = 0; c < mask.cols; ++c) centres.push_back({(c + 0.5) * pixel, (r + 0.5) * pixel});

@@ -2,7 +2,7 @@
 // Tables 1 to 5: per uniform size and per adaptive cycle, vertices, solve and remesh seconds, energy.
 // Usage: bench_adaptive [case ...]   cases: circle rectangle star (default: all)
 #include "level_set/signed_distance.hpp"
-#include "solve_cycle.hpp"
+#include "solve/solve_cycle.hpp"
 #include "synthetic/noisy_shapes.hpp"
 
 #include <cstdio>

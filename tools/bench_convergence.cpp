@@ -7,7 +7,7 @@
 #include "front/mask_boundary.hpp"
 #include "level_set/energy.hpp"
 #include "level_set/signed_distance.hpp"
-#include "solve_cycle.hpp"
+#include "solve/solve_cycle.hpp"
 #include "synthetic/noisy_shapes.hpp"
 
 #include <algorithm>
@@ -30,10 +30,7 @@ std::vector<Polyline> noisy_circle_mask_boundary(int size) {
   for (int r = 0; r < size; ++r)
     for (int c = 0; c < size; ++c)
       if (rule.inside({(c + 0.5) / size, (r + 0.5) / size})) mask.at<unsigned char>(r, c) = 255;
-  std::vector<Polyline> boundary = mask_boundary(mask);
-  for (Polyline& ring : boundary)
-    for (Vec2& p : ring) p = p / static_cast<double>(size);
-  return boundary;
+  return scaled(mask_boundary(mask), 1.0 / size);
 }
 
 double curve_energy_of(const LevelSetSolution& s, double lambda) {

@@ -28,7 +28,7 @@
 #include "level_set/energy.hpp"
 #include "level_set/signed_distance.hpp"
 #include "level_set/zero_contour.hpp"
-#include "solve_cycle.hpp"
+#include "solve/solve_cycle.hpp"
 #include "synthetic/noisy_shapes.hpp"
 
 #include <curvesmooth/render.hpp>
@@ -98,13 +98,6 @@ struct Experiment {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::vector<Polyline> scaled(const std::vector<Polyline>& curves, double factor) {
-  std::vector<Polyline> out = curves;
-  for (Polyline& ring : out)
-    for (Vec2& p : ring) p = factor * p;
-  return out;
 }
 
 // Pixel (c, r) is foreground when its centre is inside the curves (even-odd rule), as rasterize() does.

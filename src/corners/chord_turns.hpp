@@ -1,6 +1,6 @@
 #pragma once
 #include "corners/corners.hpp"
-#include "level_set/signed_distance.hpp"
+#include "geometry/polyline.hpp"
 
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "level_set/signed_distance.hpp"
+#include "geometry/polyline.hpp"
 #include "mesh/vec2.hpp"
 
 #include <vector>

@@ -8,6 +8,12 @@
 
 namespace curvesmooth {
 
+std::vector<Polyline> scaled(std::vector<Polyline> rings, double factor) {
+  for (Polyline& ring : rings)
+    for (Vec2& p : ring) p = factor * p;
+  return rings;
+}
+
 double total_length(const std::vector<Polyline>& rings) {
   double length = 0.0;
   for (const Polyline& ring : rings)

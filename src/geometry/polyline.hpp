@@ -8,6 +8,9 @@ namespace curvesmooth {
 
 using Polyline = std::vector<Vec2>;  // closed: the edge back() -> front() is implied
 
+/// The rings with every point multiplied by `factor` (pixels to normalized units and back).
+std::vector<Polyline> scaled(std::vector<Polyline> rings, double factor);
+
 /// Total length of closed polylines, closing edges included.
 double total_length(const std::vector<Polyline>& rings);
 

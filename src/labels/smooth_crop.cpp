@@ -3,7 +3,7 @@
 #include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/mask_boundary.hpp"
-#include "level_set_solver.hpp"
+#include "model/model.hpp"
 #include "render/sample_phi.hpp"
 
 #include <algorithm>
@@ -26,13 +26,11 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
     crop.report.stop = StopReason::Trivial;
     return crop;
   }
-  std::vector<Polyline> curves = mask_boundary(binary);
-  for (Polyline& ring : curves)
-    for (Vec2& p : ring) p = pixel * p;
+  const std::vector<Polyline> curves = scaled(mask_boundary(binary), pixel);
   Options crop_options = options;
   crop_options.h0 = std::min(options.h0, 0.25 * pixel * std::max(binary.cols, binary.rows));
   LevelSetSolution solution =
-      solve_level_set(curves, binary.cols * pixel, binary.rows * pixel, pixel, lambda, crop_options);
+      run_model(curves, binary.cols * pixel, binary.rows * pixel, pixel, lambda, crop_options);
   crop.phi = sample_phi(solution.mesh, solution.phi, binary.cols, binary.rows, pixel);
   crop.report = std::move(solution.report);
   crop.report.lambda = lambda;

@@ -71,9 +71,7 @@ std::vector<Shape> make_shapes(int size, const std::string& horse_png) {
   if (horse.empty()) std::fprintf(stderr, "bench_accuracy: cannot read %s; the horse is left out\n", horse_png.c_str());
   else all.push_back({"horse", synthetic::silhouette_outline(horse, 512, 0.9), true});
   const double scale = size / 512.0;
-  for (Shape& shape : all)
-    for (Polyline& ring : shape.clean)
-      for (Vec2& p : ring) p = scale * p;
+  for (Shape& shape : all) shape.clean = scaled(std::move(shape.clean), scale);
   return all;
 }
 

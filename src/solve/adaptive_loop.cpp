@@ -1,13 +1,11 @@
-#include "corners/corner_solve.hpp"
 #include "corners/corners.hpp"
 #include "level_set/energy.hpp"
-#include "polish_solution.hpp"
 #include "level_set/transfer.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/refine.hpp"
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
-#include "solve_cycle.hpp"
+#include "solve/solve_cycle.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -214,23 +212,6 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   report.energy = report.cycles.back().energy;
   report.vertices = solution.mesh.vertex_count();
   solution.corners = std::move(corners);
-  return solution;
-}
-
-LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
-                                 double lambda, const Options& options) {
-  const SignedDistance psi(curves);
-  LevelSetSolution solution;
-  if (options.mesh == MeshMode::Uniform) {
-    const double h = options.h > 0 ? options.h : pixel;
-    solution = solve_uniform(psi, width, height, h, lambda, options);
-    if (options.corners) solve_again_with_corners(solution, pixel, lambda, options);  // issue 6
-  } else {
-    solution = solve_adaptive(psi, width, height, pixel, lambda, options);
-  }
-  // Issue 8: the default model polishes the result before rasterization and contour extraction.
-  if (options.model == Model::Polished && options.polish_px > 0.0)
-    polish_solution(solution, width, height, pixel, lambda, options);
   return solution;
 }
 

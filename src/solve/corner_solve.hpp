@@ -1,5 +1,5 @@
 #pragma once
-#include "level_set_solver.hpp"
+#include "solve/level_set_solver.hpp"
 
 namespace curvesmooth {
 

@@ -1,6 +1,6 @@
 #include "level_set/energy.hpp"
 #include "level_set/flow.hpp"
-#include "solve_cycle.hpp"
+#include "solve/solve_cycle.hpp"
 #include "mesh/triangulation.hpp"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
-#include "corners/corner_solve.hpp"
+#include "solve/corner_solve.hpp"
 
 #include "corners/corners.hpp"
 #include "level_set/zero_contour.hpp"
-#include "solve_cycle.hpp"
+#include "solve/solve_cycle.hpp"
 
 namespace curvesmooth {
 

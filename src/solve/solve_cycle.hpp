@@ -1,6 +1,6 @@
 #pragma once
 #include "level_set/flow.hpp"
-#include "level_set_solver.hpp"
+#include "solve/level_set_solver.hpp"
 
 namespace curvesmooth {
 

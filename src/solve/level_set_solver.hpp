@@ -19,8 +19,9 @@ struct LevelSetSolution {
   std::vector<Corner> corners;  // issue 6: the tips the corner lambda field was built on (none without corners)
 };
 
-/// Runs the smoothing of closed curves (normalized units) in [0, width] x [0, height]:
-/// uniform mesh or the adaptive loop, as options.mesh says. `pixel` is the pixel size in normalized
+/// Solves the TV-L1 model for closed curves (normalized units) in [0, width] x [0, height], on a uniform mesh
+/// or by the adaptive loop as options.mesh says, with the corner phase when options.corners; no polish
+/// (model/model.hpp runs the whole model). `pixel` is the pixel size in normalized
 /// units (the floor of mesh sizes). lambda is options' effective lambda, already resolved.
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
                                  double lambda, const Options& options);

@@ -1,4 +1,4 @@
-#include "polish_solution.hpp"
+#include "model/polish_solution.hpp"
 
 #include "corners/corners.hpp"
 #include "level_set/clear_subcritical.hpp"

@@ -1,0 +1,16 @@
+#include "solve/corner_solve.hpp"
+#include "solve/level_set_solver.hpp"
+#include "solve/solve_cycle.hpp"
+
+namespace curvesmooth {
+
+LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
+                                 double lambda, const Options& options) {
+  const SignedDistance psi(curves);
+  if (options.mesh == MeshMode::Adaptive) return solve_adaptive(psi, width, height, pixel, lambda, options);
+  LevelSetSolution solution = solve_uniform(psi, width, height, options.h > 0 ? options.h : pixel, lambda, options);
+  if (options.corners) solve_again_with_corners(solution, pixel, lambda, options);
+  return solution;
+}
+
+}  // namespace curvesmooth
