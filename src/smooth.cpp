@@ -15,6 +15,7 @@
 #include "pixel_budget.hpp"
 #include "render/diagonal_contacts.hpp"
 #include "render/rasterize_mesh.hpp"
+#include "seconds_since.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -41,9 +42,9 @@ Result trivial_result(const cv::Mat& binary, double lambda, bool full) {
   return result;
 }
 
-Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int height, const Options& options) {
+Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int height, double lambda,
+                         const Options& options) {
   const auto start = std::chrono::steady_clock::now();
-  const double lambda = effective_lambda(options, width, height);
   const double pixel = 1.0 / std::max(width, height);
   LevelSetSolution solution =
       run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options);
@@ -71,7 +72,7 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   });
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
-  result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.report.seconds = seconds_since(start);
   return result;
 }
 
@@ -99,37 +100,34 @@ Result transposed(Result result) {
 }  // namespace
 
 Result smooth(const cv::Mat& mask, const Options& options) {
-  validate(options);
   if (mask.empty()) throw InvalidInput("mask is empty");
+  // Validates the options; the same for the mask and its transpose (it reads max(width, height)).
+  const double lambda = effective_lambda(options, mask.cols, mask.rows);
   check_pixel_budget(options, mask.cols, mask.rows);
   cv::Mat binary = foreground(mask);  // 255 where foreground
   // An empty or full mask is its own data mask (mirrored borders) and its own transpose: answered in
   // O(pixels), before the data mask's float blur (4 bytes a pixel) and without a mesh.
   const int before = cv::countNonZero(binary);
   if (before == 0 || before == mask.cols * mask.rows) {
-    const double lambda = effective_lambda(options, mask.cols, mask.rows);
     Result result = trivial_result(binary, lambda, before > 0);
     result.report.data_sigma_px = data_sigma_applied(options, 2.0 * std::max(mask.cols, mask.rows) / lambda);
     return result;
   }
   const bool flip = solve_transposed(binary);
   if (flip) binary = binary.t();
-  const double lambda = effective_lambda(options, binary.cols, binary.rows);
   // The radius as 2 max(w, h) / lambda: the bits data_sigma_applied's clamp at radius / 4 was measured with.
   const double data_sigma = data_sigma_applied(options, 2.0 * std::max(binary.cols, binary.rows) / lambda);
   binary = data_mask(binary, data_sigma);
   const int foreground = cv::countNonZero(binary);
   Result result = foreground == 0                          ? trivial_result(binary, lambda, false)
                   : foreground == binary.cols * binary.rows ? trivial_result(binary, lambda, true)
-                                                           : smooth_normalized(mask_boundary(binary), binary.cols, binary.rows, options);
+                                                           : smooth_normalized(mask_boundary(binary), binary.cols, binary.rows, lambda, options);
   result.report.data_sigma_px = data_sigma;
   return flip ? transposed(std::move(result)) : result;
 }
 
 Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
-  validate(options);
-  if (width <= 0 || height <= 0)
-    throw InvalidInput("image size must be positive, got " + std::to_string(width) + " x " + std::to_string(height));
+  const double lambda = effective_lambda(options, width, height);  // validates the options and the size
   check_pixel_budget(options, width, height);  // the raster is width x height (100000^2 threw cv::Exception)
   std::vector<Polyline> curves;
   for (const Ring& ring : rings) {
@@ -143,9 +141,9 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
   }
   if (curves.empty()) {
     cv::Mat empty(height, width, CV_8UC1, cv::Scalar(0));
-    return trivial_result(empty, effective_lambda(options, width, height), false);
+    return trivial_result(empty, lambda, false);
   }
-  return smooth_normalized(curves, width, height, options);
+  return smooth_normalized(curves, width, height, lambda, options);
 }
 
 }  // namespace curvesmooth

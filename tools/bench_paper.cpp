@@ -30,6 +30,7 @@
 #include "level_set/zero_contour.hpp"
 #include "solve/solve_cycle.hpp"
 #include "synthetic/noisy_shapes.hpp"
+#include "seconds_since.hpp"
 
 #include <curvesmooth/render.hpp>
 #include <curvesmooth/smooth.hpp>
@@ -95,10 +96,6 @@ struct Experiment {
   cv::Mat mask;                  // the input as a mask for the peers and the gallery
   int gallery_scale = 1;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Pixel (c, r) is foreground when its centre is inside the curves (even-odd rule), as rasterize() does.
 cv::Mat rasterize_curves(const std::vector<Polyline>& curves, int size) {

@@ -5,6 +5,7 @@
 #include "front/mask_boundary.hpp"
 #include "model/model.hpp"
 #include "render/sample_phi.hpp"
+#include "seconds_since.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -35,7 +36,7 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
   crop.report = std::move(solution.report);
   crop.report.lambda = lambda;
   crop.report.data_sigma_px = data_sigma;
-  crop.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  crop.report.seconds = seconds_since(start);
   return crop;
 }
 

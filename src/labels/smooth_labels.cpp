@@ -5,6 +5,7 @@
 #include "labels/partition_contours.hpp"
 #include "labels/smooth_crop.hpp"
 #include "pixel_budget.hpp"
+#include "seconds_since.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -34,7 +35,7 @@ void check_input(const cv::Mat& labels, const LabelOptions& options) {
   const int depth = labels.depth();
   if (labels.channels() != 1 || (depth != CV_8U && depth != CV_16U && depth != CV_32S))
     throw InvalidInput("label image must be single-channel 8- or 16-bit unsigned or 32-bit signed, got " +
-                       std::to_string(labels.channels()) + " channel(s) of depth " + std::to_string(depth));
+                       cv::typeToString(labels.type()));
   if (!(options.margin_radii >= 0.0) || !std::isfinite(options.margin_radii))
     throw InvalidInput("margin_radii must be finite and >= 0, got " + std::to_string(options.margin_radii));
   const int bg = options.background_label;
@@ -221,7 +222,7 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
       result.contours.push_back(LabelContour{std::move(contour), ids[n]});
     }
   }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = seconds_since(start);
   return result;
 }
 

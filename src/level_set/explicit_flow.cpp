@@ -2,6 +2,7 @@
 #include "level_set/flow.hpp"
 #include "level_set/primal_dual_flow.hpp"
 #include "level_set/steady_state.hpp"
+#include "seconds_since.hpp"
 
 #include <curvesmooth/errors.hpp>
 
@@ -69,7 +70,7 @@ FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, 
     if (settings.reinit_every > 0 && result.steps % settings.reinit_every == 0) reinitialize(mesh, phi);
   }
   result.energy = energy(mesh, phi, problem.psi0, problem.lambda).total();
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = seconds_since(start);
   return result;
 }
 

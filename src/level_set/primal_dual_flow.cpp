@@ -1,6 +1,7 @@
 #include "level_set/primal_dual_flow.hpp"
 
 #include "level_set/energy.hpp"
+#include "seconds_since.hpp"
 
 #include <curvesmooth/errors.hpp>
 
@@ -203,7 +204,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   }
   if (dual) *dual = std::move(y);
   result.energy = energy(mesh, phi, problem.psi0, problem.lambda).total();
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = seconds_since(start);
   return result;
 }
 

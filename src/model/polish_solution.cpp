@@ -5,6 +5,7 @@
 #include "level_set/keep_ring_areas.hpp"
 #include "level_set/polish.hpp"
 #include "level_set/zero_contour.hpp"
+#include "seconds_since.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -46,7 +47,7 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
                   guard_radius);
   solution.report.polish_px = sigma / pixel;
   solution.report.polish_guard_points = static_cast<int>(guarded.size());
-  solution.report.polish_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock).count();
+  solution.report.polish_seconds = seconds_since(clock);
 }
 
 }  // namespace curvesmooth

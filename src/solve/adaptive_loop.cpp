@@ -6,6 +6,7 @@
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
 #include "solve/solve_cycle.hpp"
+#include "seconds_since.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,10 +15,6 @@
 namespace curvesmooth {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // psi0 per vertex in flat order: the value each vertex carries, computed exactly (never
 // interpolated, SPEC.md section 4) for the vertices that do not have one yet.

@@ -2,6 +2,7 @@
 #include "level_set/flow.hpp"
 #include "solve/solve_cycle.hpp"
 #include "mesh/triangulation.hpp"
+#include "seconds_since.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -47,7 +48,7 @@ LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double h
   LevelSetSolution solution;
   solution.mesh = uniform_flat_mesh(width, height, h);
   solution.psi0 = psi.evaluate(solution.mesh.point);
-  const double remesh = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double remesh = seconds_since(start);
   solution.phi = solution.psi0;
   const std::vector<double> lambda_field(solution.mesh.vertex_count(), lambda);
   CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options);

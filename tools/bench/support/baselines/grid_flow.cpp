@@ -1,6 +1,7 @@
 #include "baselines/grid_flow.hpp"
 
 #include "level_set/flow.hpp"
+#include "seconds_since.hpp"
 
 #include <curvesmooth/errors.hpp>
 
@@ -94,7 +95,7 @@ GridFlowResult solve_grid_flow(const Grid& grid, const std::vector<double>& psi0
     }
   }
   result.functional = grid_functional(grid, phi, psi0, lambda, eps);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = seconds_since(start);
   return result;
 }
 
