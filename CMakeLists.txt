@@ -116,6 +116,7 @@ add_library(curvesmooth_baselines STATIC
   ${CURVESMOOTH_SUPPORT}/baselines/grid_flow.cpp
   ${CURVESMOOTH_SUPPORT}/baselines/mask_filters.cpp
   ${CURVESMOOTH_SUPPORT}/baselines/curve_distance.cpp
+  ${CURVESMOOTH_SUPPORT}/baselines/grid_tv_l1.cpp
 )
 target_link_libraries(curvesmooth_baselines PUBLIC curvesmooth)
 target_include_directories(curvesmooth_baselines PUBLIC ${CURVESMOOTH_SUPPORT} ${PROJECT_SOURCE_DIR}/src)

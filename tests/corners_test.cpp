@@ -74,7 +74,7 @@ TEST_CASE("corner detection ignores a bump on a circle", "[corners][detect]") {
 TEST_CASE("the corner lambda is the base lambda far from tips and c / d near them", "[corners][lambda]") {
   const double pixel = 1.0 / 512, lambda = 64.0;
   const CornerSettings settings;
-  const std::vector<Corner> corners{{{0.5, 0.5}, M_PI / 2}};
+  const std::vector<Corner> corners{{{0.5, 0.5}, M_PI / 2, {0.5, 0.5}}};
   const std::vector<Vec2> points{{0.5, 0.5}, {0.5 + 0.01, 0.5}, {0.9, 0.9}};
   const std::vector<double> field = corner_lambda(points, corners, lambda, pixel, settings);
   CHECK(field[0] == Approx(settings.strength / (settings.tip_floor_px * pixel)));  // capped at the floor distance

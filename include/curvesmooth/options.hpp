@@ -24,8 +24,8 @@ enum class Model {
   Paper,     // the paper's TV-L1 model alone (polish_px and data_sigma_px are ignored)
 };
 
-/// Every knob of the smoother. Lengths are normalized (longer image side = 1, SPEC.md section 2)
-/// unless the name ends in _px.
+/// Every knob of the smoother, the ones a user sets first (strength, model, limits), the mesh's and the
+/// solver's after. Lengths are normalized (longer image side = 1, SPEC.md section 2) unless the name ends in _px.
 struct Options {
   // --- strength ---
   double lambda = 0.0;     // fidelity weight, normalized units; when <= 0 it comes from radius_px
@@ -33,6 +33,41 @@ struct Options {
   double eps = 1e-6;       // regularizes |grad phi| and |phi - psi0| (SPEC.md section 2)
   bool corners = false;    // keep corners: after a first solve, corners of its curve are detected and
                            // lambda is raised towards each tip as c / distance, with the mesh refined there
+
+  // --- model ---
+  Model model = Model::Polished;
+  double polish_px = 4.0;  // Model::Polished: after the solve, phi's signed distance is smoothed by a heat flow of
+                           // Gaussian scale sigma = polish_px pixels on images up to 512 px, the same fraction
+                           // of the image above, at most 1.5 * radius; 0 = no polish
+  double data_sigma_px = 1.0;  // Model::Polished: the fidelity compares with the data mask seen at this Gaussian
+                               // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
+                               // (docs/SPEC.md); 0 = the raw mask. Masks only: smooth_contours()
+                               // takes its curves as they are
+
+  // --- limits ---
+  long long max_pixels = 256LL << 20;  // pixel budget: smooth(), smooth_contours() and smooth_labels() refuse an
+                                       // image with more than this width * height (256 Mpx = 16384^2: about
+                                       // 5 GB peak at 20 bytes a pixel, README "Reliability")
+
+  // --- progress ---
+  std::function<void(const CycleStats&)> on_cycle;  // when set, called after each solve (one cycle of the
+                                                    // adaptive loop) with its statistics, on the thread that
+                                                    // ran it: smooth_labels() solves labels on several threads
+                                                    // at once. An exception it throws ends the smoothing.
+
+  // --- mesh ---
+  MeshMode mesh = MeshMode::Adaptive;
+  double h = 0.0;                // uniform mode: mesh size; 0 = one pixel
+  double h0 = 1.0 / 32.0;        // adaptive mode: size of the initial coarse mesh
+  double band_factor = 3.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4)
+  double gradation = 1.5;        // largest size ratio allowed along an edge (H-correction)
+  double min_size_px = 0.5;      // adaptive mode: never refine below this size (pixels)
+  double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
+  int max_cycles = 10;           // adaptive mode: cycle cap
+  long max_vertices = 0;         // adaptive mode: a refinement that would make more vertices is not done, and the
+                                 // loop stops on the mesh it has (stop "vertex_budget"); 0 = automatic: the smaller
+                                 // of one per image pixel plus 100000 and 16 band_factor (48) per min_size of the
+                                 // data's boundary plus 100000 (real shapes need 14 to 22; noise binds the first)
 
   // --- solver ---
   Scheme scheme = Scheme::Fast;
@@ -46,41 +81,6 @@ struct Options {
   int threads = 1;               // threads of the solver's loops; 0 = all cores. Results are the same bits for every
                                  // value. 1 by default: on a loaded machine (other jobs, ctest -j) the solver's two
                                  // barriers per step made 2 threads 4x slower than 1 (BENCHMARKS.md, "Threads")
-
-  // --- mesh ---
-  MeshMode mesh = MeshMode::Adaptive;
-  double h = 0.0;                // uniform mode: mesh size; 0 = one pixel
-  double h0 = 1.0 / 32.0;        // adaptive mode: size of the initial coarse mesh
-  double band_factor = 3.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4)
-  double gradation = 1.5;        // largest size ratio allowed along an edge (H-correction)
-  double min_size_px = 0.5;      // adaptive mode: never refine below this size (pixels)
-  double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
-  int max_cycles = 10;           // adaptive mode: cycle cap
-  long max_vertices = 0;         // adaptive mode: a refinement that would make more vertices is not done, and the
-                                 // loop stops on the mesh it has (stop "vertex_budget"); 0 = automatic, the smaller of
-                                 // one per image pixel plus 100000 and 16 band_factor (48) per min_size of the data's boundary plus
-                                 // 100000 (measured inputs need 14 to 18 per min_size; noise binds the first)
-
-  // --- model ---
-  Model model = Model::Polished;
-  double polish_px = 4.0;  // Model::Polished: after the solve, phi's signed distance is smoothed by a heat flow of
-                           // Gaussian scale sigma = polish_px pixels on images up to 512 px, the same fraction
-                           // of the image above, at most 1.5 * radius; 0 = no polish
-  double data_sigma_px = 1.0;  // Model::Polished: the fidelity compares with the data mask seen at this Gaussian
-                               // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
-                               // (docs/SPEC.md); 0 = the raw mask. Masks only: smooth_contours()
-                               // takes its curves as they are
-
-  // --- progress ---
-  std::function<void(const CycleStats&)> on_cycle;  // when set, called after each solve (one cycle of the
-                                                    // adaptive loop) with its statistics, on the thread that
-                                                    // ran it: smooth_labels() solves labels on several threads
-                                                    // at once. An exception it throws ends the smoothing.
-
-  // --- limits ---
-  long long max_pixels = 256LL << 20;  // pixel budget: smooth(), smooth_contours() and smooth_labels() refuse an
-                                       // image with more than this width * height (256 Mpx = 16384^2: about
-                                       // 5 GB peak at 20 bytes a pixel, README "Reliability")
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,
