@@ -1,5 +1,5 @@
 #pragma once
-// Annotation formats of other tools: COCO instance segmentation and labelme (export.hpp has our own).
+// Annotation formats of other tools: COCO instance segmentation and labelme (contours.hpp has our own).
 #include <curvesmooth/labels.hpp>
 #include <curvesmooth/smooth.hpp>
 

@@ -7,7 +7,7 @@
 #include "results.hpp"
 
 #include <curvesmooth/errors.hpp>
-#include <curvesmooth/export.hpp>
+#include <curvesmooth/contours.hpp>
 #include <curvesmooth/labels.hpp>
 #include <curvesmooth/simplify.hpp>
 #include <curvesmooth/smooth.hpp>

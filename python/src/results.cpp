@@ -4,7 +4,7 @@
 #include "pickling.hpp"
 #include "io/rounded_coordinate.hpp"
 
-#include <curvesmooth/export.hpp>
+#include <curvesmooth/contours.hpp>
 #include <curvesmooth/formats.hpp>
 
 #include <pybind11/numpy.h>

@@ -1,5 +1,5 @@
 #include <curvesmooth/errors.hpp>
-#include <curvesmooth/export.hpp>
+#include <curvesmooth/contours.hpp>
 
 #include <fcntl.h>
 #include <sys/stat.h>

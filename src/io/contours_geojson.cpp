@@ -1,4 +1,4 @@
-#include <curvesmooth/export.hpp>
+#include <curvesmooth/contours.hpp>
 
 #include "io/rounded_coordinate.hpp"
 

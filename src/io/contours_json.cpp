@@ -1,5 +1,5 @@
 #include <curvesmooth/errors.hpp>
-#include <curvesmooth/export.hpp>
+#include <curvesmooth/contours.hpp>
 
 #include "io/rounded_coordinate.hpp"
 

@@ -1,4 +1,4 @@
-#include <curvesmooth/export.hpp>
+#include <curvesmooth/contours.hpp>
 
 #include "critical_radius.hpp"
 #include "io/stop_name.hpp"
