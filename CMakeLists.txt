@@ -60,9 +60,9 @@ add_library(curvesmooth
   src/level_set/explicit_flow.cpp
   src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
-  src/level_set/polish.cpp
-  src/level_set/keep_ring_areas.cpp
-  src/level_set/clear_subcritical.cpp
+  src/model/polish.cpp
+  src/model/keep_ring_areas.cpp
+  src/model/clear_subcritical.cpp
   src/corners/detect_corners.cpp
   src/corners/corner_lambda.cpp
   src/corners/chord_turns.cpp

@@ -8,7 +8,7 @@
 #include "front/mask_boundary.hpp"
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
-#include "level_set/polish.hpp"
+#include "model/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "model/model.hpp"
 #include "mesh/triangle_locator.hpp"

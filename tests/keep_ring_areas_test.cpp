@@ -1,5 +1,5 @@
 #include "geometry/rings.hpp"
-#include "level_set/keep_ring_areas.hpp"
+#include "model/keep_ring_areas.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangulation.hpp"
 #include "synthetic/noisy_shapes.hpp"

@@ -1,6 +1,6 @@
 #include "corners/corners.hpp"
-#include "level_set/clear_subcritical.hpp"
-#include "level_set/polish.hpp"
+#include "model/clear_subcritical.hpp"
+#include "model/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangulation.hpp"
 #include "synthetic/noisy_shapes.hpp"

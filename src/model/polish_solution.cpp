@@ -1,9 +1,9 @@
 #include "model/polish_solution.hpp"
 
 #include "corners/corners.hpp"
-#include "level_set/clear_subcritical.hpp"
-#include "level_set/keep_ring_areas.hpp"
-#include "level_set/polish.hpp"
+#include "model/clear_subcritical.hpp"
+#include "model/keep_ring_areas.hpp"
+#include "model/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "seconds_since.hpp"
 

@@ -1,4 +1,4 @@
-#include "level_set/clear_subcritical.hpp"
+#include "model/clear_subcritical.hpp"
 
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"

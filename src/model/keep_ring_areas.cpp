@@ -1,6 +1,6 @@
-#include "level_set/keep_ring_areas.hpp"
+#include "model/keep_ring_areas.hpp"
 
-#include "level_set/polish.hpp"
+#include "model/polish.hpp"
 #include "geometry/point_grid.hpp"
 #include "geometry/rings.hpp"
 #include "level_set/flow.hpp"

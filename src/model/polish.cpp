@@ -1,4 +1,4 @@
-#include "level_set/polish.hpp"
+#include "model/polish.hpp"
 
 #include "geometry/point_grid.hpp"
 
