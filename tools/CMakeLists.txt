@@ -67,3 +67,10 @@ target_compile_options(bench_accuracy PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(bench_convergence bench_convergence.cpp)
 target_link_libraries(bench_convergence PRIVATE curvesmooth_synthetic)
 target_compile_options(bench_convergence PRIVATE -Wall -Wextra -Wpedantic)
+
+# Issue 15: speed and peak memory of the default pipeline (read, smooth, write) from 512 to 4096 px, on a real
+# mask and on a label image, beside blur + threshold, median and a pixel-grid TV-L1; each row in its own child.
+add_executable(bench_speed bench_speed.cpp)
+target_link_libraries(bench_speed PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs CLI11::CLI11)
+target_compile_definitions(bench_speed PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(bench_speed PRIVATE -Wall -Wextra -Wpedantic)
