@@ -11,6 +11,10 @@ add_executable(curvesmooth_tests
   zero_contour_test.cpp
   flow_test.cpp
   front_test.cpp
+  threshold_test.cpp
+  overlay_test.cpp
+  contour_files_test.cpp
+  simplify_test.cpp
   subcritical_rings_test.cpp
   corners_test.cpp
   labels_test.cpp

@@ -3,6 +3,8 @@
 // coarse h where the mesh does not matter, so the suite stays fast.
 #include <curvesmooth/curvesmooth.hpp>
 
+#include "support/test_support.hpp"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +26,8 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using curvesmooth::test::mismatches;
+using curvesmooth::test::read_text;
 
 namespace {
 
@@ -41,11 +45,6 @@ struct Run {
     return out;
   }
 };
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 std::string quote(const std::string& text) {
   std::string out = "'";
@@ -101,12 +100,6 @@ cv::Mat disks_mask(cv::Size size, const std::vector<cv::Vec3d>& disks) {
       for (const cv::Vec3d& d : disks)
         if (std::hypot(x + 0.5 - d[0], y + 0.5 - d[1]) < d[2]) mask.at<unsigned char>(y, x) = 255;
   return mask;
-}
-
-int mismatches(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat differ;
-  cv::compare(a != 0, b != 0, differ, cv::CMP_NE);
-  return cv::countNonZero(differ);
 }
 
 // Every error is exactly one line "curvesmooth: error: ..." that contains `names`.
