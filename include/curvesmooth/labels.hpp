@@ -75,12 +75,16 @@ LabelResult smooth_labels(const cv::Mat& labels, const Options& options);
 
 /// The contours of a LabelResult as JSON:
 /// {"width": W, "height": H, "contours": [{"points": [[x, y], ...], "hole": b, "parent": i, "label": k}, ...]}.
-std::string label_contours_to_json(const LabelResult& result);
+/// Coordinates rounded to `precision` decimals (-1: not rounded), as the other contour writers.
+/// \throw InvalidInput for a precision outside -1 to 17.
+std::string label_contours_to_json(const LabelResult& result, int precision = -1);
 
 /// The contours of a LabelResult as GeoJSON (RFC 7946, as contours_to_geojson): one Feature per label,
 /// in label order, properties {"label": k}, geometry a MultiPolygon of its pieces (each an outer ring with
-/// its holes). Where two labels touch, both sides of the shared edge have the same points, bit for bit.
-std::string label_contours_to_geojson(const LabelResult& result);
+/// its holes). Where two labels touch, both sides of the shared edge have the same points, bit for bit (and
+/// still after rounding to `precision` decimals; -1: not rounded).
+/// \throw InvalidInput for a precision outside -1 to 17.
+std::string label_contours_to_geojson(const LabelResult& result, int precision = -1);
 
 /// Per-label statistics as JSON: {"width", "height", "lambda", "radius_px", "seconds", "background_label",
 /// "labels_in", "labels_out", "labels": [{"label", "input_pixels", "output_pixels", "crop": [x, y, w, h],

@@ -2,7 +2,6 @@
 
 #include "arrays.hpp"
 #include "pickling.hpp"
-#include "io/rounded_coordinate.hpp"
 
 #include <curvesmooth/contours.hpp>
 #include <curvesmooth/formats.hpp>
@@ -40,15 +39,6 @@ py::array points_view(const Ring& ring, const py::object& owner) {
 }
 
 py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
-
-// The label writers take no precision: a copy with rounded points, as the command line writes them.
-LabelResult rounded(const LabelResult& result, int precision) {
-  check_precision(precision);
-  LabelResult copy = result;
-  for (LabelContour& c : copy.contours)
-    for (Point2& p : c.contour.points) p = {rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)};
-  return copy;
-}
 
 CocoOptions coco_options(const std::string& file_name, int image_id, int category_id, const std::string& category_name,
                          int first_annotation_id, int precision) {
@@ -183,11 +173,11 @@ void bind_results(py::module_& module) {
           "dict as the command line's --stats in label mode: one entry per input label")
       .def(
           "to_json",
-          [](const LabelsOutput& out, int precision) { return label_contours_to_json(rounded(out.result, precision)); },
+          [](const LabelsOutput& out, int precision) { return label_contours_to_json(out.result, precision); },
           py::kw_only(), py::arg("precision") = -1, "the contours as the command line's .json in label mode")
       .def(
           "to_geojson",
-          [](const LabelsOutput& out, int precision) { return label_contours_to_geojson(rounded(out.result, precision)); },
+          [](const LabelsOutput& out, int precision) { return label_contours_to_geojson(out.result, precision); },
           py::kw_only(), py::arg("precision") = -1, "the contours as GeoJSON with a 'label' property per feature")
       .def("__repr__", [](const LabelsOutput& out) {
         return "LabelResult(labels " + std::to_string(out.result.height) + "x" + std::to_string(out.result.width) + ", " +

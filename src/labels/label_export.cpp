@@ -2,6 +2,7 @@
 #include <curvesmooth/labels.hpp>
 
 #include "critical_radius.hpp"
+#include "io/rounded_coordinate.hpp"
 #include "io/stop_name.hpp"
 
 #include <nlohmann/json.hpp>
@@ -12,11 +13,13 @@
 
 namespace curvesmooth {
 
-std::string label_contours_to_json(const LabelResult& result) {
+std::string label_contours_to_json(const LabelResult& result, int precision) {
+  check_precision(precision);
   nlohmann::ordered_json contours = nlohmann::ordered_json::array();
   for (const LabelContour& labelled : result.contours) {
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
-    for (const Point2& p : labelled.contour.points) points.push_back({p.x, p.y});
+    for (const Point2& p : labelled.contour.points)
+      points.push_back({rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)});
     contours.push_back({{"points", std::move(points)},
                         {"hole", labelled.contour.hole},
                         {"parent", labelled.contour.parent},
@@ -27,7 +30,8 @@ std::string label_contours_to_json(const LabelResult& result) {
   return document.dump() + "\n";
 }
 
-std::string label_contours_to_geojson(const LabelResult& result) {
+std::string label_contours_to_geojson(const LabelResult& result, int precision) {
+  check_precision(precision);
   // One Feature per label, a MultiPolygon of its pieces. Each label's rings go through contours_to_geojson
   // (one writer of rings, orientation and closure); its polygons are then gathered.
   nlohmann::ordered_json features = nlohmann::ordered_json::array();
@@ -42,7 +46,7 @@ std::string label_contours_to_geojson(const LabelResult& result) {
       local.push_back(std::move(contour));
       ++end;
     }
-    nlohmann::ordered_json part = nlohmann::ordered_json::parse(contours_to_geojson(local));
+    nlohmann::ordered_json part = nlohmann::ordered_json::parse(contours_to_geojson(local, precision));
     nlohmann::ordered_json polygons = nlohmann::ordered_json::array();
     for (nlohmann::ordered_json& feature : part["features"])
       polygons.push_back(std::move(feature["geometry"]["coordinates"]));

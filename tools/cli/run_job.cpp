@@ -54,13 +54,6 @@ bool is_two_valued(const cv::Mat& image) {
   return cv::countNonZero(image == lo) + cv::countNonZero(image == hi) == static_cast<int>(image.total());
 }
 
-// `value` rounded to `digits` decimals (-1: as it is), as the contour writers round.
-double round_to(double value, int digits) {
-  if (digits < 0) return value;
-  const double scale = std::pow(10.0, digits);
-  return std::round(value * scale) / scale;
-}
-
 // The number of distinct values of a single-channel integer image that looks like a label image
 // (more than two values, and flat: at least 90 % of horizontal neighbours equal, which a grey photo
 // is not), else 0. Thresholding such an image between ids makes labels vanish (issue 17).
@@ -226,31 +219,26 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
                      encode_png_or_other(job.overlay, curvesmooth::draw_label_overlay(background, image, result, style))});
   }
   if (!job.contours.empty()) {
-    // The label writers take no precision: round the coordinates here, after the overlay used them.
-    curvesmooth::LabelResult rounded = result;
-    for (curvesmooth::LabelContour& c : rounded.contours)
-      for (curvesmooth::Point2& p : c.contour.points) p = {round_to(p.x, settings.precision), round_to(p.y, settings.precision)};
     std::vector<curvesmooth::Contour> plain;  // SVG has no label field: the rings as they are
-    for (const curvesmooth::LabelContour& c : rounded.contours) plain.push_back(c.contour);
+    for (const curvesmooth::LabelContour& c : result.contours) plain.push_back(c.contour);
     // --world: GeoJSON in map coordinates, rounded at the same fraction of a pixel.
     curvesmooth::LabelResult world;
     if (settings.world) {
       world = result;
-      const int digits = world_precision(*geo, settings.precision);
-      for (curvesmooth::LabelContour& c : world.contours) {
-        for (curvesmooth::Point2& p : c.contour.points) {
-          p = world_point(*geo, p);
-          p = {round_to(p.x, digits), round_to(p.y, digits)};
-        }
-      }
+      for (curvesmooth::LabelContour& c : world.contours)
+        for (curvesmooth::Point2& p : c.contour.points) p = world_point(*geo, p);
     }
+    const int precision = settings.precision;
     for (const ContourFile& file : job.contours)
-      files.push_back({file.path.string(),
-                       file.format == curvesmooth::ContourFormat::Json ? curvesmooth::label_contours_to_json(rounded)
-                       : file.format == curvesmooth::ContourFormat::GeoJson
-                           ? (settings.world ? with_crs(curvesmooth::label_contours_to_geojson(world), *geo)
-                                             : curvesmooth::label_contours_to_geojson(rounded))
-                           : curvesmooth::contours_to_svg(plain, image.cols, image.rows)});
+      files.push_back(
+          {file.path.string(),
+           file.format == curvesmooth::ContourFormat::Json ? curvesmooth::label_contours_to_json(result, precision)
+           : file.format == curvesmooth::ContourFormat::GeoJson
+               ? (settings.world ? with_crs(curvesmooth::label_contours_to_geojson(
+                                                world, world_precision(*geo, precision)),
+                                            *geo)
+                                 : curvesmooth::label_contours_to_geojson(result, precision))
+               : curvesmooth::contours_to_svg(plain, image.cols, image.rows, precision)});
   }
   std::string coco;
   if (writes_coco(job)) coco = curvesmooth::labels_to_coco(result, coco_options(job, settings));
