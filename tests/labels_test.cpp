@@ -285,6 +285,31 @@ TEST_CASE("label GeoJSON: one MultiPolygon per label, and shared edges with the 
     CHECK(two.count({b, a}) == 1);
   }
   CHECK(shared > 60);  // the shared line is about 50 px long, a point every pixel or less
+
+  // Rounded, the writers give each coordinate at most `precision` decimals, the same on both sides of a shared
+  // edge (rounding is a function of the value), and refuse a precision outside -1 to 17.
+  for (const int precision : {0, 2}) {
+    const double scale = std::pow(10.0, precision);
+    const auto rounded = [&](double v) { return std::round(v * scale) / scale; };
+    const nlohmann::json json = nlohmann::json::parse(label_contours_to_json(result, precision));
+    REQUIRE(json["contours"].size() == result.contours.size());
+    for (std::size_t k = 0; k < result.contours.size(); ++k)
+      for (std::size_t i = 0; i < result.contours[k].contour.points.size(); ++i) {
+        const Point2& p = result.contours[k].contour.points[i];
+        CHECK(json["contours"][k]["points"][i][0].get<double>() == rounded(p.x));
+        CHECK(json["contours"][k]["points"][i][1].get<double>() == rounded(p.y));
+      }
+    std::set<std::pair<double, double>> written;
+    const nlohmann::json written_geojson = nlohmann::json::parse(label_contours_to_geojson(result, precision));
+    for (const auto& feature : written_geojson["features"])
+      for (const auto& polygon : feature["geometry"]["coordinates"])
+        for (const auto& ring : polygon)
+          for (const auto& point : ring) written.insert({point[0].get<double>(), point[1].get<double>()});
+    for (const LabelContour& c : result.contours)
+      for (const Point2& p : c.contour.points) CHECK(written.count({rounded(p.x), rounded(p.y)}) == 1);
+  }
+  CHECK_THROWS_AS(label_contours_to_json(result, 18), InvalidInput);
+  CHECK_THROWS_AS(label_contours_to_geojson(result, -2), InvalidInput);
 }
 
 TEST_CASE("simplifying a partition keeps shared edges shared and labels apart", "[labels][simplify]") {
