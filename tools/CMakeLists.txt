@@ -39,7 +39,8 @@ target_compile_options(curvesmooth_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS curvesmooth_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The paper's experiments with baselines and a gallery (issue 5); reads samples/ only.
-add_executable(bench_paper bench_paper.cpp)
+add_executable(bench_paper bench/paper/main.cpp bench/paper/experiments.cpp bench/paper/runs.cpp bench/paper/gallery.cpp)
+target_include_directories(bench_paper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_paper PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs OpenMP::OpenMP_CXX)
 target_compile_definitions(bench_paper PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_paper PRIVATE -Wall -Wextra -Wpedantic)
@@ -58,7 +59,7 @@ add_executable(bench_accuracy
   ${CURVESMOOTH_SUPPORT}/synthetic/thin_shapes.cpp
   ${CURVESMOOTH_SUPPORT}/baselines/potrace_trace.cpp)
 target_include_directories(bench_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs
+target_link_libraries(bench_accuracy PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs CLI11::CLI11
                                              nlohmann_json::nlohmann_json)
 target_compile_definitions(bench_accuracy PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_accuracy PRIVATE -Wall -Wextra -Wpedantic)

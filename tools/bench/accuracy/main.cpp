@@ -31,6 +31,7 @@
 
 #include <curvesmooth/smooth.hpp>
 
+#include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -72,63 +73,38 @@ std::vector<Polyline> contour_curves(const Result& result) {
   return out;
 }
 
-constexpr const char* kUsage =
-    "usage: bench_accuracy [--shapes N|NAME[,NAME]|thin] [--noise radial,zigzag,specks,mix] [--level 0.5,1,2] "
-    "[--size PX] [--no-ours-sweep] [--only-default] [--no-potrace] [--write-cases DIR] "
-    "[--polish SIGMA[,SIGMA]] [--data-sigma SIGMA[,SIGMA]]\n";
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string shape_list;  // empty: all
   std::vector<std::string> noises = noise_names();
-  std::vector<NoiseLevel> levels = {{0.5}, {1.0}, {2.0}};
+  std::vector<NoiseLevel> levels;
   int size = 512;
   bool ours_sweep = true, with_paper = true, with_potrace = true;
   std::vector<double> polish_sigmas, data_sigmas;  // extra rows of ours with one option changed
   std::string write_cases;  // folder: the noisy and clean masks are written there as PNG, then nothing is run
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--shapes" && i + 1 < argc) {
-      shape_list = argv[++i];
-    } else if (arg == "--noise" && i + 1 < argc) {
-      noises = split_list(argv[++i]);
-    } else if (arg == "--level" && i + 1 < argc) {
-      levels.clear();
-      for (const std::string& item : split_list(argv[++i])) levels.push_back({std::atof(item.c_str())});
-    } else if (arg == "--size" && i + 1 < argc) {
-      size = std::atoi(argv[++i]);
-      if (size < 128 || size > 4096) {
-        std::fprintf(stderr, "bench_accuracy: --size must be in [128, 4096]\n");
-        return 2;
-      }
-    } else if (arg == "--polish" && i + 1 < argc) {
-      for (const std::string& item : split_list(argv[++i])) polish_sigmas.push_back(std::atof(item.c_str()));
-    } else if (arg == "--data-sigma" && i + 1 < argc) {
-      for (const std::string& item : split_list(argv[++i])) data_sigmas.push_back(std::atof(item.c_str()));
-    } else if (arg == "--write-cases" && i + 1 < argc) {
-      write_cases = argv[++i];
-    } else if (arg == "--no-ours-sweep") {
-      ours_sweep = false;
-    } else if (arg == "--only-default") {
-      ours_sweep = with_paper = false;
-    } else if (arg == "--no-potrace") {
-      with_potrace = false;
-    } else {
-      std::fprintf(stderr, "%s", kUsage);
-      return 2;
-    }
-  }
-  for (const NoiseLevel& level : levels)
-    if (!(level.factor > 0 && level.factor <= 4)) {
-      std::fprintf(stderr, "bench_accuracy: --level factors must be in (0, 4]\n");
-      return 2;
-    }
-  for (const std::string& n : noises)
-    if (std::find(noise_names().begin(), noise_names().end(), n) == noise_names().end()) {
-      std::fprintf(stderr, "bench_accuracy: unknown noise model '%s'\n%s", n.c_str(), kUsage);
-      return 2;
-    }
+  std::vector<double> level_factors = {0.5, 1.0, 2.0};
+  bool only_default = false, no_ours_sweep = false, no_potrace = false;
+  CLI::App app{"Accuracy against peers: synthetic and thin-part shapes with ground truth (issues 8 and 14)"};
+  app.add_option("--shapes", shape_list, "N (the first N), NAME[,NAME] or thin (default: all)");
+  app.add_option("--noise", noises, "noise models: radial, zigzag, specks, mix")->delimiter(',')->check(
+      CLI::IsMember(noise_names()));
+  app.add_option("--level", level_factors, "noise levels, factors of issue 8's amplitudes")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-9, 4.0));
+  app.add_option("--size", size, "image size, px")->check(CLI::Range(128, 4096));
+  app.add_option("--polish", polish_sigmas, "extra rows of ours at these polish sigmas, px")->delimiter(',');
+  app.add_option("--data-sigma", data_sigmas, "extra rows of ours at these data sigmas, px")->delimiter(',');
+  app.add_option("--write-cases", write_cases, "write the noisy and clean masks as PNG to DIR, then stop");
+  app.add_flag("--no-ours-sweep", no_ours_sweep, "drop ours' radius sweep");
+  app.add_flag("--only-default", only_default, "ours at the default only (no sweep, no paper model)");
+  app.add_flag("--no-potrace", no_potrace, "leave potrace out");
+  CLI11_PARSE(app, argc, argv);
+  levels.clear();
+  for (double factor : level_factors) levels.push_back({factor});
+  ours_sweep = !no_ours_sweep && !only_default;
+  with_paper = !only_default;
+  with_potrace = !no_potrace;
 
   // Cases: shapes x noise models x levels, each from its fixed seed.
   const std::vector<Shape> shapes = make_shapes(size, std::string(CURVESMOOTH_SOURCE_DIR) + "/samples/skimage_horse.png");
@@ -147,7 +123,7 @@ int main(int argc, char** argv) {
         if (std::find(noises.begin(), noises.end(), noise) != noises.end())
           cases.push_back(make_case(shapes[s], s, noise, level, size));
   if (cases.empty()) {
-    std::fprintf(stderr, "bench_accuracy: no cases selected\n%s", kUsage);
+    std::fprintf(stderr, "bench_accuracy: no cases selected (see --help)\n");
     return 2;
   }
   if (!write_cases.empty()) {  // for running single cases through the CLI

@@ -24,337 +24,38 @@
 #include "baselines/curve_distance.hpp"
 #include "baselines/grid_flow.hpp"
 #include "baselines/mask_filters.hpp"
+#include "bench/paper/experiments.hpp"
+#include "bench/paper/gallery.hpp"
+#include "bench/paper/runs.hpp"
 #include "front/mask_boundary.hpp"
 #include "level_set/energy.hpp"
 #include "level_set/signed_distance.hpp"
+#include "level_set/flow.hpp"
 #include "level_set/zero_contour.hpp"
-#include "solve/solve_cycle.hpp"
-#include "synthetic/noisy_shapes.hpp"
 #include "seconds_since.hpp"
 
 #include <curvesmooth/render.hpp>
 #include <curvesmooth/smooth.hpp>
-#include <curvesmooth/threshold.hpp>
 
 #include <omp.h>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <optional>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 using namespace curvesmooth;
+using namespace curvesmooth::bench;
 
 namespace {
 
-constexpr double kMinSize = 0.00625;  // adaptive floor: half the finest uniform size of the paper's tables
-
-// ---------------------------------------------------------------------------------------------------
-// The paper's figures (SPEC.md section 6): side-2 domain, 2009 hardware, CPU s = solver iterations only.
-struct PaperRow {
-  int nodes;
-  double seconds;
-  double energy;
-};
-struct PaperFigures {
-  std::vector<std::optional<PaperRow>> uniform;  // h = 0.05, 0.025, 0.0125
-  std::vector<PaperRow> adaptive;                // per cycle
-};
-
-PaperFigures paper_circle() {
-  return {{PaperRow{1919, 2.33, 4.267}, PaperRow{7462, 7.64, 4.17}, PaperRow{29566, 76.45, 4.15}},
-          {{503, 2.38, 4.267}, {1335, 4.70, 4.201}, {3026, 7.97, 4.155}, {5293, 28.45, 4.142}}};
-}
-PaperFigures paper_rectangle() {
-  return {{PaperRow{1919, 3.00, 5.923}, PaperRow{7462, 6.12, 5.834}, PaperRow{29566, 123.55, 5.796}},
-          {{1351, 3.72, 5.78}, {2296, 5.96, 5.76}, {4554, 20.72, 5.74}}};
-}
-PaperFigures paper_star() {
-  return {{std::nullopt, std::nullopt, std::nullopt},
-          {{503, 0.985, 7.026}, {1236, 2.03, 6.917}, {3386, 4.16, 6.897}, {8271, 14.16, 6.599}}};
-}
-
-// ---------------------------------------------------------------------------------------------------
-struct Experiment {
-  std::string name;              // gallery file stem
-  std::string description;
-  std::vector<Polyline> noisy;   // the input curves, normalized units in [0, 1]^2
-  std::vector<Polyline> clean;   // the clean shape (empty: unknown)
-  double lambda = 0.0;
-  std::optional<PaperFigures> paper;
-  cv::Mat mask;                  // the input as a mask for the peers and the gallery
-  int gallery_scale = 1;
-};
-
-// Pixel (c, r) is foreground when its centre is inside the curves (even-odd rule), as rasterize() does.
-cv::Mat rasterize_curves(const std::vector<Polyline>& curves, int size) {
-  const EvenOddRule rule(curves);
-  cv::Mat mask(size, size, CV_8UC1, cv::Scalar(0));
-  for (int r = 0; r < size; ++r)
-    for (int c = 0; c < size; ++c)
-      if (rule.inside({(c + 0.5) / size, (r + 0.5) / size})) mask.at<std::uint8_t>(r, c) = 255;
-  return mask;
-}
-
-double total_area(const std::vector<Polyline>& curves) {
-  double area = 0.0;
-  for (const Polyline& ring : curves)
-    for (std::size_t k = 0; k < ring.size(); ++k) area += cross(ring[k], ring[(k + 1) % ring.size()]);
-  return std::abs(0.5 * area);  // one outer ring per shape here
-}
-
-// The paper's noise, moved along the curve's normal instead of the ray from a centre: each point by a uniform
-// amount in [-amplitude, amplitude], fixed seed. On a shape that is not star-shaped (a horse's tail and legs run
-// nearly radially from its centre) radial moves slide points along the curve, where they are no noise at all and
-// can fold it; along the normal the noise is the same everywhere. The slits inside the horse's tail and a leg
-// are in the sample itself.
-Polyline normal_noise(const Polyline& clean, double amplitude, std::uint32_t seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> noise(-amplitude, amplitude);
-  Polyline ring;
-  const std::size_t n = clean.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec2 tangent = clean[(k + 1) % n] - clean[(k + n - 1) % n];
-    const double length = norm(tangent);
-    const Vec2 normal = length > 0 ? Vec2{-tangent.y / length, tangent.x / length} : Vec2{0, 0};
-    ring.push_back(clean[k] + noise(random) * normal);
-  }
-  return ring;
-}
-
-// A silhouette from a mask file: its pixel-edge boundary resampled every `spacing_px` source pixels, mapped
-// so that its bounding box is centred in [0, 1]^2 with the longer side `extent`, then perturbed along the
-// normal by uniform amounts in [-amplitude, amplitude] (normalized).
-void silhouette(Experiment& e, const cv::Mat& mask, double spacing_px, double extent, double amplitude,
-                std::uint32_t seed, int image_px) {
-  const std::vector<Polyline> rings = mask_boundary(mask);
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  for (const Polyline& ring : rings)
-    for (const Vec2& p : ring) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-  const double s = extent / std::max(x1 - x0, y1 - y0);
-  const Vec2 box_centre{0.5 * (x0 + x1), 0.5 * (y0 + y1)};
-  const Vec2 centre{0.5, 0.5};
-  for (std::size_t k = 0; k < rings.size(); ++k) {
-    Polyline ring;
-    for (const Vec2& p : baselines::sample_curves({rings[k]}, spacing_px)) ring.push_back(centre + s * (p - box_centre));
-    e.clean.push_back(ring);
-    e.noisy.push_back(normal_noise(ring, amplitude, seed + static_cast<std::uint32_t>(k)));
-  }
-  e.mask = rasterize_curves(e.noisy, image_px);
-}
-
-cv::Mat read_mask(const std::string& path) {
-  const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (image.empty()) {
-    std::fprintf(stderr, "bench_paper: cannot read %s\n", path.c_str());
-    std::exit(2);
-  }
-  return threshold_image(image);
-}
-
-std::vector<Experiment> experiments(int image_px) {
-  const std::string samples = std::string(CURVESMOOTH_SOURCE_DIR) + "/samples/";
-  const Vec2 centre{0.5, 0.5};
-  std::vector<Experiment> all;
-  auto synthetic_case = [&](std::string name, std::string description, Polyline clean, double amplitude,
-                            std::uint32_t seed, double lambda, std::optional<PaperFigures> paper) {
-    Experiment e;
-    e.name = std::move(name);
-    e.description = std::move(description);
-    e.clean = {clean};
-    e.noisy = {synthetic::radial_noise(clean, centre, amplitude, seed)};
-    e.lambda = lambda;
-    e.paper = std::move(paper);
-    e.mask = rasterize_curves(e.noisy, image_px);
-    all.push_back(std::move(e));
-  };
-  // The same inputs as tools/bench_adaptive.cpp. The paper's lambdas are for a domain of side 2; ours has
-  // side 1, so they double (SPEC.md section 6).
-  synthetic_case("circle", "noisy circle r = 0.3, 400 points, radial noise 0.01, seed 7, lambda 20",
-                 synthetic::circle(centre, 0.3, 400), 0.01, 7, 20.0, paper_circle());
-  synthetic_case("rectangle", "noisy rectangle 0.8 x 0.6, 400 points, radial noise 0.01, seed 11, lambda 6 (paper 3)",
-                 synthetic::polygon({{0.1, 0.2}, {0.9, 0.2}, {0.9, 0.8}, {0.1, 0.8}}, 100), 0.01, 11, 6.0,
-                 paper_rectangle());
-  synthetic_case("star", "noisy 8-pointed star r = 0.4 / 0.2, 400 points, radial noise 0.008, seed 5, lambda 60 (paper 30)",
-                 synthetic::star(centre, 0.4, 0.2, 8, 25), 0.008, 5, 60.0, paper_star());
-  {
-    std::vector<Vec2> corners;
-    for (int k = 0; k < 3; ++k) {
-      const double angle = -M_PI / 2 + 2 * M_PI * k / 3;
-      corners.push_back({0.5 + 0.4 * std::cos(angle), 0.55 + 0.4 * std::sin(angle)});
-    }
-    synthetic_case("triangle", "noisy equilateral triangle, circumradius 0.4, 300 points, radial noise 0.01, seed 3, lambda 20",
-                   synthetic::polygon(corners, 100), 0.01, 3, 20.0, std::nullopt);
-  }
-  {
-    Experiment e;
-    e.name = "horse";
-    e.description = "samples/skimage_horse.png boundary, 80 % of the square, resampled every 2 source px, noise along the "
-                    "normal 0.004, seed 21, lambda 120";
-    silhouette(e, read_mask(samples + "skimage_horse.png"), 2.0, 0.8, 0.004, 21, image_px);
-    e.lambda = 120.0;
-    all.push_back(std::move(e));
-  }
-  {
-    Experiment e;
-    e.name = "head";
-    e.description = "samples/opencv_pic1.png, the head silhouette (Otsu, inverted, the component at (45, 230)), 80 % of "
-                    "the square, resampled every 1 source px, noise along the normal 0.004, seed 23, lambda 120";
-    ThresholdOptions threshold;
-    threshold.invert = true;  // dark shapes on white
-    const cv::Mat objects = threshold_image(cv::imread(samples + "opencv_pic1.png", cv::IMREAD_UNCHANGED), threshold);
-    cv::Mat labels;
-    cv::connectedComponents(objects, labels, 8);
-    const int head = labels.at<int>(230, 45);
-    cv::Mat component;
-    cv::compare(labels, head, component, cv::CMP_EQ);
-    silhouette(e, component, 1.0, 0.8, 0.004, 23, image_px);
-    e.lambda = 120.0;
-    all.push_back(std::move(e));
-  }
-  {
-    Experiment e;
-    e.name = "bbbc039";
-    e.description = "samples/bbbc039_crop.png (232 x 232 nuclei mask) as it is, lambda 116 (radius 4 px)";
-    e.mask = read_mask(samples + "bbbc039_crop.png");
-    e.noisy = scaled(mask_boundary(e.mask), 1.0 / std::max(e.mask.cols, e.mask.rows));
-    e.lambda = 2.0 / (4.0 / std::max(e.mask.cols, e.mask.rows));
-    e.gallery_scale = 2;
-    all.push_back(std::move(e));
-  }
-  return all;
-}
-
-// ---------------------------------------------------------------------------------------------------
-// Peak memory of the current experiment: reset the high-water mark, read it back (Linux >= 4.0).
-void reset_peak_memory() {
-  std::ofstream clear("/proc/self/clear_refs");
-  clear << "5";
-}
-double peak_memory_mb() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
-  return 0.0;
-}
-
-struct MeshRun {
-  std::vector<CycleStats> cycles;
-  double curve = 0.0;  // curve energy at the end
-  LevelSetSolution solution;
-  double total_seconds() const {
-    double t = 0.0;
-    for (const CycleStats& c : cycles) t += c.solve_seconds + c.remesh_seconds;
-    return t;
-  }
-};
-
-double curve_energy_of(const LevelSetSolution& s, double lambda) {
-  return curve_energy(s.mesh, s.phi, s.psi0, std::vector<double>(s.mesh.vertex_count(), lambda)).total();
-}
-
-MeshRun run_uniform(const SignedDistance& psi, double h, double lambda, const Options& options) {
-  MeshRun run;
-  run.solution = solve_uniform(psi, 1.0, 1.0, h, lambda, options);
-  run.cycles = run.solution.report.cycles;
-  run.curve = curve_energy_of(run.solution, lambda);
-  return run;
-}
-
-MeshRun run_adaptive(const SignedDistance& psi, double lambda, const Options& options) {
-  MeshRun run;
-  run.solution = solve_adaptive(psi, 1.0, 1.0, kMinSize, lambda, options);
-  run.cycles = run.solution.report.cycles;
-  run.curve = curve_energy_of(run.solution, lambda);
-  return run;
-}
-
-// Runs `run` `repeats` times and keeps the last run with every cycle's solve and remesh seconds replaced by
-// the median over the runs (the runs are deterministic: same meshes, steps and energies).
-MeshRun median_run(const std::function<MeshRun()>& run, int repeats) {
-  std::vector<MeshRun> runs;
-  for (int k = 0; k < repeats; ++k) runs.push_back(run());
-  MeshRun result = runs.back();
-  for (std::size_t c = 0; c < result.cycles.size(); ++c) {
-    std::vector<double> solve, remesh;
-    for (const MeshRun& r : runs)
-      if (c < r.cycles.size()) solve.push_back(r.cycles[c].solve_seconds), remesh.push_back(r.cycles[c].remesh_seconds);
-    std::sort(solve.begin(), solve.end());
-    std::sort(remesh.begin(), remesh.end());
-    result.cycles[c].solve_seconds = solve[solve.size() / 2];
-    result.cycles[c].remesh_seconds = remesh[remesh.size() / 2];
-  }
-  return result;
-}
-
-std::string fmt(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  return buffer;
-}
-
-std::string steps_text(const CycleStats& c) {
-  return std::to_string(c.steps) + (c.steady ? "" : " (cap)");
-}
-
-double percent(double value, double reference) { return 100.0 * (value - reference) / reference; }
-
-std::vector<Polyline> zero_curves_px(const LevelSetSolution& s, double image_px) {
-  return scaled(zero_contour(s.mesh, s.phi), image_px);
-}
-
-std::vector<Contour> contours_of(const std::vector<Polyline>& curves_px) {
-  std::vector<Contour> out;
-  for (const Polyline& ring : curves_px) {
-    Contour c;
-    for (const Vec2& p : ring) c.points.push_back({p.x, p.y});
-    out.push_back(std::move(c));
-  }
-  return out;
-}
-
-void write_gallery(const Experiment& e, const LevelSetSolution& ours, const std::string& dir) {
-  const int s = e.gallery_scale;
-  const double px = std::max(e.mask.cols, e.mask.rows);
-  cv::Mat grey;
-  cv::resize(e.mask, grey, cv::Size(e.mask.cols * s, e.mask.rows * s), 0, 0, cv::INTER_NEAREST);
-  grey = grey * 0.4;
-  cv::Mat canvas, mesh_layer(grey.size(), CV_8UC3, cv::Scalar::all(0));
-  cv::cvtColor(grey, canvas, cv::COLOR_GRAY2BGR);
-  // The final adaptive mesh, faint: each edge once per triangle side (shared edges drawn twice is harmless).
-  constexpr int kShift = 4;
-  const double unit = (1 << kShift) * px * s;
-  auto at = [&](Vec2 p) {
-    return cv::Point(static_cast<int>(std::lround(p.x * unit - 0.5 * (1 << kShift))),
-                     static_cast<int>(std::lround(p.y * unit - 0.5 * (1 << kShift))));
-  };
-  for (const TriangleVertices& t : ours.mesh.triangle)
-    for (int k = 0; k < 3; ++k)
-      cv::line(mesh_layer, at(ours.mesh.point[t[k]]), at(ours.mesh.point[t[(k + 1) % 3]]), cv::Scalar::all(255), 1,
-               cv::LINE_8, kShift);
-  canvas += 0.18 * mesh_layer;
-  OverlayStyle style;
-  style.thickness_px = s;
-  const cv::Mat overlay = draw_overlay(canvas, contours_of(scaled(e.noisy, px * s)),
-                                       contours_of(zero_curves_px(ours, px * s)), style);
-  const std::string path = dir + "/" + e.name + ".png";
-  if (!cv::imwrite(path, overlay, {cv::IMWRITE_PNG_COMPRESSION, 9}))
-    std::fprintf(stderr, "bench_paper: cannot write %s\n", path.c_str());
-}
-
-// ---------------------------------------------------------------------------------------------------
 struct Settings {
   std::vector<std::string> only;
   std::string gallery = std::string(CURVESMOOTH_SOURCE_DIR) + "/docs/gallery";
@@ -379,35 +80,37 @@ struct Summary {
   bool paper_capped = false;
 };
 
-Summary run_experiment(const Experiment& e, const Settings& settings) {
-  reset_peak_memory();
-  Summary summary;
-  summary.name = e.name;
-  std::printf("\n## %s\n\n%s\n", e.name.c_str(), e.description.c_str());
-  if (!e.clean.empty()) {
-    const double per = total_length(e.clean), area = total_area(e.clean);
-    std::printf("clean shape: perimeter %.4f, area %.4f, lambda * area %.4f (kept rather than removed needs about "
-                "Per < lambda * area: %s)\n",
-                per, area, e.lambda * area, per < e.lambda * area ? "yes" : "NO");
-  }
-  const SignedDistance psi(e.noisy);
+// The runs of one experiment: uniform meshes with both schemes, and the adaptive loop.
+struct Runs {
+  std::vector<double> sizes{0.05, 0.025, 0.0125, 0.00625};
+  std::vector<MeshRun> uniform_fast, uniform_paper;  // the paper's scheme on the three coarser sizes only
+  MeshRun adaptive_fast;
+  std::optional<MeshRun> adaptive_paper;
+};
+
+Runs solve_runs(const Experiment& e, const SignedDistance& psi, const Settings& settings) {
   Options fast;
   fast.min_size_px = 1.0;  // with pixel = kMinSize: the adaptive floor is kMinSize
   Options paper = fast;
   paper.scheme = Scheme::Paper;
   paper.max_steps = settings.paper_cap;
-
-  const std::vector<double> sizes{0.05, 0.025, 0.0125, 0.00625};
-  std::vector<MeshRun> uniform_fast, uniform_paper;
-  for (double h : sizes) {
-    uniform_fast.push_back(median_run([&] { return run_uniform(psi, h, e.lambda, fast); }, settings.repeats));
-    if (settings.paper && h > 0.01) uniform_paper.push_back(run_uniform(psi, h, e.lambda, paper));
+  Runs runs;
+  for (double h : runs.sizes) {
+    runs.uniform_fast.push_back(median_run([&] { return run_uniform(psi, h, e.lambda, fast); }, settings.repeats));
+    if (settings.paper && h > 0.01) runs.uniform_paper.push_back(run_uniform(psi, h, e.lambda, paper));
   }
-  const MeshRun adaptive_fast = median_run([&] { return run_adaptive(psi, e.lambda, fast); }, settings.repeats);
-  std::optional<MeshRun> adaptive_paper;
-  if (settings.paper) adaptive_paper = run_adaptive(psi, e.lambda, paper);
+  runs.adaptive_fast = median_run([&] { return run_adaptive(psi, e.lambda, fast); }, settings.repeats);
+  if (settings.paper) runs.adaptive_paper = run_adaptive(psi, e.lambda, paper);
+  return runs;
+}
 
-  // --- table in the paper's form ---
+// The table in the paper's form: every uniform mesh and adaptive cycle, both schemes, the paper's figures.
+void print_paper_table(const Experiment& e, const Runs& runs, const Settings& settings) {
+  const std::vector<double>& sizes = runs.sizes;
+  const std::vector<MeshRun>& uniform_fast = runs.uniform_fast;
+  const std::vector<MeshRun>& uniform_paper = runs.uniform_paper;
+  const MeshRun& adaptive_fast = runs.adaptive_fast;
+  const std::optional<MeshRun>& adaptive_paper = runs.adaptive_paper;
   std::printf("\nfast = primal-dual (Scheme::Fast); paper = explicit dt = 1e-6, re-init every 1000 steps, cap %ld steps "
               "(Scheme::Paper); 2009 = the paper's own figures (side-2 domain: 4x our vertices at equal h, other "
               "energy scale)\n\n",
@@ -457,8 +160,14 @@ Summary run_experiment(const Experiment& e, const Settings& settings) {
     if (e.paper && k < e.paper->adaptive.size()) row = e.paper->adaptive[k];
     std::printf("%s\n", paper_cells(row).c_str());
   }
+}
 
-  // --- the claims, on this experiment ---
+// The paper's claims on this experiment: adaptive against the finest uniform mesh, fast against the paper's scheme.
+void print_claims(const Runs& runs, const Settings& settings, Summary& summary) {
+  const std::vector<MeshRun>& uniform_fast = runs.uniform_fast;
+  const std::vector<MeshRun>& uniform_paper = runs.uniform_paper;
+  const MeshRun& adaptive_fast = runs.adaptive_fast;
+  const std::optional<MeshRun>& adaptive_paper = runs.adaptive_paper;
   const CycleStats& finest = uniform_fast[2].cycles[0];  // h = 0.0125, the paper's finest uniform mesh
   const CycleStats& last = adaptive_fast.cycles.back();
   summary.finest_vertices = finest.vertices;
@@ -505,9 +214,14 @@ Summary run_experiment(const Experiment& e, const Settings& settings) {
                 summary.fast_over_paper_adaptive, summary.paper_curve_diff, 100.0 * summary.paper_remesh_share,
                 summary.paper_capped ? "; some paper-scheme solves hit the step cap" : "");
   }
+}
 
-  // --- the paper's uniform-grid scheme (eq. 3) ---
+// The paper's finite-difference scheme (eq. 3) on a uniform node grid, against our adaptive result.
+void print_grid_scheme(const Experiment& e, const SignedDistance& psi, const Runs& runs, const Settings& settings,
+                       const Summary& summary) {
   const double image_px = std::max(e.mask.cols, e.mask.rows);
+  const MeshRun& adaptive_fast = runs.adaptive_fast;
+  const CycleStats& last = adaptive_fast.cycles.back();
   if (settings.grid_flow) {
     baselines::Grid grid{settings.grid, settings.grid, 1.0 / settings.grid};
     const std::vector<double> psi0 = psi.evaluate(baselines::grid_points(grid));
@@ -537,8 +251,11 @@ Summary run_experiment(const Experiment& e, const Settings& settings) {
       cv::imwrite(settings.gallery + "/" + e.name + "_grid.png", overlay);
     }
   }
+}
 
-  // --- peers on the rasterized mask ---
+// The peers on the rasterized noisy mask, and ours through the public API, against the clean shape.
+void print_peers(const Experiment& e, const Settings& settings) {
+  const double image_px = std::max(e.mask.cols, e.mask.rows);
   if (settings.peers && !e.clean.empty()) {
     const std::vector<Polyline> clean_px = scaled(e.clean, image_px);
     auto score = [&](const cv::Mat& result) {
@@ -602,8 +319,26 @@ Summary run_experiment(const Experiment& e, const Settings& settings) {
     std::printf("| ours, default (radius %g px), mask / contour | | %.2f / %.2f | |\n", Options{}.radius_px, default_mask,
                 default_contour);
   }
+}
 
-  if (!settings.gallery.empty()) write_gallery(e, adaptive_fast.solution, settings.gallery);
+Summary run_experiment(const Experiment& e, const Settings& settings) {
+  reset_peak_memory();
+  Summary summary;
+  summary.name = e.name;
+  std::printf("\n## %s\n\n%s\n", e.name.c_str(), e.description.c_str());
+  if (!e.clean.empty()) {
+    const double per = total_length(e.clean), area = total_area(e.clean);
+    std::printf("clean shape: perimeter %.4f, area %.4f, lambda * area %.4f (kept rather than removed needs about "
+                "Per < lambda * area: %s)\n",
+                per, area, e.lambda * area, per < e.lambda * area ? "yes" : "NO");
+  }
+  const SignedDistance psi(e.noisy);
+  const Runs runs = solve_runs(e, psi, settings);
+  print_paper_table(e, runs, settings);
+  print_claims(runs, settings, summary);
+  print_grid_scheme(e, psi, runs, settings, summary);
+  print_peers(e, settings);
+  if (!settings.gallery.empty()) write_gallery(e, runs.adaptive_fast.solution, settings.gallery);
   summary.memory_mb = peak_memory_mb();
   std::printf("\npeak memory of this experiment (VmHWM): %.1f MB\n", summary.memory_mb);
   return summary;
