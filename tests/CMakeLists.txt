@@ -15,6 +15,7 @@ add_executable(curvesmooth_tests
   overlay_test.cpp
   contour_files_test.cpp
   simplify_test.cpp
+  grid_tv_l1_test.cpp
   subcritical_rings_test.cpp
   corners_test.cpp
   labels_test.cpp
@@ -30,7 +31,7 @@ add_executable(curvesmooth_tests
   rings_test.cpp
   mask_types_test.cpp
 )
-target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic Catch2::Catch2WithMain)
+target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(curvesmooth_tests PRIVATE CURVESMOOTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(curvesmooth_tests PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)
