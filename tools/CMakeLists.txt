@@ -41,7 +41,8 @@ install(TARGETS curvesmooth_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The paper's experiments with baselines and a gallery (issue 5); reads samples/ only.
 add_executable(bench_paper bench/paper/main.cpp bench/paper/experiments.cpp bench/paper/runs.cpp bench/paper/gallery.cpp)
 target_include_directories(bench_paper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bench_paper PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs OpenMP::OpenMP_CXX)
+target_link_libraries(bench_paper PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs OpenMP::OpenMP_CXX
+                                          CLI11::CLI11)
 target_compile_definitions(bench_paper PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_paper PRIVATE -Wall -Wextra -Wpedantic)
 

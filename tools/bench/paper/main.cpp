@@ -37,6 +37,7 @@
 #include <curvesmooth/render.hpp>
 #include <curvesmooth/smooth.hpp>
 
+#include <CLI/CLI.hpp>
 #include <omp.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -349,44 +350,24 @@ Summary run_experiment(const Experiment& e, const Settings& settings) {
 int main(int argc, char** argv) {
   omp_set_num_threads(1);  // one core: the paper's timings are single-threaded, and so are these
   Settings settings;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    auto value = [&]() -> std::string {
-      if (a + 1 >= argc) {
-        std::fprintf(stderr, "bench_paper: %s needs a value\n", arg.c_str());
-        std::exit(2);
-      }
-      return argv[++a];
-    };
-    if (arg == "--only") {
-      std::stringstream list(value());
-      std::string item;
-      while (std::getline(list, item, ',')) settings.only.push_back(item);
-    } else if (arg == "--gallery") {
-      settings.gallery = value();
-    } else if (arg == "--grid") {
-      settings.grid = std::atoi(value().c_str());
-    } else if (arg == "--image") {
-      settings.image = std::atoi(value().c_str());
-    } else if (arg == "--paper-cap") {
-      settings.paper_cap = std::atol(value().c_str());
-    } else if (arg == "--grid-cap") {
-      settings.grid_cap = std::atol(value().c_str());
-    } else if (arg == "--repeats") {
-      settings.repeats = std::max(1, std::atoi(value().c_str()));
-    } else if (arg == "--grid-overlay") {
-      settings.grid_overlay = true;
-    } else if (arg == "--no-paper") {
-      settings.paper = false;
-    } else if (arg == "--no-peers") {
-      settings.peers = false;
-    } else if (arg == "--no-grid") {
-      settings.grid_flow = false;
-    } else {
-      std::fprintf(stderr, "bench_paper: unknown argument %s\n", arg.c_str());
-      return 2;
-    }
-  }
+  std::string only;
+  CLI::App app{"The paper's experiments with the paper's schemes and simple peers beside ours (issue 5)"};
+  app.add_option("--only", only, "experiments NAME[,NAME...] (circle, rectangle, star, triangle, horse, head, bbbc039)");
+  app.add_option("--gallery", settings.gallery, "folder of the gallery overlays; '' writes none");
+  app.add_option("--grid", settings.grid, "the grid scheme's nodes per side - 1")->check(CLI::Range(2, 4096));
+  app.add_option("--image", settings.image, "the peers' mask size, px")->check(CLI::Range(16, 8192));
+  app.add_option("--paper-cap", settings.paper_cap, "step cap of the paper's explicit scheme")->check(CLI::PositiveNumber);
+  app.add_option("--grid-cap", settings.grid_cap, "step cap of the grid scheme")->check(CLI::PositiveNumber);
+  app.add_option("--repeats", settings.repeats, "timed runs of the fast scheme (medians)")->check(CLI::Range(1, 100));
+  app.add_flag("--grid-overlay", settings.grid_overlay, "also write NAME_grid.png (the grid scheme against ours)");
+  bool no_paper = false, no_peers = false, no_grid = false;
+  app.add_flag("--no-paper", no_paper, "leave the paper's explicit scheme out");
+  app.add_flag("--no-peers", no_peers, "leave the peers out");
+  app.add_flag("--no-grid", no_grid, "leave the grid scheme out");
+  CLI11_PARSE(app, argc, argv);
+  std::stringstream list(only);
+  for (std::string item; std::getline(list, item, ',');) settings.only.push_back(item);
+  settings.paper = !no_paper, settings.peers = !no_peers, settings.grid_flow = !no_grid;
   const auto start = std::chrono::steady_clock::now();
   std::vector<Summary> summaries;
   for (const Experiment& e : experiments(settings.image)) {
