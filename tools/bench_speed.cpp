@@ -31,7 +31,7 @@
 #include "seconds_since.hpp"
 #include "synthetic/noisy_shapes.hpp"
 
-#include <curvesmooth/export.hpp>
+#include <curvesmooth/contours.hpp>
 #include <curvesmooth/labels.hpp>
 #include <curvesmooth/smooth.hpp>
 
