@@ -35,6 +35,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(curvesmooth
   src/options.cpp
   src/smooth.cpp
+  src/output/finished_result.cpp
   src/solve/adaptive_loop.cpp
   src/solve/uniform_solve.cpp
   src/solve/solve_level_set.cpp

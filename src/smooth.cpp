@@ -1,20 +1,13 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/smooth.hpp>
 
-#include "corners/corners.hpp"
 #include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/foreground.hpp"
 #include "front/mask_boundary.hpp"
-#include "geometry/rings.hpp"
-#include "geometry/subcritical_rings.hpp"
-#include "model/polish.hpp"
-#include "level_set/zero_contour.hpp"
 #include "model/model.hpp"
-#include "mesh/triangle_locator.hpp"
+#include "output/finished_result.hpp"
 #include "pixel_budget.hpp"
-#include "render/diagonal_contacts.hpp"
-#include "render/rasterize_mesh.hpp"
 #include "seconds_since.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -48,28 +41,7 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   const double pixel = 1.0 / std::max(width, height);
   LevelSetSolution solution =
       run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options);
-  Result result;
-  result.mask = rasterize_phi(solution.mesh, solution.phi, width, height, pixel);
-  result.contours = nest_rings(zero_contour(solution.mesh, solution.phi), 1.0 / pixel);
-  // The largest lambda a ring sits in sets the smallest area a minimizer may give it: the base lambda,
-  // or with corner keeping the field near a tip. The polish (issue 8) then moved the curve by at most its
-  // max shift, so a critical disk may have shrunk by that much. Below that, a floor of one pixel (or the
-  // base radius when it is smaller): near a kept corner the two terms leave nothing, and a star's tip,
-  // pinched by the polish, left a one-pixel island there (1024 px, --corners).
-  const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
-  const double floor_px = std::min(1.0, critical_radius_px(lambda, pixel));
-  drop_subcritical_rings(result.contours, result.mask, [&](const Ring& ring_px) {
-    Polyline ring;
-    for (const Point2& p : ring_px) ring.push_back({p.x * pixel, p.y * pixel});
-    const double radius_px = critical_radius_px(ring_lambda(ring, solution.corners, lambda, pixel), pixel);
-    return std::max(floor_px, radius_px - polish_shift_px);
-  });
-  // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.
-  std::optional<TriangleLocator> locator;
-  clear_diagonal_contacts(result.mask, [&](double x, double y) {
-    if (!locator) locator.emplace(solution.mesh);
-    return locator->interpolate({x * pixel, y * pixel}, solution.phi);
-  });
+  Result result = finished_result(solution, width, height, pixel, lambda);
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
   result.report.seconds = seconds_since(start);
