@@ -14,6 +14,27 @@ std::vector<Polyline> scaled(std::vector<Polyline> rings, double factor) {
   return rings;
 }
 
+Polyline to_polyline(const Ring& ring, double factor) {
+  Polyline out;
+  out.reserve(ring.size());
+  for (const Point2& p : ring) out.push_back({factor * p.x, factor * p.y});
+  return out;
+}
+
+Ring to_ring(const Polyline& ring, double factor) {
+  Ring out;
+  out.reserve(ring.size());
+  for (const Vec2& p : ring) out.push_back({factor * p.x, factor * p.y});
+  return out;
+}
+
+std::vector<Polyline> contour_polylines(const std::vector<Contour>& contours, double factor) {
+  std::vector<Polyline> out;
+  out.reserve(contours.size());
+  for (const Contour& c : contours) out.push_back(to_polyline(c.points, factor));
+  return out;
+}
+
 double total_length(const std::vector<Polyline>& rings) {
   double length = 0.0;
   for (const Polyline& ring : rings)

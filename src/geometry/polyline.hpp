@@ -2,6 +2,8 @@
 // Closed polylines in normalized or pixel coordinates, and the even-odd rule that says what they enclose.
 #include "mesh/vec2.hpp"
 
+#include <curvesmooth/geometry.hpp>
+
 #include <vector>
 
 namespace curvesmooth {
@@ -10,6 +12,13 @@ using Polyline = std::vector<Vec2>;  // closed: the edge back() -> front() is im
 
 /// The rings with every point multiplied by `factor` (pixels to normalized units and back).
 std::vector<Polyline> scaled(std::vector<Polyline> rings, double factor);
+
+/// The public API's Ring (Point2, pixels) as a Polyline scaled by `factor`, and back: the one conversion between
+/// the two point types.
+Polyline to_polyline(const Ring& ring, double factor = 1.0);
+Ring to_ring(const Polyline& ring, double factor = 1.0);
+/// Every contour's points as a Polyline, in the contours' order.
+std::vector<Polyline> contour_polylines(const std::vector<Contour>& contours, double factor = 1.0);
 
 /// Total length of closed polylines, closing edges included.
 double total_length(const std::vector<Polyline>& rings);

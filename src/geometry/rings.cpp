@@ -149,8 +149,7 @@ std::vector<Contour> nest_rings(const std::vector<Polyline>& rings, double scale
     Contour& c = contours[i];
     c.parent = parent;
     c.hole = twice_signed_area(rings[i]) < 0.0;
-    c.points.reserve(rings[i].size());
-    for (const Vec2& p : rings[i]) c.points.push_back({p.x * scale, p.y * scale});
+    c.points = to_ring(rings[i], scale);
   }
   return contours;
 }

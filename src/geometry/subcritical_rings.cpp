@@ -26,9 +26,7 @@ void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask,
   const int count = static_cast<int>(contours.size());
   std::vector<char> doomed(count, 0);
   for (int i = 0; i < count; ++i) {
-    Polyline ring;
-    for (const Point2& p : contours[i].points) ring.push_back({p.x, p.y});
-    doomed[i] = is_subcritical(ring, w, h, critical_radius_px(contours[i].points));
+    doomed[i] = is_subcritical(to_polyline(contours[i].points), w, h, critical_radius_px(contours[i].points));
   }
   // A ring inside a removed one goes too (it is smaller still); only the outermost removed ring
   // needs its pixels changed, since everything inside it takes its outside's value.

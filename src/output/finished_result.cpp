@@ -27,9 +27,7 @@ Result finished_result(const LevelSetSolution& solution, int width, int height, 
   const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
   const double floor_px = std::min(1.0, critical_radius_px(lambda, pixel));
   drop_subcritical_rings(result.contours, result.mask, [&](const Ring& ring_px) {
-    Polyline ring;
-    for (const Point2& p : ring_px) ring.push_back({p.x * pixel, p.y * pixel});
-    const double radius_px = critical_radius_px(ring_lambda(ring, solution.corners, lambda, pixel), pixel);
+    const double radius_px = critical_radius_px(ring_lambda(to_polyline(ring_px, pixel), solution.corners, lambda, pixel), pixel);
     return std::max(floor_px, radius_px - polish_shift_px);
   });
   // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.

@@ -22,10 +22,7 @@ cv::Mat rasterize(const std::vector<Contour>& contours, cv::Size size) {
   rings.reserve(contours.size());
   for (const Contour& contour : contours) {
     if (contour.points.size() < 2) continue;
-    Polyline ring;
-    ring.reserve(contour.points.size());
-    for (const Point2& p : contour.points) ring.push_back({p.x, p.y});
-    rings.push_back(std::move(ring));
+    rings.push_back(to_polyline(contour.points));
   }
   cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
   if (rings.empty()) return mask;

@@ -63,16 +63,6 @@ std::string setting_text(const char* format, double v) {
   return buffer;
 }
 
-std::vector<Polyline> contour_curves(const Result& result) {
-  std::vector<Polyline> out;
-  for (const Contour& c : result.contours) {
-    Polyline ring;
-    for (const Point2& p : c.points) ring.push_back({p.x, p.y});
-    out.push_back(std::move(ring));
-  }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -200,7 +190,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < cases.size(); ++k) {
       const Result result = smooth(cases[k].mask, options);
       run.mask.push_back(score_mask(result.mask, refs[k]));
-      run.curve.push_back(score_curves(contour_curves(result), result.mask, refs[k]));
+      run.curve.push_back(score_curves(contour_polylines(result.contours), result.mask, refs[k]));
     }
     std::fprintf(stderr, "%s, %s done\n", family.c_str(), setting.c_str());
     return run;

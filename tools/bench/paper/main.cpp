@@ -302,12 +302,7 @@ void print_peers(const Experiment& e, const Settings& settings) {
       options.radius_px = radius;
       const Result result = smooth(e.mask, options);
       const double dm = score(result.mask);
-      std::vector<Polyline> contour_px;
-      for (const Contour& c : result.contours) {
-        Polyline ring;
-        for (const Point2& p : c.points) ring.push_back({p.x, p.y});
-        contour_px.push_back(ring);
-      }
+      const std::vector<Polyline> contour_px = contour_polylines(result.contours);
       const double dc = baselines::curve_distance(contour_px, clean_px, 0.25).mean;
       all += fmt("%g", radius) + ":" + fmt("%.2f", dm) + "/" + fmt("%.2f", dc) + " ";
       if (dm < best_mask.distance) best_mask = {fmt("%g px radius", radius), dm};

@@ -82,11 +82,7 @@ std::vector<Polyline> zero_curves_px(const LevelSetSolution& s, double image_px)
 
 std::vector<Contour> contours_of(const std::vector<Polyline>& curves_px) {
   std::vector<Contour> out;
-  for (const Polyline& ring : curves_px) {
-    Contour c;
-    for (const Vec2& p : ring) c.points.push_back({p.x, p.y});
-    out.push_back(std::move(c));
-  }
+  for (const Polyline& ring : curves_px) out.push_back(Contour{to_ring(ring), false, -1});
   return out;
 }
 
