@@ -27,7 +27,7 @@
 #include "baselines/grid_tv_l1.hpp"
 #include "baselines/mask_filters.hpp"
 #include "front/mask_boundary.hpp"
-#include "io/stop_name.hpp"
+#include "io/json_enums.hpp"
 #include "seconds_since.hpp"
 #include "synthetic/noisy_shapes.hpp"
 
@@ -307,7 +307,7 @@ Figures run_row(const Case& c, Method method, const std::string& folder, long gr
       write_text(out + ".geojson", contours_to_geojson(r.contours));
       figures.vertices = r.report.vertices;
       std::snprintf(figures.note, sizeof figures.note, "%zu cycles, stop %s, last gap %.1e", r.report.cycles.size(),
-                    stop_name(r.report.stop), r.report.cycles.empty() ? 0.0 : r.report.cycles.back().gap);
+                    stop_name(r.report.stop).c_str(), r.report.cycles.empty() ? 0.0 : r.report.cycles.back().gap);
       result_mask = r.mask;
     } else {
       std::function<cv::Mat(const cv::Mat&)> smoother = method == Method::BlurThreshold ? std::function(blur)

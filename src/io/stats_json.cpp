@@ -1,7 +1,7 @@
 #include <curvesmooth/contours.hpp>
 
 #include "critical_radius.hpp"
-#include "io/stop_name.hpp"
+#include "io/json_enums.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -34,7 +34,7 @@ std::string stats_to_json(const Result& result) {
       {"lambda", report.lambda},
       {"vertices", report.vertices},
       {"vertex_budget", report.vertex_budget},
-      {"stop", stop_name(report.stop)},
+      {"stop", report.stop},
       {"width", width},
       {"height", height},
       {"pixel_size", pixel},

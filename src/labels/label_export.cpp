@@ -3,7 +3,7 @@
 
 #include "critical_radius.hpp"
 #include "io/rounded_coordinate.hpp"
-#include "io/stop_name.hpp"
+#include "io/json_enums.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -73,7 +73,7 @@ std::string label_stats_to_json(const LabelResult& result) {
                       {"energy", stats.report.energy},
                       {"vertices", stats.report.vertices},
                       {"cycles", stats.report.cycles.size()},
-                      {"stop", stop_name(stats.report.stop)},
+                      {"stop", stats.report.stop},
                       {"seconds", stats.report.seconds}});
   }
   const nlohmann::ordered_json document{{"width", result.width},

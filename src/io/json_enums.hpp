@@ -1,0 +1,24 @@
+#pragma once
+// The names the library's enums have in the JSON it writes, through nlohmann's enum mapping: a StopReason
+// converts to and from its name wherever a JSON value is built.
+#include <curvesmooth/smooth.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace curvesmooth {
+
+NLOHMANN_JSON_SERIALIZE_ENUM(StopReason, {
+                                             {StopReason::Converged, "converged"},
+                                             {StopReason::MinSize, "min_size"},
+                                             {StopReason::MaxCycles, "max_cycles"},
+                                             {StopReason::UniformMesh, "uniform_mesh"},
+                                             {StopReason::Trivial, "trivial"},
+                                             {StopReason::VertexBudget, "vertex_budget"},
+                                         })
+
+/// The stop reason's name, for text that is not JSON (the benches' tables).
+inline std::string stop_name(StopReason stop) { return nlohmann::json(stop).get<std::string>(); }
+
+}  // namespace curvesmooth
