@@ -1,7 +1,6 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/smooth.hpp>
 
-#include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/foreground.hpp"
 #include "front/mask_boundary.hpp"
@@ -16,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <string>
 
 namespace curvesmooth {
