@@ -10,6 +10,7 @@ add_executable(curvesmooth_tests
   energy_test.cpp
   zero_contour_test.cpp
   flow_test.cpp
+  spin_then_sleep_barrier_test.cpp
   front_test.cpp
   threshold_test.cpp
   overlay_test.cpp

@@ -79,8 +79,8 @@ struct Options {
                                  // is below this fraction of the functional (docs/SPEC.md, "Duality gap")
   long max_steps = 2000000;      // step cap of one solve
   int threads = 1;               // threads of the solver's loops; 0 = all cores. Results are the same bits for every
-                                 // value. 1 by default: on a loaded machine (other jobs, ctest -j) the solver's two
-                                 // barriers per step made 2 threads 4x slower than 1 (BENCHMARKS.md, "Threads")
+                                 // value. 1 by default: a library caller chooses its own parallelism (one call per
+                                 // core, Dask workers); the CLI uses all cores for one file (BENCHMARKS.md, "Threads")
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,

@@ -1,13 +1,16 @@
 #include "level_set/primal_dual_flow.hpp"
 
 #include "level_set/energy.hpp"
+#include "level_set/spin_then_sleep_barrier.hpp"
 #include "seconds_since.hpp"
 
 #include <curvesmooth/errors.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include <omp.h>
 
@@ -138,75 +141,104 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
   std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks);
 
+  // One parallel region for the whole solve, each thread on a fixed range of blocks, with our own barrier between
+  // the half-steps: libgomp's joins spin long before they sleep, which made 2 threads slower than 1 on a loaded
+  // machine. A thread without a whole block of triangles would only wait, so the team is at most the block count.
+  const int team_size = std::max(1, std::min(threads, triangle_blocks));
+  SpinThenSleepBarrier barrier;
+  barrier.reset(team_size);
   FlowResult result;
   result.gap = 1.0;
-  while (result.steps < settings.max_steps) {
-    const bool check = result.steps % primal_dual.check_every == 0;
-    // Dual ascent with projection onto the unit ball; on a check, the TV term of P(phi) too.
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (int block = 0; block < triangle_blocks; ++block) {
-      double variation = 0.0;
-      for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t) {
-        const DualStep& p = dual_step[t];
-        const double f0 = phi_bar[p.v[0]], f1 = phi_bar[p.v[1]], f2 = phi_bar[p.v[2]];
-        double qx = y[t].x + f0 * p.sx[0] + f1 * p.sx[1] + f2 * p.sx[2];
-        double qy = y[t].y + f0 * p.sy[0] + f1 * p.sy[1] + f2 * p.sy[2];
-        const double length2 = qx * qx + qy * qy;
-        if (length2 > 1.0) {
-          const double inverse = 1.0 / std::sqrt(length2);
-          qx *= inverse, qy *= inverse;
+  std::atomic<bool> non_finite{false};
+#pragma omp parallel num_threads(team_size)
+  {
+    const int member = omp_get_thread_num(), team = omp_get_num_threads();
+#pragma omp single
+    barrier.reset(team);  // the runtime may give fewer threads than asked (nested regions)
+    const auto share = [&](int blocks) {  // this member's range of blocks
+      return std::pair<int, int>{member * blocks / team, (member + 1) * blocks / team};
+    };
+    const auto [triangle_begin, triangle_end] = share(triangle_blocks);
+    const auto [vertex_begin, vertex_end] = share(vertex_blocks);
+    long steps = 0;
+    double gap = 1.0;
+    bool steady = false;
+    while (steps < settings.max_steps) {
+      const bool check = steps % primal_dual.check_every == 0;
+      // Dual ascent with projection onto the unit ball; on a check, the TV term of P(phi) too.
+      for (int block = triangle_begin; block < triangle_end; ++block) {
+        double variation = 0.0;
+        for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t) {
+          const DualStep& p = dual_step[t];
+          const double f0 = phi_bar[p.v[0]], f1 = phi_bar[p.v[1]], f2 = phi_bar[p.v[2]];
+          double qx = y[t].x + f0 * p.sx[0] + f1 * p.sx[1] + f2 * p.sx[2];
+          double qy = y[t].y + f0 * p.sy[0] + f1 * p.sy[1] + f2 * p.sy[2];
+          const double length2 = qx * qx + qy * qy;
+          if (length2 > 1.0) {
+            const double inverse = 1.0 / std::sqrt(length2);
+            qx *= inverse, qy *= inverse;
+          }
+          y[t] = {qx, qy};
+          if (check) {
+            const AreaGradients& a = area_gradient[t];
+            const double gx = phi[p.v[0]] * a.ax[0] + phi[p.v[1]] * a.ax[1] + phi[p.v[2]] * a.ax[2];
+            const double gy = phi[p.v[0]] * a.ay[0] + phi[p.v[1]] * a.ay[1] + phi[p.v[2]] * a.ay[2];
+            variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
+          }
         }
-        y[t] = {qx, qy};
-        if (check) {
-          const AreaGradients& a = area_gradient[t];
-          const double gx = phi[p.v[0]] * a.ax[0] + phi[p.v[1]] * a.ax[1] + phi[p.v[2]] * a.ax[2];
-          const double gy = phi[p.v[0]] * a.ay[0] + phi[p.v[1]] * a.ay[1] + phi[p.v[2]] * a.ay[2];
-          variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
+        variation_sum[block] = variation;
+      }
+      barrier.wait();
+      // Per vertex: q = K^T y; on a check, the fidelity and dual terms of the gap at the current phi (kept in
+      // phi_checked); then the primal descent and the prox of tau_i w_i |. - psi0_i| on the box (a shrink toward
+      // psi0, then a clamp).
+      for (int block = vertex_begin; block < vertex_end; ++block) {
+        double fidelity = 0.0, dual_value = 0.0;
+        for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) {
+          double q = 0.0;
+          for (int e = first[i]; e < first[i + 1]; ++e) {
+            const Incidence& at = incidence[e];
+            q += y[at.triangle].x * at.ax + y[at.triangle].y * at.ay;
+          }
+          const double old = phi[i], psi0 = problem.psi0[i];
+          if (check) {
+            const double w = mesh.dual_area[i] * problem.lambda[i];
+            fidelity += w * std::abs(old - psi0);
+            dual_value += dual_term(q, psi0, w, box);
+            phi_checked[i] = old;
+          }
+          const double moved = old - tau[i] * q - psi0;
+          const double residual =
+              moved > shrink[i] ? moved - shrink[i] : (moved < -shrink[i] ? moved + shrink[i] : 0.0);
+          phi[i] = psi0 + std::clamp(residual, -box, box);
+          phi_bar[i] = 2.0 * phi[i] - old;
+        }
+        fidelity_sum[block] = fidelity, dual_sum[block] = dual_value;
+      }
+      barrier.wait();
+      ++steps;
+      if (check) {
+        // Every member sums the blocks in the same order, so all take the same decision.
+        double primal = 0.0, dual_total = 0.0;
+        for (double v : variation_sum) primal += v;
+        for (double v : fidelity_sum) primal += v;
+        for (double v : dual_sum) dual_total += v;
+        barrier.wait();  // the sums are read before the next check overwrites them
+        if (!std::isfinite(primal)) {
+          non_finite = true;
+          break;
+        }
+        gap = relative_gap(primal, dual_total);
+        if (gap <= settings.gap_tol) {
+          steady = true;
+          break;
         }
       }
-      variation_sum[block] = variation;
     }
-    // Per vertex: q = K^T y; on a check, the fidelity and dual terms of the gap at the current phi (kept in
-    // phi_checked); then the primal descent and the prox of tau_i w_i |. - psi0_i| on the box (a shrink toward
-    // psi0, then a clamp).
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (int block = 0; block < vertex_blocks; ++block) {
-      double fidelity = 0.0, dual_value = 0.0;
-      for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) {
-        double q = 0.0;
-        for (int e = first[i]; e < first[i + 1]; ++e) {
-          const Incidence& at = incidence[e];
-          q += y[at.triangle].x * at.ax + y[at.triangle].y * at.ay;
-        }
-        const double old = phi[i], psi0 = problem.psi0[i];
-        if (check) {
-          const double w = mesh.dual_area[i] * problem.lambda[i];
-          fidelity += w * std::abs(old - psi0);
-          dual_value += dual_term(q, psi0, w, box);
-          phi_checked[i] = old;
-        }
-        const double moved = old - tau[i] * q - psi0;
-        const double residual = moved > shrink[i] ? moved - shrink[i] : (moved < -shrink[i] ? moved + shrink[i] : 0.0);
-        phi[i] = psi0 + std::clamp(residual, -box, box);
-        phi_bar[i] = 2.0 * phi[i] - old;
-      }
-      fidelity_sum[block] = fidelity, dual_sum[block] = dual_value;
-    }
-    ++result.steps;
-    if (check) {
-      double primal = 0.0, dual_total = 0.0;
-      for (double v : variation_sum) primal += v;
-      for (double v : fidelity_sum) primal += v;
-      for (double v : dual_sum) dual_total += v;
-      if (!std::isfinite(primal)) throw SolverError("primal-dual solver produced non-finite values");
-      result.gap = relative_gap(primal, dual_total);
-      if (result.gap <= settings.gap_tol) {
-        phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
-        result.steady = true;
-        break;
-      }
-    }
+    if (member == 0) result.steps = steps, result.gap = gap, result.steady = steady;
   }
+  if (non_finite) throw SolverError("primal-dual solver produced non-finite values");
+  if (result.steady) phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
   if (dual) *dual = std::move(y);
   result.energy = energy(mesh, phi, problem.psi0, problem.lambda).total();
   result.seconds = seconds_since(start);

@@ -157,9 +157,10 @@ CommandLine parse_command_line(int argc, char** argv) {
   app.add_option("--simplify", simplify, "reduce contour vertices, at most PX pixels off, keeping the geometry valid");
   app.add_option("--jobs", jobs, "parallel files (folder mode) or threads (one file); 0 = all cores")
       ->capture_default_str();
-  int threads = curvesmooth::Options{}.threads;
+  int threads = 0;
   app.add_option("--threads", threads,
-                 "threads of the level-set solver per file; 0 = all cores; the results are the same bits for every N")
+                 "threads of the level-set solver per file; 0 = automatic: all cores for one file, the cores left "
+                 "to each file in folder mode; the results are the same bits for every N")
       ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
   bool progress = false;
@@ -270,6 +271,7 @@ CommandLine parse_command_line(int argc, char** argv) {
       print_warning("--threads " + std::to_string(threads) + ": this machine has " + std::to_string(cores) +
                     " cores; using " + std::to_string(cores));
     settings.options.threads = threads > 0 ? std::min(threads, cores) : cores;
+    settings.threads_given = threads > 0;
     settings.folder_contour_format = curvesmooth::contour_format_for("." + contours_format);
     try {
       curvesmooth::validate(settings.options);

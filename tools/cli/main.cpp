@@ -41,6 +41,8 @@ int run(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const int workers = std::min<int>(settings.jobs, static_cast<int>(jobs.size()));
   const int threads_per_file = std::max(1, cores / workers);
+  Settings file_settings = settings;
+  if (!settings.threads_given) file_settings.options.threads = threads_per_file;
   if (workers > 1) cv::setNumThreads(1);
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
@@ -48,7 +50,7 @@ int run(int argc, char** argv) {
   const auto work = [&] {
     omp_set_num_threads(threads_per_file);
     for (std::size_t k = next++; k < jobs.size(); k = next++) {
-      outcomes[k] = run_job(jobs[k], settings);
+      outcomes[k] = run_job(jobs[k], file_settings);
       const std::size_t finished = ++done;
       const std::string counter = "[" + std::to_string(finished) + "/" + std::to_string(jobs.size()) + "] ";
       if (outcomes[k].status != kOk)
