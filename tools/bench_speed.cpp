@@ -9,7 +9,8 @@
 //   bbbc039     samples/bbbc039_crop.png (U2OS nuclei, 232 px) tiled to 2048 px; no truth.
 //   labels      a 1000 x 1000 16-bit label image of 2500 touching, Voronoi-ish cells; no truth.
 // Methods, all at the default smoothing radius R = Options{}.radius_px:
-//   ours             smooth() (smooth_labels() for labels) with default options
+//   ours             smooth() (smooth_labels() for labels) with default options (one solver thread)
+//   ours, all cores  the same with Options::threads = 0; its note says whether it wrote the same bytes
 //   blur+threshold   Gaussian blur, sigma = R, threshold at 1/2 (baselines::blur_threshold)
 //   median           median filter, window 2 R + 1 (baselines::median_filter)
 //   grid TV-L1       the same TV-L1 model, lambda_px = 2 / R, on the pixel grid by Chambolle-Pock to the
@@ -52,6 +53,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -175,7 +177,7 @@ cv::Mat make_label_image() {
 // Cases, methods and what a child reports
 
 enum class Input { Scene, Bbbc039, Labels };
-enum class Method { Ours, BlurThreshold, Median, GridTvL1 };
+enum class Method { Ours, OursAllCores, BlurThreshold, Median, GridTvL1 };
 
 struct Case {
   std::string name;
@@ -187,6 +189,7 @@ struct Case {
 const char* method_name(Method method) {
   switch (method) {
     case Method::Ours: return "ours";
+    case Method::OursAllCores: return "ours, all cores";
     case Method::BlurThreshold: return "blur+threshold";
     case Method::Median: return "median";
     case Method::GridTvL1: return "grid TV-L1";
@@ -263,6 +266,11 @@ double mean_distance_px(const cv::Mat& mask, const std::vector<Polyline>& truth)
 }
 
 // One row: the pipeline `runs` times (median seconds), the peak memory, then the score against the truth.
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 Figures run_row(const Case& c, Method method, const std::string& folder, long grid_cap) {
   Figures figures;
   const bool labels = c.input == Input::Labels;
@@ -285,14 +293,20 @@ Figures run_row(const Case& c, Method method, const std::string& folder, long gr
   auto blur = [](const cv::Mat& mask) { return baselines::blur_threshold(mask, kRadiusPx); };
   auto median_of = [window](const cv::Mat& mask) { return baselines::median_filter(mask, window); };
 
+  // Ours with one solver thread (Options' default) and with all cores; the second must write the same bytes.
+  const bool ours = method == Method::Ours || method == Method::OursAllCores;
+  Options options;
+  options.threads = method == Method::OursAllCores ? 0 : 1;
   std::vector<double> seconds;
   cv::Mat result_mask;
   for (int run = 0; run < max_runs; ++run) {
-    if (method == Method::Ours && !seconds.empty() && seconds.front() > kOneRunSeconds) break;
+    if (ours && !seconds.empty() && seconds.front() > kOneRunSeconds) break;
     const auto start = std::chrono::steady_clock::now();
     const cv::Mat input = read_input(c);
-    if (method == Method::Ours && labels) {
-      const LabelResult r = smooth_labels(input, LabelOptions{});
+    if (ours && labels) {
+      LabelOptions label_options;
+      label_options.smoothing = options;
+      const LabelResult r = smooth_labels(input, label_options);
       write_mask(out + ".png", r.labels);
       write_text(out + ".geojson", label_contours_to_geojson(r));
       long vertices = 0;
@@ -301,8 +315,8 @@ Figures run_row(const Case& c, Method method, const std::string& folder, long gr
       figures.vertices = vertices;
       std::snprintf(figures.note, sizeof figures.note, "%zu labels in, %d out; OpenMP over labels",
                     r.per_label.size(), survivors);
-    } else if (method == Method::Ours) {
-      const Result r = smooth(input);
+    } else if (ours) {
+      const Result r = smooth(input, options);
       write_mask(out + ".png", r.mask);
       write_text(out + ".geojson", contours_to_geojson(r.contours));
       figures.vertices = r.report.vertices;
@@ -325,6 +339,15 @@ Figures run_row(const Case& c, Method method, const std::string& folder, long gr
   if (method == Method::GridTvL1)
     std::snprintf(figures.note, sizeof figures.note, "%s%ld steps, gap %.1e%s", labels ? "at most " : "", grid_steps,
                   grid_gap, grid_capped ? " (step cap)" : "");
+  if (method == Method::OursAllCores) {
+    const std::string one_thread = folder + "/" + c.name + "-" + std::to_string(static_cast<int>(Method::Ours));
+    const std::string verdict = !std::filesystem::exists(one_thread + ".png") ? "; the 1-thread row did not run"
+                                : read_bytes(one_thread + ".png") == read_bytes(out + ".png") &&
+                                        read_bytes(one_thread + ".geojson") == read_bytes(out + ".geojson")
+                                    ? "; same bytes as 1 thread"
+                                    : "; NOT the bytes of 1 thread";
+    std::strncat(figures.note, verdict.c_str(), sizeof figures.note - std::strlen(figures.note) - 1);
+  }
   if (c.input == Input::Scene) figures.mean_px = mean_distance_px(result_mask, make_scene(c.size).clean_px);
   figures.ok = true;
   return figures;
@@ -419,7 +442,7 @@ int main(int argc, char** argv) {
     cases.push_back({"scene-" + std::to_string(size), Input::Scene, size, folder + "/scene-" + std::to_string(size) + ".png"});
   cases.push_back({"bbbc039-" + std::to_string(kBbbcSide), Input::Bbbc039, kBbbcSide, folder + "/bbbc039.png"});
   cases.push_back({"labels-" + std::to_string(kLabelSide), Input::Labels, kLabelSide, folder + "/labels.png"});
-  const Method methods[] = {Method::Ours, Method::BlurThreshold, Method::Median, Method::GridTvL1};
+  const Method methods[] = {Method::Ours, Method::OursAllCores, Method::BlurThreshold, Method::Median, Method::GridTvL1};
   auto selected = [&](const Case& c, Method m) {
     return (c.name + " " + method_name(m)).find(only) != std::string::npos;
   };
