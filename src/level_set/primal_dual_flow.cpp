@@ -82,17 +82,13 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 
   // Per triangle, for the dual step: vertices and the hat gradients pre-scaled by sigma_T |T| (64 bytes, what
-  // every step reads); apart, |T| grad(hat_k)_T, read only on a check (the TV term of the gap), so that the
-  // memory-bound step does not stream it.
+  // every step reads). |T| grad(hat_k)_T, read only on a check (the TV term of the gap), is formed from the mesh
+  // when needed: the same products, so the same bits, and no 48 bytes a triangle held through the solve.
   struct DualStep {
     int v[3];
     double sx[3], sy[3];  // sigma_T |T| grad(hat_k)_T
   };
-  struct AreaGradients {
-    double ax[3], ay[3];  // |T| grad(hat_k)_T
-  };
   std::vector<DualStep> dual_step(triangles);
-  std::vector<AreaGradients> area_gradient(triangles);
   std::vector<Vec2> y(triangles);
   // Per vertex: tau_i, the shrink tau_i w_i, and the over-relaxed phi_bar = 2 phi_new - phi_old.
   std::vector<double> tau(n, 0.0), shrink(n), phi_bar(n), phi_checked(n);
@@ -105,7 +101,6 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     for (int k = 0; k < 3; ++k) {
       p.v[k] = mesh.triangle[t][k];
       p.sx[k] = sigma_area * grad[k].x, p.sy[k] = sigma_area * grad[k].y;
-      area_gradient[t].ax[k] = mesh.area[t] * grad[k].x, area_gradient[t].ay[k] = mesh.area[t] * grad[k].y;
       tau[p.v[k]] += mesh.area[t] * norm(grad[k]);
     }
     // Warm start: the given dual, else the regularized normal of the initial phi, whose divergence is the
@@ -135,7 +130,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   {
     std::vector<int> next(first.begin(), first.end() - 1);
     for (int t = 0; t < triangles; ++t)
-      for (int k = 0; k < 3; ++k) incidence[next[dual_step[t].v[k]]++] = {t, area_gradient[t].ax[k], area_gradient[t].ay[k]};
+      for (int k = 0; k < 3; ++k) {
+        const Vec2 g = mesh.grad_hat[t][k];
+        incidence[next[dual_step[t].v[k]]++] = {t, mesh.area[t] * g.x, mesh.area[t] * g.y};
+      }
   }
   // The gap's sums, by fixed blocks summed in block order: the same bits for every thread count.
   const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
@@ -180,9 +178,12 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
           }
           y[t] = {qx, qy};
           if (check) {
-            const AreaGradients& a = area_gradient[t];
-            const double gx = phi[p.v[0]] * a.ax[0] + phi[p.v[1]] * a.ax[1] + phi[p.v[2]] * a.ax[2];
-            const double gy = phi[p.v[0]] * a.ay[0] + phi[p.v[1]] * a.ay[1] + phi[p.v[2]] * a.ay[2];
+            const HatGradients& g = mesh.grad_hat[t];
+            const double area = mesh.area[t];
+            const double ax[3] = {area * g[0].x, area * g[1].x, area * g[2].x};  // |T| grad(hat_k)_T
+            const double ay[3] = {area * g[0].y, area * g[1].y, area * g[2].y};
+            const double gx = phi[p.v[0]] * ax[0] + phi[p.v[1]] * ax[1] + phi[p.v[2]] * ax[2];
+            const double gy = phi[p.v[0]] * ay[0] + phi[p.v[1]] * ay[1] + phi[p.v[2]] * ay[2];
             variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
           }
         }

@@ -24,9 +24,14 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
   const int n = mesh.vertex_count();
   const double step_time = 0.5 * sigma * sigma / steps;
 
-  // M + (t / steps) K_w, assembled per triangle.
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(9 * mesh.triangle.size() + n);
+  // M + (t / steps) K_w, assembled per triangle straight into its lower triangle (all that CG and LDLT read, with
+  // Eigen::Lower). A list of triplets, 9 x 16 bytes per triangle, was the peak memory of the whole run
+  // (BENCHMARKS.md, "Memory"). Column j holds at most one entry per neighbour of vertex j, and its diagonal.
+  Eigen::VectorXi column_size = Eigen::VectorXi::Ones(n);
+  for (const TriangleVertices& v : mesh.triangle)
+    for (int k = 0; k < 3; ++k) column_size[v[k]] += 2;  // a bound: each triangle at j brings two neighbours
+  Eigen::SparseMatrix<double> matrix(n, n);
+  matrix.reserve(column_size);
   for (int tri = 0; tri < mesh.triangle_count(); ++tri) {
     const TriangleVertices& v = mesh.triangle[tri];
     const HatGradients& g = mesh.grad_hat[tri];
@@ -36,17 +41,17 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
     const double scale = step_time * w * mesh.area[tri];
     if (scale == 0.0) continue;
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) entries.emplace_back(v[a], v[b], scale * dot(g[a], g[b]));
+      for (int b = 0; b < 3; ++b)
+        if (v[a] >= v[b]) matrix.coeffRef(v[a], v[b]) += scale * dot(g[a], g[b]);
   }
   Eigen::VectorXd u(n), mass(n);
   for (int i = 0; i < n; ++i) {
-    entries.emplace_back(i, i, mesh.dual_area[i]);
+    matrix.coeffRef(i, i) += mesh.dual_area[i];  // after the stiffness, in the order the triplets summed
     mass[i] = mesh.dual_area[i];
     u[i] = signed_distance_at(phi[i], d[i]);
     u[i] = std::clamp(u[i], -truncate, truncate);
   }
-  Eigen::SparseMatrix<double> matrix(n, n);
-  matrix.setFromTriplets(entries.begin(), entries.end());
+  matrix.makeCompressed();
 
   // CG with the previous step as the guess (Lower: reads one triangle, runs without OpenMP threads);
   // a sparse Cholesky factorization when CG does not converge. A relative residual of 1e-7 leaves errors
