@@ -18,7 +18,9 @@ namespace curvesmooth {
 
 namespace {
 
-constexpr int kSumBlock = 4096;  // elements per partial sum of the gap (fixed, so sums do not depend on threads)
+// Elements per partial sum of the gap, fixed so that the sums do not depend on the threads; also the unit a thread
+// takes, so small enough to share a mesh of some 10000 triangles evenly (4096 left 2 threads 10 to 17 % slower).
+constexpr int kSumBlock = 1024;
 
 // The box half-width B: box_factor times the continuum bound 2 / lambda_min on |phi* - psi0|.
 double box_half_width(const std::vector<double>& lambda, double box_factor) {
