@@ -265,12 +265,13 @@ double mean_distance_px(const cv::Mat& mask, const std::vector<Polyline>& truth)
   return baselines::curve_distance(mask_boundary(mask), truth, 0.25).mean;
 }
 
-// One row: the pipeline `runs` times (median seconds), the peak memory, then the score against the truth.
+// A file's bytes, to compare two rows' outputs.
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// One row: the pipeline `runs` times (median seconds), the peak memory, then the score against the truth.
 Figures run_row(const Case& c, Method method, const std::string& folder, long grid_cap) {
   Figures figures;
   const bool labels = c.input == Input::Labels;

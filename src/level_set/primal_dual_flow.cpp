@@ -145,8 +145,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   // the half-steps: libgomp's joins spin long before they sleep, which made 2 threads slower than 1 on a loaded
   // machine. A thread without a whole block of triangles would only wait, so the team is at most the block count.
   const int team_size = std::max(1, std::min(threads, triangle_blocks));
-  SpinThenSleepBarrier barrier;
-  barrier.reset(team_size);
+  SpinThenSleepBarrier barrier;  // sized inside the region, to the team the runtime gives
   FlowResult result;
   result.gap = 1.0;
   std::atomic<bool> non_finite{false};
