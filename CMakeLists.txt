@@ -39,10 +39,13 @@ add_library(curvesmooth
   src/solve/adaptive_loop.cpp
   src/solve/uniform_solve.cpp
   src/solve/solve_level_set.cpp
+  src/solve/lambda_field.cpp
   src/model/polish_solution.cpp
   src/model/model.cpp
+  src/model/model_data.cpp
   src/front/data_mask.cpp
   src/front/foreground.cpp
+  src/front/thin_parts.cpp
   src/front/mask_boundary.cpp
   src/render/diagonal_contacts.cpp
   src/render/rasterize_mesh.cpp

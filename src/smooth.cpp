@@ -1,10 +1,12 @@
 #include <curvesmooth/errors.hpp>
+#include <curvesmooth/render.hpp>
 #include <curvesmooth/smooth.hpp>
 
 #include "front/data_mask.hpp"
 #include "front/foreground.hpp"
 #include "front/mask_boundary.hpp"
 #include "model/model.hpp"
+#include "model/model_data.hpp"
 #include "output/finished_result.hpp"
 #include "pixel_budget.hpp"
 #include "seconds_since.hpp"
@@ -34,11 +36,12 @@ Result trivial_result(const cv::Mat& binary, double lambda, bool full) {
 }
 
 Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int height, double lambda,
-                         const Options& options) {
+                         const Options& options, const ModelData& data) {
   const auto start = std::chrono::steady_clock::now();
   const double pixel = 1.0 / std::max(width, height);
   LevelSetSolution solution =
-      run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options);
+      run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options, data.floor);
+  solution.report.thin_parts = data.thin_parts;
   Result result = finished_result(solution, width, height, pixel, lambda);
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
@@ -87,11 +90,12 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   if (flip) binary = binary.t();
   // The radius as 2 max(w, h) / lambda: the bits data_sigma_applied's clamp at radius / 4 was measured with.
   const double data_sigma = data_sigma_applied(options, 2.0 * std::max(binary.cols, binary.rows) / lambda);
-  binary = data_mask(binary, data_sigma);
-  const int foreground = cv::countNonZero(binary);
-  Result result = foreground == 0                          ? trivial_result(binary, lambda, false)
-                  : foreground == binary.cols * binary.rows ? trivial_result(binary, lambda, true)
-                                                           : smooth_normalized(mask_boundary(binary), binary.cols, binary.rows, lambda, options);
+  const ModelData data = model_data(binary, data_sigma, lambda, 1.0 / std::max(binary.cols, binary.rows), options);
+  const int foreground = cv::countNonZero(data.mask);
+  Result result = foreground == 0 ? trivial_result(data.mask, lambda, false)
+                  : foreground == data.mask.cols * data.mask.rows
+                      ? trivial_result(data.mask, lambda, true)
+                      : smooth_normalized(mask_boundary(data.mask), data.mask.cols, data.mask.rows, lambda, options, data);
   result.report.data_sigma_px = data_sigma;
   return flip ? transposed(std::move(result)) : result;
 }
@@ -113,7 +117,12 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
     cv::Mat empty(height, width, CV_8UC1, cv::Scalar(0));
     return trivial_result(empty, lambda, false);
   }
-  return smooth_normalized(curves, width, height, lambda, options);
+  // Thin parts are read from the curves' raster; the curves themselves are the data, as given.
+  std::vector<Contour> outline;
+  for (const Ring& ring : rings) outline.push_back(Contour{ring, false, -1});
+  const ModelData data = model_data(rasterize(outline, cv::Size(width, height)), 0.0, lambda,
+                                    1.0 / std::max(width, height), options);
+  return smooth_normalized(curves, width, height, lambda, options, data);
 }
 
 }  // namespace curvesmooth

@@ -43,6 +43,9 @@ struct Options {
                                // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
                                // (docs/SPEC.md); 0 = the raw mask. Masks only: smooth_contours()
                                // takes its curves as they are
+  bool keep_thin = true;       // Model::Polished: parts narrower than the radius but at least 4 widths long (bands,
+                               // tentacles, twigs, cracks) are kept, by a lambda that fits their width
+                               // (docs/SPEC.md section 2, "Thin parts"); specks of the same width still go
 
   // --- limits ---
   long long max_pixels = 256LL << 20;  // pixel budget: smooth(), smooth_contours() and smooth_labels() refuse an

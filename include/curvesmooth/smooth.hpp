@@ -45,6 +45,7 @@ struct SmoothReport {
   int polish_guard_points = 0;  // where the polish was held off: curve samples (every 0.5 px) at sharp turns,
                                 // or with corners the detected corners
   double polish_seconds = 0.0;  // time of the polish (corner detection and heat flow)
+  int thin_parts = 0;           // parts of the data narrower than the radius kept for being long (keep_thin)
   double data_sigma_px = 0.0;   // Gaussian scale at which the data mask was compared, pixels (0: the raw mask)
 };
 

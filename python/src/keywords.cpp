@@ -73,6 +73,7 @@ const std::vector<std::pair<const char*, Setter>>& smoothing_keywords() {
        }},
       {"polish", [](Options& o, const py::handle& v) { o.polish_px = as_number(v, "polish"); }},
       {"data_sigma", [](Options& o, const py::handle& v) { o.data_sigma_px = as_number(v, "data_sigma"); }},
+      {"keep_thin", [](Options& o, const py::handle& v) { o.keep_thin = as_bool(v, "keep_thin"); }},
       {"mesh",
        [](Options& o, const py::handle& v) {
          o.mesh = as_choice<MeshMode>(v, "mesh", {{"adaptive", MeshMode::Adaptive}, {"uniform", MeshMode::Uniform}});
@@ -121,6 +122,7 @@ std::string smoothing_keywords_doc() {
          "    model='" + (d.model == Model::Polished ? "polished" : "paper") + "'  'polished' (TV-L1, then the polish) or 'paper' (TV-L1 alone)\n"
          "    polish=" + number(d.polish_px) + "  the polish's Gaussian scale in pixels (0 = none)\n"
          "    data_sigma=" + number(d.data_sigma_px) + "  the fit is to the mask seen at this Gaussian scale in pixels (0 = the raw mask)\n"
+         "    keep_thin=" + (d.keep_thin ? "True" : "False") + "  keep parts narrower than the radius that are at least 4 widths long\n"
          "    mesh='" + (d.mesh == MeshMode::Adaptive ? "adaptive" : "uniform") + "'  'adaptive' or 'uniform'\n"
          "    h=" + number(d.h) + ", h0=" + number(d.h0) + "  uniform mesh size (0 = one pixel); the adaptive loop's first size (normalized)\n"
          "    min_size=" + number(d.min_size_px) + "  the adaptive mesh's smallest edge near the curve, pixels\n"

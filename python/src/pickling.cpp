@@ -40,7 +40,7 @@ py::tuple report_state(const SmoothReport& r) {
   py::list cycles;
   for (const CycleStats& c : r.cycles) cycles.append(cycle_state(c));
   return py::make_tuple(static_cast<int>(r.stop), r.lambda, r.energy, r.seconds, r.vertices, cycles, r.polish_px,
-                        r.polish_guard_points, r.polish_seconds, r.data_sigma_px, r.vertex_budget);
+                        r.polish_guard_points, r.polish_seconds, r.data_sigma_px, r.vertex_budget, r.thin_parts);
 }
 
 SmoothReport report_from_state(const py::tuple& s) {
@@ -56,6 +56,7 @@ SmoothReport report_from_state(const py::tuple& s) {
   r.polish_seconds = s[8].cast<double>();
   r.data_sigma_px = s[9].cast<double>();
   r.vertex_budget = s[10].cast<long>();
+  r.thin_parts = s[11].cast<int>();
   return r;
 }
 

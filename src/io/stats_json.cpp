@@ -45,6 +45,7 @@ std::string stats_to_json(const Result& result) {
       {"polish_guard_points", report.polish_guard_points},
       {"polish_seconds", report.polish_seconds},
       {"data_sigma_px", report.data_sigma_px},
+      {"thin_parts", report.thin_parts},
       {"cycles", std::move(cycles)},
   };
   return document.dump(2) + "\n";

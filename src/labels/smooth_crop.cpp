@@ -4,6 +4,7 @@
 #include "front/data_mask.hpp"
 #include "front/mask_boundary.hpp"
 #include "model/model.hpp"
+#include "model/model_data.hpp"
 #include "render/sample_phi.hpp"
 #include "seconds_since.hpp"
 
@@ -19,7 +20,8 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
   crop.report.lambda = lambda;
   const double data_sigma = data_sigma_applied(options, critical_radius_px(lambda, pixel));
   crop.report.data_sigma_px = data_sigma;
-  const cv::Mat binary = data_mask(label_mask, data_sigma);
+  const ModelData data = model_data(label_mask, data_sigma, lambda, pixel, options);
+  const cv::Mat& binary = data.mask;
   const int inside = cv::countNonZero(binary);
   if (inside == 0 || inside == binary.rows * binary.cols) {
     const double infinity = std::numeric_limits<double>::infinity();
@@ -31,11 +33,12 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
   Options crop_options = options;
   crop_options.h0 = std::min(options.h0, 0.25 * pixel * std::max(binary.cols, binary.rows));
   LevelSetSolution solution =
-      run_model(curves, binary.cols * pixel, binary.rows * pixel, pixel, lambda, crop_options);
+      run_model(curves, binary.cols * pixel, binary.rows * pixel, pixel, lambda, crop_options, data.floor);
   crop.phi = sample_phi(solution.mesh, solution.phi, binary.cols, binary.rows, pixel);
   crop.report = std::move(solution.report);
   crop.report.lambda = lambda;
   crop.report.data_sigma_px = data_sigma;
+  crop.report.thin_parts = data.thin_parts;
   crop.report.seconds = seconds_since(start);
   return crop;
 }

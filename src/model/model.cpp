@@ -5,8 +5,8 @@
 namespace curvesmooth {
 
 LevelSetSolution run_model(const std::vector<Polyline>& curves, double width, double height, double pixel, double lambda,
-                           const Options& options) {
-  LevelSetSolution solution = solve_level_set(curves, width, height, pixel, lambda, options);
+                           const Options& options, const LambdaMap& floor) {
+  LevelSetSolution solution = solve_level_set(curves, width, height, pixel, lambda, options, floor);
   if (options.model == Model::Polished && options.polish_px > 0.0)
     polish_solution(solution, width, height, pixel, lambda, options);
   return solution;

@@ -6,6 +6,7 @@
 #include "model/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "seconds_since.hpp"
+#include "solve/lambda_field.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -25,7 +26,7 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
   const int cleared = clear_subcritical_regions(solution.mesh, rings, solution.phi, width, height,
                                                 [&](const Polyline& ring) {
-                                                  return 2.0 / ring_lambda(ring, solution.corners, lambda, pixel);
+                                                  return 2.0 / largest_ring_lambda(ring, solution.corners, lambda, pixel, solution.lambda_floor);
                                                 });
   if (cleared > 0) rings = zero_contour(solution.mesh, solution.phi);
   // Where the polish holds off. With corner keeping, at the corners the corner field made sharp (the
@@ -40,8 +41,15 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   // it also leaves the largest steps of a staircase side in place (measured: a triangle's sides go from
   // 0.96 to 1.01 px off straight, over the issue-6 bar).
   const double truncate = options.corners ? std::numeric_limits<double>::infinity() : kPolishTruncate * sigma;
-  polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma,
-                   distance_guard(solution.mesh.point, guarded, guard_radius), truncate);
+  std::vector<double> diffusivity = distance_guard(solution.mesh.point, guarded, guard_radius);
+  // On a kept thin part the polish's scale follows the local radius as it follows the base one elsewhere:
+  // the diffusivity (time) goes down by (lambda / floor)^2 (docs/SPEC.md, "Thin parts").
+  if (!solution.lambda_floor.empty())
+    for (std::size_t i = 0; i < diffusivity.size(); ++i) {
+      const double floor = solution.lambda_floor.at(solution.mesh.point[i].x, solution.mesh.point[i].y);
+      if (floor > lambda) diffusivity[i] *= (lambda / floor) * (lambda / floor);
+    }
+  polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma, diffusivity, truncate);
   // The heat flow's k t shrinkage, undone ring by ring where the flow ran (BENCHMARKS.md, "Ring areas").
   keep_ring_areas(solution.mesh, solution.phi, rings, width, height, sigma, kPolishMaxShift * sigma, guarded,
                   guard_radius);

@@ -9,6 +9,7 @@
 #include "model/polish.hpp"
 #include "render/diagonal_contacts.hpp"
 #include "render/rasterize_mesh.hpp"
+#include "solve/lambda_field.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -27,7 +28,8 @@ Result finished_result(const LevelSetSolution& solution, int width, int height, 
   const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
   const double floor_px = std::min(1.0, critical_radius_px(lambda, pixel));
   drop_subcritical_rings(result.contours, result.mask, [&](const Ring& ring_px) {
-    const double radius_px = critical_radius_px(ring_lambda(to_polyline(ring_px, pixel), solution.corners, lambda, pixel), pixel);
+    const double radius_px = critical_radius_px(
+        largest_ring_lambda(to_polyline(ring_px, pixel), solution.corners, lambda, pixel, solution.lambda_floor), pixel);
     return std::max(floor_px, radius_px - polish_shift_px);
   });
   // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.

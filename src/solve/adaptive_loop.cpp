@@ -5,6 +5,7 @@
 #include "mesh/refine.hpp"
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
+#include "solve/lambda_field.hpp"
 #include "solve/solve_cycle.hpp"
 #include "seconds_since.hpp"
 
@@ -115,7 +116,7 @@ double automatic_vertex_budget(double boundary_length, double width, double heig
 }  // namespace
 
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
-                                const Options& options) {
+                                const Options& options, const LambdaMap& floor) {
   auto clock = std::chrono::steady_clock::now();
   const double min_size = options.min_size_px * pixel;
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
@@ -126,6 +127,7 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
           ? static_cast<double>(options.max_vertices)
           : automatic_vertex_budget(psi.length(), width, height, pixel, min_size, options.band_factor);
   LevelSetSolution solution;
+  solution.lambda_floor = floor;
   solution.report.vertex_budget = static_cast<long>(max_vertices);
   AdaptiveMesh mesh(psi, width, height, h0, solution);
   bool over_budget = false;
@@ -166,10 +168,8 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   };
   auto phase_end = [&] { return phase_start + (corners.empty() ? options.max_cycles : kCornerCycles); };
   for (int cycle = 0; cycle < phase_end(); ++cycle) {
-    const std::vector<double> lambda_field =
-        corners.empty() ? std::vector<double>(solution.mesh.vertex_count(), lambda)
-                        : corner_lambda(solution.mesh.point, corners, lambda, pixel);  // issue 6
-    CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options, &mesh.dual);
+    const std::vector<double> field = lambda_field(solution.mesh.point, corners, lambda, pixel, floor);  // issues 6, 14
+    CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, field, solution.phi, options, &mesh.dual);
     stats.remesh_seconds = remesh_seconds;
     report.cycles.push_back(stats);
 

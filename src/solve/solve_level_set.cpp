@@ -5,10 +5,10 @@
 namespace curvesmooth {
 
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
-                                 double lambda, const Options& options) {
+                                 double lambda, const Options& options, const LambdaMap& floor) {
   const SignedDistance psi(curves);
-  if (options.mesh == MeshMode::Adaptive) return solve_adaptive(psi, width, height, pixel, lambda, options);
-  LevelSetSolution solution = solve_uniform(psi, width, height, options.h > 0 ? options.h : pixel, lambda, options);
+  if (options.mesh == MeshMode::Adaptive) return solve_adaptive(psi, width, height, pixel, lambda, options, floor);
+  LevelSetSolution solution = solve_uniform(psi, width, height, options.h > 0 ? options.h : pixel, lambda, options, floor);
   if (options.corners) solve_again_with_corners(solution, pixel, lambda, options);
   return solution;
 }

@@ -1,5 +1,6 @@
 #include "level_set/energy.hpp"
 #include "level_set/flow.hpp"
+#include "solve/lambda_field.hpp"
 #include "solve/solve_cycle.hpp"
 #include "mesh/triangulation.hpp"
 #include "seconds_since.hpp"
@@ -43,15 +44,16 @@ CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, 
 }
 
 LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double height, double h, double lambda,
-                               const Options& options) {
+                               const Options& options, const LambdaMap& floor) {
   const auto start = std::chrono::steady_clock::now();
   LevelSetSolution solution;
   solution.mesh = uniform_flat_mesh(width, height, h);
   solution.psi0 = psi.evaluate(solution.mesh.point);
   const double remesh = seconds_since(start);
   solution.phi = solution.psi0;
-  const std::vector<double> lambda_field(solution.mesh.vertex_count(), lambda);
-  CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, lambda_field, solution.phi, options);
+  solution.lambda_floor = floor;
+  const std::vector<double> field = lambda_field(solution.mesh.point, {}, lambda, 0.0, floor);  // no corners: no pixel
+  CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, field, solution.phi, options);
   stats.remesh_seconds = remesh;
   solution.report.cycles.push_back(stats);
   solution.report.stop = StopReason::UniformMesh;

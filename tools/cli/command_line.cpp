@@ -151,6 +151,10 @@ CommandLine parse_command_line(int argc, char** argv) {
       "--data-sigma", data_sigma, "polished model: the fit is to the input mask seen at this Gaussian scale (px), "
       "so pixel-sized gaps, spurs and steps stop counting as boundary; at most a quarter of the radius; 0 = the raw mask");
   data_sigma_option->capture_default_str();
+  bool no_keep_thin = false;
+  app.add_flag("--no-keep-thin", no_keep_thin,
+               "polished model: let TV-L1 remove thin parts too (by default a part narrower than the radius but "
+               "at least 4 widths long, such as a tentacle, a twig or a crack, is kept; specks still go)");
   app.add_option("--scheme", scheme, "fast (primal-dual) or paper (the paper's explicit scheme, slow)")
       ->check(CLI::IsMember({"paper", "fast"}))
       ->capture_default_str();
@@ -246,6 +250,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     options.model = model == "paper" ? curvesmooth::Model::Paper : curvesmooth::Model::Polished;
     options.polish_px = polish;
     options.data_sigma_px = data_sigma;
+    options.keep_thin = !no_keep_thin;
     options.mesh = mesh == "uniform" ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
     options.scheme = scheme == "paper" ? curvesmooth::Scheme::Paper : curvesmooth::Scheme::Fast;
     if (app.count("--h") > 0) {

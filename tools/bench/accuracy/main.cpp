@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-ours-sweep", no_ours_sweep, "drop ours' radius sweep");
   app.add_flag("--only-default", only_default, "ours at the default only (no sweep, no paper model)");
   app.add_flag("--no-potrace", no_potrace, "leave potrace out");
+  bool without_thin = false;
+  app.add_flag("--without-thin", without_thin, "an extra row of ours with keep_thin off (thin parts not kept)");
   CLI11_PARSE(app, argc, argv);
   levels.clear();
   for (double factor : level_factors) levels.push_back({factor});
@@ -223,6 +225,11 @@ int main(int argc, char** argv) {
     Options o = defaults;
     o.data_sigma_px = sigma;
     runs.push_back(run_ours(setting_text("ours, data sigma %g px", sigma), setting_text("data sigma %g px", sigma), o));
+  }
+  if (without_thin) {
+    Options o = defaults;
+    o.keep_thin = false;
+    runs.push_back(run_ours("ours, without thin parts", default_text, o));
   }
   if (with_paper) {
     Options paper = defaults;

@@ -1,0 +1,125 @@
+#include "front/thin_parts.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace curvesmooth {
+
+namespace {
+
+// One component of what the opening removed, in its bounding box.
+struct Piece {
+  cv::Rect box;
+  int label = 0;
+  int area = 0;
+};
+
+// Geodesic distances (8-neighbour steps of 1 and sqrt 2) inside the piece from one pixel (box coordinates);
+// returns the farthest pixel and its distance.
+std::pair<int, double> farthest_from(const cv::Mat& labels, const Piece& piece, int start, std::vector<double>& distance) {
+  const int w = piece.box.width, h = piece.box.height;
+  std::fill(distance.begin(), distance.end(), std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  distance[start] = 0.0;
+  queue.push({0.0, start});
+  int farthest = start;
+  while (!queue.empty()) {
+    const auto [d, index] = queue.top();
+    queue.pop();
+    if (d > distance[index]) continue;
+    if (d > distance[farthest]) farthest = index;
+    const int x = index % w, y = index / w;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        if (labels.at<int>(piece.box.y + ny, piece.box.x + nx) != piece.label) continue;
+        const double next = d + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
+        const int neighbour = ny * w + nx;
+        if (next < distance[neighbour]) distance[neighbour] = next, queue.push({next, neighbour});
+      }
+  }
+  return {farthest, distance[farthest]};
+}
+
+// Two sweeps: the farthest pixel from any pixel is an end of a long path, and the farthest from it is the
+// other end (exact on a band or a tree of bands, a lower bound in general).
+double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
+  std::vector<double> distance(static_cast<std::size_t>(piece.box.area()));
+  int start = 0;
+  while (labels.at<int>(piece.box.y + start / piece.box.width, piece.box.x + start % piece.box.width) != piece.label)
+    ++start;
+  const int end = farthest_from(labels, piece, start, distance).first;
+  return farthest_from(labels, piece, end, distance).second;
+}
+
+// The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px and
+// returns how many there were.
+int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px) {
+  // Opening by a disk of diameter R removes every part narrower than R, which is what TV-L1 at radius R removes
+  // from a band (docs/SPEC.md section 2); an odd kernel at least 3 px wide.
+  const int diameter = std::max(3, 2 * static_cast<int>(std::floor(radius_px / 2.0)) + 1);
+  const cv::Mat disk = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(diameter, diameter));
+  cv::Mat opened, removed;
+  cv::morphologyEx(inside, opened, cv::MORPH_OPEN, disk);
+  cv::subtract(inside, opened, removed);
+  cv::Mat touching_opened;  // pixels next to what the opening kept (8-neighbours)
+  cv::dilate(opened, touching_opened, cv::Mat());
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(removed, labels, stats, centroids, 8, CV_32S);
+  cv::Mat to_other_side;  // distance of each inside pixel to the nearest outside pixel, in pixels
+  cv::distanceTransform(inside, to_other_side, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const double min_length = settings.min_length_radii * radius_px;
+  int thin = 0;
+  for (int label = 1; label < count; ++label) {
+    Piece piece{{stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                 stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT)},
+                label, stats.at<int>(label, cv::CC_STAT_AREA)};
+    // A path through the piece is at most area * sqrt(2) long: the cheap test first.
+    if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
+    const cv::Mat part = labels(piece.box) == label;
+    double widest = 0.0;
+    cv::minMaxLoc(to_other_side(piece.box), nullptr, &widest, nullptr, nullptr, part);
+    const double width = std::max(1.0, 2.0 * widest - 1.0);
+    const double length = geodesic_diameter(labels, piece) + 1.0;
+    const int attached = cv::countNonZero(part & touching_opened(piece.box));
+    if (length < settings.elongation * width || length < min_length) continue;
+    if (piece.area > settings.max_fill * length * width) continue;
+    if (attached > settings.max_attached * length) continue;
+    const float floor = static_cast<float>(2.0 / (settings.keep_width * width));
+    if (floor <= 2.0 / radius_px) continue;  // no more than the base lambda asks for
+    cv::Mat region = lambda_px(piece.box);
+    const cv::Mat raise = part & (region < floor);
+    region.setTo(cv::Scalar(floor), raise);
+    ++thin;
+  }
+  return thin;
+}
+
+}  // namespace
+
+ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPartSettings& settings) {
+  CV_Assert(binary.type() == CV_8UC1 && radius_px > 0.0);
+  ThinParts parts;
+  cv::Mat inside;
+  cv::compare(binary, 0, inside, cv::CMP_NE);
+  cv::Mat lambda_px(binary.size(), CV_32FC1, cv::Scalar(0.0f));
+  parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px);
+  parts.background = paint_thin_parts(~inside, radius_px, settings, lambda_px);
+  if (parts.foreground + parts.background == 0) return parts;
+  // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
+  // may move, and the part's own pixels are only its inside.
+  const int reach = 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1;
+  cv::dilate(lambda_px, parts.lambda_px, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(reach, reach)));
+  return parts;
+}
+
+}  // namespace curvesmooth

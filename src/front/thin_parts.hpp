@@ -1,0 +1,34 @@
+#pragma once
+#include <opencv2/core.hpp>
+
+namespace curvesmooth {
+
+/// When a part of the data too thin for the smoothing radius is kept anyway (issue 14, item 4; docs/SPEC.md
+/// section 2, "Thin parts"). Lengths in pixels or in widths, as each name says.
+struct ThinPartSettings {
+  double elongation = 4.0;        // a part is thin and long when its length is at least this many widths ...
+  double min_length_radii = 2.0;  // ... and at least this many radii (shorter: a speck, which goes) ...
+  double max_fill = 3.0;          // ... and its area at most this many times length x width (a band or a tree,
+                                  // not a network such as pixel noise) ...
+  double max_attached = 0.5;      // ... and at most this fraction of its length lies along what the opening kept
+                                  // (a part sticks out; a sliver along a rough side does not)
+  double keep_width = 0.5;        // there lambda keeps bands down to this fraction of the part's width
+};
+
+/// The thin, long parts of a mask and the lambda that keeps them.
+struct ThinParts {
+  cv::Mat lambda_px;  // CV_32FC1 per pixel: the lambda floor in pixel units (2 / the radius kept), 0 elsewhere;
+                      // empty when there is no thin part
+  int foreground = 0;  // thin parts of the foreground (bands, tentacles, twigs) ...
+  int background = 0;  // ... and of the background (cracks, channels)
+};
+
+/// The parts of the foreground and of the background that TV-L1 at radius R (pixels) would remove
+/// (narrower than R: what an opening by a disk of diameter R takes away) and that are long: length, the
+/// geodesic diameter of the part, at least `elongation` widths and `min_length_radii` radii, where the width
+/// is 2 max(distance to the other side) - 1 over the part. Each gets lambda 2 / (keep_width * width) on its
+/// pixels and within about R / 2 of them, so that TV-L1 keeps it (a band of width w survives lambda > 2 / w).
+/// \pre binary is CV_8UC1, non-zero = foreground; radius_px > 0.
+ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPartSettings& settings = {});
+
+}  // namespace curvesmooth

@@ -1,0 +1,21 @@
+#include "model/model_data.hpp"
+
+#include "critical_radius.hpp"
+#include "front/data_mask.hpp"
+#include "front/thin_parts.hpp"
+
+namespace curvesmooth {
+
+ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options) {
+  ModelData data;
+  data.mask = data_mask(binary, data_sigma);
+  if (options.model != Model::Polished || !options.keep_thin) return data;
+  const ThinParts thin = find_thin_parts(data.mask, critical_radius_px(lambda, pixel));
+  data.thin_parts = thin.foreground + thin.background;
+  if (thin.lambda_px.empty()) return data;
+  data.floor.lambda = thin.lambda_px / pixel;  // pixel units to normalized: lambda = 2 / (R px * pixel)
+  data.floor.pixel = pixel;
+  return data;
+}
+
+}  // namespace curvesmooth

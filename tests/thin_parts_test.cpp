@@ -1,0 +1,102 @@
+#include "front/thin_parts.hpp"
+
+#include <curvesmooth/smooth.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include <random>
+
+using namespace curvesmooth;
+
+namespace {
+
+// A disk of radius 30 px with a straight band `width` px wide and 80 px long sticking out of it.
+cv::Mat disk_with_band(int width) {
+  cv::Mat mask(128, 200, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {50, 64}, 30, cv::Scalar(255), cv::FILLED);
+  mask(cv::Rect(78, 64 - width / 2, 80, width)).setTo(255);
+  return mask;
+}
+
+float floor_at(const ThinParts& parts, int x, int y) {
+  return parts.lambda_px.empty() ? 0.0f : parts.lambda_px.at<float>(y, x);
+}
+
+}  // namespace
+
+TEST_CASE("a band thinner than the radius and long is a thin part; its floor keeps half its width", "[thin]") {
+  // Width 3 px: 2 max(distance to the background) - 1 = 2 * 2 - 1 = 3, so lambda = 2 / (0.5 * 3) per pixel.
+  const ThinParts parts = find_thin_parts(disk_with_band(3), 4.0);
+  CHECK(parts.foreground == 1);
+  CHECK(parts.background == 0);
+  CHECK(floor_at(parts, 120, 64) == Approx(2.0 / 1.5));
+  CHECK(floor_at(parts, 120, 64 + 3) == Approx(2.0 / 1.5));  // within R / 2 of the band: its sides may not move
+  CHECK(floor_at(parts, 50, 64) == 0.0f);                     // the disk is not thin
+  CHECK(floor_at(parts, 120, 100) == 0.0f);                   // nor is the background far from the band
+  // Wider than the radius: the opening keeps it, TV-L1 keeps it, nothing to do.
+  CHECK(find_thin_parts(disk_with_band(7), 4.0).lambda_px.empty());
+}
+
+TEST_CASE("specks, short stubs and clusters of touching disks are not thin parts", "[thin]") {
+  cv::Mat mask(100, 100, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {20, 20}, 1, cv::Scalar(255), cv::FILLED);  // a speck
+  mask(cv::Rect(60, 20, 6, 3)).setTo(255);                     // a stub 2 widths long
+  for (int k = 0; k < 3; ++k) cv::circle(mask, {20 + 4 * k, 70}, 2, cv::Scalar(255), cv::FILLED);  // length 3 widths
+  CHECK(find_thin_parts(mask, 4.0).lambda_px.empty());
+  // A band 3 px wide must be 4 widths (12 px) and 2 radii long: 10 px is not enough, 16 px is.
+  cv::Mat band(40, 40, CV_8UC1, cv::Scalar(0));
+  band(cv::Rect(10, 10, 10, 3)).setTo(255);
+  CHECK(find_thin_parts(band, 4.0).foreground == 0);
+  band(cv::Rect(10, 10, 16, 3)).setTo(255);
+  CHECK(find_thin_parts(band, 4.0).foreground == 1);
+}
+
+TEST_CASE("a crack into a shape is a thin part of the background", "[thin]") {
+  cv::Mat mask(100, 100, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(10, 10, 80, 80)).setTo(255);
+  mask(cv::Rect(10, 49, 50, 2)).setTo(0);  // 2 px wide, 50 px long, open at the left side
+  const ThinParts parts = find_thin_parts(mask, 4.0);
+  CHECK(parts.background == 1);
+  CHECK(parts.foreground == 0);
+  CHECK(floor_at(parts, 30, 49) > 0.5f);  // at least 2 / R
+}
+
+TEST_CASE("pixel noise is a network, not a thin part", "[thin]") {
+  // Half the pixels on at random: what the opening removes is one web across the image, far more area than
+  // a band of its length and width would have.
+  std::mt19937 random(7);
+  cv::Mat mask(96, 96, CV_8UC1);
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) mask.at<unsigned char>(y, x) = random() % 2 ? 255 : 0;
+  const ThinParts parts = find_thin_parts(mask, 4.0);
+  const double covered = parts.lambda_px.empty() ? 0.0 : cv::countNonZero(parts.lambda_px > 0.0f);
+  CHECK(covered < 0.05 * mask.total());
+}
+
+TEST_CASE("smooth() keeps a thin band that the paper's model removes, and a speck of its width still goes",
+          "[thin][model]") {
+  cv::Mat mask = disk_with_band(3);
+  cv::circle(mask, {100, 20}, 2, cv::Scalar(255), cv::FILLED);  // a speck 5 px across, no longer than wide
+  const Result ours = smooth(mask);
+  CHECK(ours.report.thin_parts == 1);
+  Options without;
+  without.keep_thin = false;
+  const Result plain = smooth(mask, without);
+  CHECK(plain.report.thin_parts == 0);
+  // Along the band's middle row: kept by the default, gone without keep_thin (a band narrower than the
+  // radius 4 px costs more perimeter than fidelity).
+  const int kept = cv::countNonZero(ours.mask(cv::Rect(85, 64, 70, 1)));
+  CHECK(kept >= 66);
+  CHECK(cv::countNonZero(plain.mask(cv::Rect(85, 64, 70, 1))) == 0);
+  CHECK(cv::countNonZero(ours.mask(cv::Rect(95, 15, 11, 11))) == 0);  // the speck
+  // The band keeps its place and width: its rows 63..65 inside, 61 and 67 outside, along most of it.
+  int right_width = 0;
+  for (int x = 90; x < 150; ++x) {
+    const bool inside = ours.mask.at<unsigned char>(63, x) && ours.mask.at<unsigned char>(65, x);
+    const bool outside = !ours.mask.at<unsigned char>(61, x) && !ours.mask.at<unsigned char>(67, x);
+    right_width += inside && outside;
+  }
+  CHECK(right_width >= 55);
+}
