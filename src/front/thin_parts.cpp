@@ -14,6 +14,8 @@ namespace curvesmooth {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 // One component of what the opening removed, in its bounding box.
 struct Piece {
   cv::Rect box;
@@ -68,13 +70,24 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   // from a band (docs/SPEC.md section 2); an odd kernel at least 3 px wide.
   const int diameter = std::max(3, 2 * static_cast<int>(std::floor(radius_px / 2.0)) + 1);
   const cv::Mat disk = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(diameter, diameter));
-  cv::Mat opened, removed;
+  cv::Mat opened, narrow;
   cv::morphologyEx(inside, opened, cv::MORPH_OPEN, disk);
-  cv::subtract(inside, opened, removed);
-  cv::Mat touching_opened;  // pixels next to what the opening kept (8-neighbours)
-  cv::dilate(opened, touching_opened, cv::Mat());
+  cv::subtract(inside, opened, narrow);
+  // The body: what the opening kept, less its small pieces. A band cut by noise into beads a little wider than
+  // R leaves those beads in the opening, and the band is the beads and what joins them; a speck that wide is
+  // a small piece too, and with no narrow pixels it is not a candidate.
+  cv::Mat opened_labels, opened_stats, opened_centroids;
+  const int opened_count =
+      cv::connectedComponentsWithStats(opened, opened_labels, opened_stats, opened_centroids, 8, CV_32S);
+  const double body_area = settings.body_radii * settings.body_radii * kPi * radius_px * radius_px;
+  cv::Mat body(inside.size(), CV_8UC1, cv::Scalar(0));
+  for (int label = 1; label < opened_count; ++label)
+    if (opened_stats.at<int>(label, cv::CC_STAT_AREA) >= body_area) body.setTo(255, opened_labels == label);
+  cv::Mat candidates, touching_body;
+  cv::subtract(inside, body, candidates);
+  cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
   cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(removed, labels, stats, centroids, 8, CV_32S);
+  const int count = cv::connectedComponentsWithStats(candidates, labels, stats, centroids, 8, CV_32S);
   cv::Mat to_other_side;  // distance of each inside pixel to the nearest outside pixel, in pixels
   cv::distanceTransform(inside, to_other_side, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const double min_length = settings.min_length_radii * radius_px;
@@ -86,11 +99,14 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
     // A path through the piece is at most area * sqrt(2) long: the cheap test first.
     if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
     const cv::Mat part = labels(piece.box) == label;
+    // The width is the narrow pixels' (the beads are wider than the band that threads them).
+    const cv::Mat part_narrow = part & narrow(piece.box);
+    if (cv::countNonZero(part_narrow) == 0) continue;
     double widest = 0.0;
-    cv::minMaxLoc(to_other_side(piece.box), nullptr, &widest, nullptr, nullptr, part);
+    cv::minMaxLoc(to_other_side(piece.box), nullptr, &widest, nullptr, nullptr, part_narrow);
     const double width = std::max(1.0, 2.0 * widest - 1.0);
     const double length = geodesic_diameter(labels, piece) + 1.0;
-    const int attached = cv::countNonZero(part & touching_opened(piece.box));
+    const int attached = cv::countNonZero(part & touching_body(piece.box));
     if (length < settings.elongation * width || length < min_length) continue;
     if (piece.area > settings.max_fill * length * width) continue;
     if (attached > settings.max_attached * length) continue;

@@ -10,8 +10,10 @@ struct ThinPartSettings {
   double min_length_radii = 2.0;  // ... and at least this many radii (shorter: a speck, which goes) ...
   double max_fill = 3.0;          // ... and its area at most this many times length x width (a band or a tree,
                                   // not a network such as pixel noise) ...
-  double max_attached = 0.5;      // ... and at most this fraction of its length lies along what the opening kept
-                                  // (a part sticks out; a sliver along a rough side does not)
+  double max_attached = 0.5;      // ... and at most this fraction of its length lies along the body (a part
+                                  // sticks out; a sliver along a rough side does not)
+  double body_radii = 2.0;        // the body: what the opening keeps, in pieces of at least the area of a disk
+                                  // of this many radii (smaller kept pieces are beads of a band, or specks)
   double keep_width = 0.5;        // there lambda keeps bands down to this fraction of the part's width
 };
 

@@ -5,7 +5,7 @@
 namespace curvesmooth {
 
 LevelSetSolution run_model(const std::vector<Polyline>& curves, double width, double height, double pixel, double lambda,
-                           const Options& options, const LambdaMap& floor) {
+                           const Options& options, const PixelMap& floor) {
   LevelSetSolution solution = solve_level_set(curves, width, height, pixel, lambda, options, floor);
   if (options.model == Model::Polished && options.polish_px > 0.0)
     polish_solution(solution, width, height, pixel, lambda, options);

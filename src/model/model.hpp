@@ -9,6 +9,6 @@ namespace curvesmooth {
 /// solve_level_set, then the polish when options.model is Polished and options.polish_px > 0. Curves and
 /// lengths in normalized units, as solve_level_set takes them.
 LevelSetSolution run_model(const std::vector<Polyline>& curves, double width, double height, double pixel, double lambda,
-                           const Options& options, const LambdaMap& floor = {});
+                           const Options& options, const PixelMap& floor = {});
 
 }  // namespace curvesmooth

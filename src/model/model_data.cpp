@@ -13,7 +13,7 @@ ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, do
   const ThinParts thin = find_thin_parts(data.mask, critical_radius_px(lambda, pixel));
   data.thin_parts = thin.foreground + thin.background;
   if (thin.lambda_px.empty()) return data;
-  data.floor.lambda = thin.lambda_px / pixel;  // pixel units to normalized: lambda = 2 / (R px * pixel)
+  data.floor.value = thin.lambda_px / pixel;  // pixel units to normalized: lambda = 2 / (R px * pixel)
   data.floor.pixel = pixel;
   return data;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // What the model fits: the data mask and the lambda floor that keeps thin parts (issue 14). smooth() and the
 // label path build it from a mask; smooth_contours() from its rasterized curves (the floor only).
-#include "front/lambda_map.hpp"
+#include "front/pixel_map.hpp"
 
 #include <curvesmooth/options.hpp>
 
@@ -11,7 +11,7 @@ namespace curvesmooth {
 
 struct ModelData {
   cv::Mat mask;       // 255 / 0: the mask the fidelity compares with
-  LambdaMap floor;    // where thin parts are kept (empty when none or when options do not keep them)
+  PixelMap floor;    // where thin parts are kept (empty when none or when options do not keep them)
   int thin_parts = 0;
 };
 

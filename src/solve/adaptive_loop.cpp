@@ -116,7 +116,7 @@ double automatic_vertex_budget(double boundary_length, double width, double heig
 }  // namespace
 
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
-                                const Options& options, const LambdaMap& floor) {
+                                const Options& options, const PixelMap& floor) {
   auto clock = std::chrono::steady_clock::now();
   const double min_size = options.min_size_px * pixel;
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band

@@ -5,7 +5,7 @@
 namespace curvesmooth {
 
 std::vector<double> lambda_field(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double lambda,
-                                 double pixel, const LambdaMap& floor) {
+                                 double pixel, const PixelMap& floor) {
   std::vector<double> field = corners.empty() ? std::vector<double>(points.size(), lambda)
                                               : corner_lambda(points, corners, lambda, pixel);
   if (!floor.empty())
@@ -14,7 +14,7 @@ std::vector<double> lambda_field(const std::vector<Vec2>& points, const std::vec
 }
 
 double largest_ring_lambda(const Polyline& ring, const std::vector<Corner>& corners, double lambda, double pixel,
-                           const LambdaMap& floor) {
+                           const PixelMap& floor) {
   double largest = ring_lambda(ring, corners, lambda, pixel);
   if (!floor.empty())
     for (const Vec2& p : ring) largest = std::max(largest, floor.at(p.x, p.y));

@@ -2,7 +2,7 @@
 // The lambda the TV-L1 fidelity has at each point: the base lambda, raised towards corner tips (issue 6) and up to
 // the floor that keeps thin parts (issue 14; docs/SPEC.md section 2).
 #include "corners/corners.hpp"
-#include "front/lambda_map.hpp"
+#include "front/pixel_map.hpp"
 #include "geometry/polyline.hpp"
 #include "mesh/vec2.hpp"
 
@@ -12,11 +12,11 @@ namespace curvesmooth {
 
 /// Per point (normalized): max(corner_lambda, the floor's value at the point); the base lambda with neither.
 std::vector<double> lambda_field(const std::vector<Vec2>& points, const std::vector<Corner>& corners, double lambda,
-                                 double pixel, const LambdaMap& floor);
+                                 double pixel, const PixelMap& floor);
 
 /// The largest lambda_field on a ring's points: the lambda that sets the smallest area the ring may have
 /// (geometry/subcritical_rings.hpp).
 double largest_ring_lambda(const Polyline& ring, const std::vector<Corner>& corners, double lambda, double pixel,
-                           const LambdaMap& floor);
+                           const PixelMap& floor);
 
 }  // namespace curvesmooth

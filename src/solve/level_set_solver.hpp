@@ -1,6 +1,6 @@
 #pragma once
 #include "corners/corners.hpp"
-#include "front/lambda_map.hpp"
+#include "front/pixel_map.hpp"
 #include "level_set/signed_distance.hpp"
 #include "mesh/flat_mesh.hpp"
 
@@ -18,7 +18,7 @@ struct LevelSetSolution {
   std::vector<double> psi0;  // per vertex
   SmoothReport report;
   std::vector<Corner> corners;  // issue 6: the tips the corner lambda field was built on (none without corners)
-  LambdaMap lambda_floor;       // issue 14: the floor that kept thin parts (empty when none)
+  PixelMap lambda_floor;       // issue 14: the floor that kept thin parts (empty when none)
 };
 
 /// Solves the TV-L1 model for closed curves (normalized units) in [0, width] x [0, height], on a uniform mesh
@@ -27,6 +27,6 @@ struct LevelSetSolution {
 /// units (the floor of mesh sizes). lambda is options' effective lambda, already resolved; `floor` raises it
 /// where thin parts are kept (front/thin_parts.hpp).
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
-                                 double lambda, const Options& options, const LambdaMap& floor = {});
+                                 double lambda, const Options& options, const PixelMap& floor = {});
 
 }  // namespace curvesmooth

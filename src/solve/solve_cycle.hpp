@@ -15,10 +15,10 @@ CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, 
 
 /// The paper's "uniform" mode: one solve on a near-uniform mesh of size h.
 LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double height, double h, double lambda,
-                               const Options& options, const LambdaMap& floor = {});
+                               const Options& options, const PixelMap& floor = {});
 
 /// The adaptive loop SOLVE -> SIZING -> MODIFY -> REFINE (SPEC.md section 5).
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
-                                const Options& options, const LambdaMap& floor = {});
+                                const Options& options, const PixelMap& floor = {});
 
 }  // namespace curvesmooth

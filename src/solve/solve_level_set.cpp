@@ -5,7 +5,7 @@
 namespace curvesmooth {
 
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
-                                 double lambda, const Options& options, const LambdaMap& floor) {
+                                 double lambda, const Options& options, const PixelMap& floor) {
   const SignedDistance psi(curves);
   if (options.mesh == MeshMode::Adaptive) return solve_adaptive(psi, width, height, pixel, lambda, options, floor);
   LevelSetSolution solution = solve_uniform(psi, width, height, options.h > 0 ? options.h : pixel, lambda, options, floor);

@@ -44,7 +44,7 @@ CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, 
 }
 
 LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double height, double h, double lambda,
-                               const Options& options, const LambdaMap& floor) {
+                               const Options& options, const PixelMap& floor) {
   const auto start = std::chrono::steady_clock::now();
   LevelSetSolution solution;
   solution.mesh = uniform_flat_mesh(width, height, h);
