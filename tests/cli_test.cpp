@@ -1067,3 +1067,20 @@ TEST_CASE("the stats count components and holes in and out, and the summary says
   CHECK(run.err.find("2 of 5 components removed") != std::string::npos);
   CHECK(run.err.find("1 of 1 holes filled") != std::string::npos);
 }
+
+TEST_CASE("a thin long band is kept and counted by default, and removed with --no-keep-thin", "[cli][thin]") {
+  Folder folder("thin");
+  // A disk with a band 3 px wide and 70 px long: narrower than the radius 4 px, 23 widths long.
+  cv::Mat mask(100, 160, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {40, 50}, 25, cv::Scalar(255), cv::FILLED);
+  mask(cv::Rect(64, 49, 70, 3)).setTo(255);
+  cv::imwrite(folder / "in.png", mask);
+  REQUIRE(folder.run("in.png -o kept.png --stats kept.json -q").status == 0);
+  REQUIRE(folder.run("in.png -o cut.png --stats cut.json -q --no-keep-thin").status == 0);
+  CHECK(nlohmann::json::parse(read_text(folder / "kept.json"))["thin_parts"] == 1);
+  CHECK(nlohmann::json::parse(read_text(folder / "cut.json"))["thin_parts"] == 0);
+  const cv::Mat kept = cv::imread(folder / "kept.png", cv::IMREAD_GRAYSCALE);
+  const cv::Mat cut = cv::imread(folder / "cut.png", cv::IMREAD_GRAYSCALE);
+  CHECK(cv::countNonZero(kept(cv::Rect(75, 50, 50, 1))) == 50);
+  CHECK(cv::countNonZero(cut(cv::Rect(75, 50, 50, 1))) == 0);
+}
