@@ -80,9 +80,15 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   const int opened_count =
       cv::connectedComponentsWithStats(opened, opened_labels, opened_stats, opened_centroids, 8, CV_32S);
   const double body_area = settings.body_radii * settings.body_radii * kPi * radius_px * radius_px;
-  cv::Mat body(inside.size(), CV_8UC1, cv::Scalar(0));
+  std::vector<unsigned char> is_body(static_cast<std::size_t>(opened_count), 0);  // one pass over the image
   for (int label = 1; label < opened_count; ++label)
-    if (opened_stats.at<int>(label, cv::CC_STAT_AREA) >= body_area) body.setTo(255, opened_labels == label);
+    is_body[label] = opened_stats.at<int>(label, cv::CC_STAT_AREA) >= body_area ? 255 : 0;
+  cv::Mat body(inside.size(), CV_8UC1);
+  for (int y = 0; y < body.rows; ++y) {
+    const int* label = opened_labels.ptr<int>(y);
+    unsigned char* out = body.ptr<unsigned char>(y);
+    for (int x = 0; x < body.cols; ++x) out[x] = is_body[label[x]];
+  }
   cv::Mat candidates, touching_body;
   cv::subtract(inside, body, candidates);
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)

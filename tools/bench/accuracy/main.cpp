@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   std::vector<NoiseLevel> levels;
   int size = 512;
   bool ours_sweep = true, with_paper = true, with_potrace = true;
-  std::vector<double> polish_sigmas, data_sigmas;  // extra rows of ours with one option changed
+  std::vector<double> polish_sigmas, data_sigmas, min_sizes;  // extra rows of ours with one option changed
   std::string write_cases;  // folder: the noisy and clean masks are written there as PNG, then nothing is run
   std::vector<double> level_factors = {0.5, 1.0, 2.0};
   bool only_default = false, no_ours_sweep = false, no_potrace = false;
@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   app.add_option("--size", size, "image size, px")->check(CLI::Range(128, 4096));
   app.add_option("--polish", polish_sigmas, "extra rows of ours at these polish sigmas, px")->delimiter(',');
   app.add_option("--data-sigma", data_sigmas, "extra rows of ours at these data sigmas, px")->delimiter(',');
+  app.add_option("--min-size", min_sizes, "extra rows of ours at these smallest mesh sizes, px")->delimiter(',');
   app.add_option("--write-cases", write_cases, "write the noisy and clean masks as PNG to DIR, then stop");
   app.add_flag("--no-ours-sweep", no_ours_sweep, "drop ours' radius sweep");
   app.add_flag("--only-default", only_default, "ours at the default only (no sweep, no paper model)");
@@ -225,6 +226,11 @@ int main(int argc, char** argv) {
     Options o = defaults;
     o.data_sigma_px = sigma;
     runs.push_back(run_ours(setting_text("ours, data sigma %g px", sigma), setting_text("data sigma %g px", sigma), o));
+  }
+  for (double px : min_sizes) {
+    Options o = defaults;
+    o.min_size_px = px;
+    runs.push_back(run_ours(setting_text("ours, min size %g px", px), default_text + setting_text(", min size %g px", px), o));
   }
   if (without_thin) {
     Options o = defaults;
