@@ -1,4 +1,5 @@
 #include "front/thin_parts.hpp"
+#include "solve/lambda_field.hpp"
 
 #include <curvesmooth/smooth.hpp>
 
@@ -99,4 +100,18 @@ TEST_CASE("smooth() keeps a thin band that the paper's model removes, and a spec
     right_width += inside && outside;
   }
   CHECK(right_width >= 55);
+}
+
+TEST_CASE("the solver's lambda is the base one, raised to the floor where a floor is set", "[thin]") {
+  // A 4 x 2 pixel image of pixel size 0.25: the floor is 40 on pixel (2, 1) only.
+  PixelMap floor;
+  floor.value = cv::Mat(2, 4, CV_32FC1, cv::Scalar(0.0f));
+  floor.value.at<float>(1, 2) = 40.0f;
+  floor.pixel = 0.25;
+  const std::vector<Vec2> points{{0.1, 0.1}, {0.4, 0.3}, {0.74, 0.49}, {5.0, 5.0}};
+  const std::vector<double> field = lambda_field(points, {}, 10.0, 0.25, floor);
+  CHECK(field == std::vector<double>{10.0, 10.0, 40.0, 10.0});  // (5, 5) reads the nearest pixel (3, 1): no floor
+  CHECK(largest_ring_lambda({{0.1, 0.1}, {0.6, 0.3}, {0.6, 0.1}}, {}, 10.0, 0.25, floor) == 40.0);
+  CHECK(largest_ring_lambda({{0.1, 0.1}, {0.2, 0.1}, {0.2, 0.2}}, {}, 10.0, 0.25, floor) == 10.0);
+  CHECK(lambda_field(points, {}, 10.0, 0.25, PixelMap{}) == std::vector<double>(4, 10.0));
 }
