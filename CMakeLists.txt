@@ -43,9 +43,11 @@ add_library(curvesmooth
   src/model/polish_solution.cpp
   src/model/model.cpp
   src/model/model_data.cpp
+  src/model/auto_radius.cpp
   src/front/data_mask.cpp
   src/front/foreground.cpp
   src/front/thin_parts.cpp
+  src/front/noise_scale.cpp
   src/front/mask_boundary.cpp
   src/render/diagonal_contacts.cpp
   src/render/rasterize_mesh.cpp

@@ -5,6 +5,7 @@
 #include "front/data_mask.hpp"
 #include "front/foreground.hpp"
 #include "front/mask_boundary.hpp"
+#include "model/auto_radius.hpp"
 #include "model/model.hpp"
 #include "model/model_data.hpp"
 #include "output/finished_result.hpp"
@@ -75,7 +76,7 @@ Result transposed(Result result) {
 Result smooth(const cv::Mat& mask, const Options& options) {
   if (mask.empty()) throw InvalidInput("mask is empty");
   // Validates the options; the same for the mask and its transpose (it reads max(width, height)).
-  const double lambda = effective_lambda(options, mask.cols, mask.rows);
+  double lambda = effective_lambda(options, mask.cols, mask.rows);
   check_pixel_budget(options, mask.cols, mask.rows);
   cv::Mat binary = foreground(mask);  // 255 where foreground
   // An empty or full mask is its own data mask (mirrored borders) and its own transpose: answered in
@@ -88,6 +89,8 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   }
   const bool flip = solve_transposed(binary);
   if (flip) binary = binary.t();
+  SmoothReport estimate;  // --radius auto: what the mask says its noise is
+  lambda = model_lambda(options, binary, estimate);
   // The radius as 2 max(w, h) / lambda: the bits data_sigma_applied's clamp at radius / 4 was measured with.
   const double data_sigma = data_sigma_applied(options, 2.0 * std::max(binary.cols, binary.rows) / lambda);
   const ModelData data = model_data(binary, data_sigma, lambda, 1.0 / std::max(binary.cols, binary.rows), options);
@@ -97,11 +100,14 @@ Result smooth(const cv::Mat& mask, const Options& options) {
                       ? trivial_result(data.mask, lambda, true)
                       : smooth_normalized(mask_boundary(data.mask), data.mask.cols, data.mask.rows, lambda, options, data);
   result.report.data_sigma_px = data_sigma;
+  result.report.radius_auto = estimate.radius_auto;
+  result.report.noise_boundary_px = estimate.noise_boundary_px;
+  result.report.noise_speck_px = estimate.noise_speck_px;
   return flip ? transposed(std::move(result)) : result;
 }
 
 Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
-  const double lambda = effective_lambda(options, width, height);  // validates the options and the size
+  double lambda = effective_lambda(options, width, height);  // validates the options and the size
   check_pixel_budget(options, width, height);  // the raster is width x height (100000^2 threw cv::Exception)
   std::vector<Polyline> curves;
   for (const Ring& ring : rings) {
@@ -120,9 +126,15 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
   // Thin parts are read from the curves' raster; the curves themselves are the data, as given.
   std::vector<Contour> outline;
   for (const Ring& ring : rings) outline.push_back(Contour{ring, false, -1});
-  const ModelData data = model_data(rasterize(outline, cv::Size(width, height)), 0.0, lambda,
-                                    1.0 / std::max(width, height), options);
-  return smooth_normalized(curves, width, height, lambda, options, data);
+  const cv::Mat raster = rasterize(outline, cv::Size(width, height));
+  SmoothReport estimate;
+  lambda = model_lambda(options, raster, estimate);
+  const ModelData data = model_data(raster, 0.0, lambda, 1.0 / std::max(width, height), options);
+  Result result = smooth_normalized(curves, width, height, lambda, options, data);
+  result.report.radius_auto = estimate.radius_auto;
+  result.report.noise_boundary_px = estimate.noise_boundary_px;
+  result.report.noise_speck_px = estimate.noise_speck_px;
+  return result;
 }
 
 }  // namespace curvesmooth

@@ -32,6 +32,7 @@ add_executable(curvesmooth_tests
   rings_test.cpp
   mask_types_test.cpp
   thin_parts_test.cpp
+  noise_scale_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)

@@ -1084,3 +1084,20 @@ TEST_CASE("a thin long band is kept and counted by default, and removed with --n
   CHECK(cv::countNonZero(kept(cv::Rect(75, 50, 50, 1))) == 50);
   CHECK(cv::countNonZero(cut(cv::Rect(75, 50, 50, 1))) == 0);
 }
+
+TEST_CASE("--radius auto reads the radius from the mask and reports the estimate; other words are refused",
+          "[cli][noise]") {
+  Folder folder("radius_auto");
+  cv::Mat mask(100, 100, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {50, 50}, 30, cv::Scalar(255), cv::FILLED);
+  cv::imwrite(folder / "in.png", mask);
+  REQUIRE(folder.run("in.png -o out.png --radius auto --stats s.json -q").status == 0);
+  const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
+  CHECK(stats["radius_auto"] == true);
+  CHECK(stats["noise_boundary_px"].get<double>() < 0.1);  // a clean disk
+  CHECK(stats["radius_px"].get<double>() == Approx(2.0));   // the estimate's floor
+  const Run bad = folder.run("in.png -o bad.png --radius automatic");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--radius automatic") != std::string::npos);
+  CHECK(!fs::exists(folder / "bad.png"));
+}

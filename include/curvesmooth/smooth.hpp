@@ -46,6 +46,9 @@ struct SmoothReport {
                                 // or with corners the detected corners
   double polish_seconds = 0.0;  // time of the polish (corner detection and heat flow)
   int thin_parts = 0;           // parts of the data narrower than the radius kept for being long (keep_thin)
+  bool radius_auto = false;     // the radius was read from the mask (Options::radius_auto) ...
+  double noise_boundary_px = 0.0;  // ... from the boundary's wiggle amplitude ...
+  double noise_speck_px = 0.0;     // ... and the largest speck's inscribed radius (pixels)
   double data_sigma_px = 0.0;   // Gaussian scale at which the data mask was compared, pixels (0: the raw mask)
 };
 

@@ -64,7 +64,13 @@ using Setter = std::function<void(Options&, const py::handle&)>;
 // One row per keyword: the command line's flag name (lambda_ since lambda is reserved in Python).
 const std::vector<std::pair<const char*, Setter>>& smoothing_keywords() {
   static const std::vector<std::pair<const char*, Setter>> table{
-      {"radius", [](Options& o, const py::handle& v) { o.radius_px = as_number(v, "radius"); }},
+      {"radius",
+       [](Options& o, const py::handle& v) {
+         if (py::isinstance<py::str>(v) && v.cast<std::string>() == "auto")
+           o.radius_auto = true;
+         else
+           o.radius_px = as_number(v, "radius");
+       }},
       {"lambda_", [](Options& o, const py::handle& v) { o.lambda = as_number(v, "lambda_"); }},
       {"corners", [](Options& o, const py::handle& v) { o.corners = as_bool(v, "corners"); }},
       {"model",
@@ -116,7 +122,7 @@ std::string smoothing_keywords_doc() {
     return out.str();
   };
   return "Smoothing keywords (the command line's flags; the defaults are the C++ Options'):\n"
-         "    radius=" + number(d.radius_px) + "  blobs thinner than about this radius (pixels) vanish; lambda = 2 / (radius * pixel size)\n"
+         "    radius=" + number(d.radius_px) + "  blobs thinner than about this radius (pixels) vanish; lambda = 2 / (radius * pixel size); 'auto' reads it from the mask\n"
          "    lambda_=" + number(d.lambda) + "  the fidelity weight in normalized units (longer side = 1); > 0 overrides radius\n"
          "    corners=" + (d.corners ? "True" : "False") + "  keep corners (lambda raised towards detected corners)\n"
          "    model='" + (d.model == Model::Polished ? "polished" : "paper") + "'  'polished' (TV-L1, then the polish) or 'paper' (TV-L1 alone)\n"

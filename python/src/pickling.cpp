@@ -40,7 +40,8 @@ py::tuple report_state(const SmoothReport& r) {
   py::list cycles;
   for (const CycleStats& c : r.cycles) cycles.append(cycle_state(c));
   return py::make_tuple(static_cast<int>(r.stop), r.lambda, r.energy, r.seconds, r.vertices, cycles, r.polish_px,
-                        r.polish_guard_points, r.polish_seconds, r.data_sigma_px, r.vertex_budget, r.thin_parts);
+                        r.polish_guard_points, r.polish_seconds, r.data_sigma_px, r.vertex_budget, r.thin_parts,
+                        r.radius_auto, r.noise_boundary_px, r.noise_speck_px);
 }
 
 SmoothReport report_from_state(const py::tuple& s) {
@@ -57,6 +58,9 @@ SmoothReport report_from_state(const py::tuple& s) {
   r.data_sigma_px = s[9].cast<double>();
   r.vertex_budget = s[10].cast<long>();
   r.thin_parts = s[11].cast<int>();
+  r.radius_auto = s[12].cast<bool>();
+  r.noise_boundary_px = s[13].cast<double>();
+  r.noise_speck_px = s[14].cast<double>();
   return r;
 }
 

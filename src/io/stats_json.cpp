@@ -46,6 +46,9 @@ std::string stats_to_json(const Result& result) {
       {"polish_seconds", report.polish_seconds},
       {"data_sigma_px", report.data_sigma_px},
       {"thin_parts", report.thin_parts},
+      {"radius_auto", report.radius_auto},
+      {"noise_boundary_px", report.noise_boundary_px},
+      {"noise_speck_px", report.noise_speck_px},
       {"cycles", std::move(cycles)},
   };
   return document.dump(2) + "\n";

@@ -1,6 +1,7 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/labels.hpp>
 
+#include "model/auto_radius.hpp"
 #include "critical_radius.hpp"
 #include "labels/partition_contours.hpp"
 #include "labels/smooth_crop.hpp"
@@ -82,7 +83,9 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   result.width = width;
   result.height = height;
   result.background_label = background;
-  result.lambda = effective_lambda(options.smoothing, width, height);
+  // --radius auto reads one radius for the whole image from the union of the labels.
+  SmoothReport estimate;
+  result.lambda = model_lambda(options.smoothing, input != background, estimate);
   const double pixel = 1.0 / std::max(width, height);
   const double radius_px = critical_radius_px(result.lambda, pixel);
   const double margin_real = std::ceil(options.margin_radii * radius_px) + 2.0;

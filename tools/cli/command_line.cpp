@@ -114,10 +114,12 @@ CommandLine parse_command_line(int argc, char** argv) {
   app.add_option("--stats", stats, "statistics of the run as JSON (energy, seconds, lambda, vertices, cycles)");
   CLI::Option* lambda_option =
       app.add_option("--lambda", lambda, "fidelity weight in normalized units (longer image side = 1)");
+  std::string radius_text;
   CLI::Option* radius_option = app.add_option(
-      "--radius", radius,
+      "--radius", radius_text,
       "smoothing scale in pixels: blobs thinner than about R px vanish; lambda = 2 / (R * pixel size) (default " +
-          number(curvesmooth::Options{}.radius_px) + ")");
+          number(curvesmooth::Options{}.radius_px) + "); auto = read from the mask (its boundary wiggle and specks; "
+          "the stats report the estimate)");
   lambda_option->excludes(radius_option);
   app.add_option("--threshold", threshold,
                  "otsu, adaptive or a fixed VALUE (foreground where intensity > VALUE; use 0 for label images); "
@@ -205,8 +207,17 @@ CommandLine parse_command_line(int argc, char** argv) {
   {
     require(lambda_option->count() == 0 || (std::isfinite(lambda) && lambda > 0.0),
             "--lambda " + number(lambda) + ": must be a finite number > 0");
-    require(radius_option->count() == 0 || (std::isfinite(radius) && radius > 0.0),
-            "--radius " + number(radius) + ": must be a finite number > 0");
+    const bool radius_auto = radius_text == "auto";
+    if (radius_option->count() > 0 && !radius_auto) {
+      std::size_t used = 0;
+      try {
+        radius = std::stod(radius_text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      require(used == radius_text.size() && std::isfinite(radius) && radius > 0.0,
+              "--radius " + radius_text + ": must be a finite number > 0 or auto");
+    }
     require(app.count("--h") == 0 || (std::isfinite(h) && h > 0.0 && h <= 1.0),
             "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
     // Below 0.1 px the mesh grows like 1/PX without changing the mask (1e-300 ran for 97 s, issue 18).
@@ -243,7 +254,8 @@ CommandLine parse_command_line(int argc, char** argv) {
 
     curvesmooth::Options& options = settings.options;
     if (lambda_option->count() > 0) options.lambda = lambda;
-    if (radius_option->count() > 0) options.radius_px = radius;
+    if (radius_option->count() > 0 && !radius_auto) options.radius_px = radius;
+    options.radius_auto = radius_auto;
     options.corners = corners;
     options.min_size_px = min_size;
     options.max_pixels = max_pixels;

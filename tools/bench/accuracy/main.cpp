@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-ours-sweep", no_ours_sweep, "drop ours' radius sweep");
   app.add_flag("--only-default", only_default, "ours at the default only (no sweep, no paper model)");
   app.add_flag("--no-potrace", no_potrace, "leave potrace out");
-  bool without_thin = false;
+  bool without_thin = false, radius_auto = false;
+  app.add_flag("--radius-auto", radius_auto, "an extra row of ours with the radius read from each mask (--radius auto)");
   app.add_flag("--without-thin", without_thin, "an extra row of ours with keep_thin off (thin parts not kept)");
   CLI11_PARSE(app, argc, argv);
   levels.clear();
@@ -231,6 +232,11 @@ int main(int argc, char** argv) {
     Options o = defaults;
     o.min_size_px = px;
     runs.push_back(run_ours(setting_text("ours, min size %g px", px), default_text + setting_text(", min size %g px", px), o));
+  }
+  if (radius_auto) {
+    Options o = defaults;
+    o.radius_auto = true;
+    runs.push_back(run_ours("ours, radius auto", "radius read from the mask", o));
   }
   if (without_thin) {
     Options o = defaults;
