@@ -110,6 +110,10 @@ def test_keywords_reach_the_options(reference):
     assert uniform.report["stop"] == "uniform_mesh"
     simplified = curvesmooth.smooth(mask, simplify=0.5)
     assert sum(map(len, simplified.contours)) < sum(map(len, default.contours))
+    read = curvesmooth.smooth(mask, radius="auto")
+    assert read.report["radius_auto"] and 2.0 <= read.report["radius_px"] <= 16.0
+    thin_off = curvesmooth.smooth(mask, keep_thin=False)
+    assert thin_off.report["thin_parts"] == 0
 
 
 def run_cli(cli, *args):
