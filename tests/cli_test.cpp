@@ -1085,7 +1085,7 @@ TEST_CASE("a thin long band is kept and counted by default, and removed with --n
   CHECK(cv::countNonZero(cut(cv::Rect(75, 50, 50, 1))) == 0);
 }
 
-TEST_CASE("--radius auto reads the radius from the mask and reports the estimate; other words are refused",
+TEST_CASE("a radius read from the mask (--radius auto) is reported with its estimate, and other words are refused",
           "[cli][noise]") {
   Folder folder("radius_auto");
   cv::Mat mask(100, 100, CV_8UC1, cv::Scalar(0));

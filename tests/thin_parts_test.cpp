@@ -27,7 +27,7 @@ float floor_at(const ThinParts& parts, int x, int y) {
 
 }  // namespace
 
-TEST_CASE("a band thinner than the radius and long is a thin part; its floor keeps half its width", "[thin]") {
+TEST_CASE("a band thinner than the radius and long is a thin part, and its floor keeps half its width", "[thin]") {
   // Width 3 px: 2 max(distance to the background) - 1 = 2 * 2 - 1 = 3, so lambda = 2 / (0.5 * 3) per pixel.
   const ThinParts parts = find_thin_parts(disk_with_band(3), 4.0);
   CHECK(parts.foreground == 1);

@@ -67,8 +67,9 @@ double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
 // returns how many there were.
 int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px) {
   // Opening by a disk of diameter R removes every part narrower than R, which is what TV-L1 at radius R removes
-  // from a band (docs/SPEC.md section 2); an odd kernel at least 3 px wide.
-  const int diameter = std::max(3, 2 * static_cast<int>(std::floor(radius_px / 2.0)) + 1);
+  // from a band (docs/SPEC.md section 2); the smallest odd kernel at least R + 1 px wide (R 4: 5 px; R 3.3: 5 px,
+  // where flooring took 3 px and left the bands of 3 to 3.3 px that TV-L1 removes out of the candidates).
+  const int diameter = std::max(3, 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1);
   const cv::Mat disk = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(diameter, diameter));
   cv::Mat opened, narrow;
   cv::morphologyEx(inside, opened, cv::MORPH_OPEN, disk);

@@ -118,8 +118,11 @@ double automatic_vertex_budget(double boundary_length, double width, double heig
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
                                 const Options& options, const PixelMap& floor) {
   auto clock = std::chrono::steady_clock::now();
-  // Never coarser than a quarter of the shorter side: a band one pixel high needs a mesh finer than a pixel.
-  const double min_size = std::min(options.min_size_px * pixel, 0.25 * std::min(width, height));
+  // Never coarser than a quarter of the model's radius 2 / lambda (the arcs TV-L1 draws have radius 1 / lambda; the
+  // default radius 4 px meets min_size 1 px exactly) nor of the shorter side (a band one pixel high needs a mesh
+  // finer than a pixel).
+  const double min_size =
+      std::min({options.min_size_px * pixel, 0.25 * 2.0 / lambda, 0.25 * std::min(width, height)});
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
   // lands on min_size exactly instead of stalling within sqrt(2) of it.
   const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));
