@@ -24,6 +24,13 @@ namespace curvesmooth {
 
 namespace {
 
+// The --radius auto estimate (model/auto_radius.hpp) into the result's report.
+void record_estimate(const SmoothReport& estimate, SmoothReport& report) {
+  report.radius_auto = estimate.radius_auto;
+  report.noise_boundary_px = estimate.noise_boundary_px;
+  report.noise_speck_px = estimate.noise_speck_px;
+}
+
 Result trivial_result(const cv::Mat& binary, double lambda, bool full) {
   Result result;
   result.mask = binary.clone();
@@ -90,7 +97,7 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   const bool flip = solve_transposed(binary);
   if (flip) binary = binary.t();
   SmoothReport estimate;  // --radius auto: what the mask says its noise is
-  lambda = model_lambda(options, binary, estimate);
+  lambda = model_lambda(lambda, options, binary, estimate);
   // The radius as 2 max(w, h) / lambda: the bits data_sigma_applied's clamp at radius / 4 was measured with.
   const double data_sigma = data_sigma_applied(options, 2.0 * std::max(binary.cols, binary.rows) / lambda);
   const ModelData data = model_data(binary, data_sigma, lambda, 1.0 / std::max(binary.cols, binary.rows), options);
@@ -100,9 +107,7 @@ Result smooth(const cv::Mat& mask, const Options& options) {
                       ? trivial_result(data.mask, lambda, true)
                       : smooth_normalized(mask_boundary(data.mask), data.mask.cols, data.mask.rows, lambda, options, data);
   result.report.data_sigma_px = data_sigma;
-  result.report.radius_auto = estimate.radius_auto;
-  result.report.noise_boundary_px = estimate.noise_boundary_px;
-  result.report.noise_speck_px = estimate.noise_speck_px;
+  record_estimate(estimate, result.report);
   return flip ? transposed(std::move(result)) : result;
 }
 
@@ -123,17 +128,19 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
     cv::Mat empty(height, width, CV_8UC1, cv::Scalar(0));
     return trivial_result(empty, lambda, false);
   }
-  // Thin parts are read from the curves' raster; the curves themselves are the data, as given.
-  std::vector<Contour> outline;
-  for (const Ring& ring : rings) outline.push_back(Contour{ring, false, -1});
-  const cv::Mat raster = rasterize(outline, cv::Size(width, height));
+  // Thin parts and the radius estimate are read from the curves' raster, made only when one of them is asked for;
+  // the curves themselves are the data, as given.
   SmoothReport estimate;
-  lambda = model_lambda(options, raster, estimate);
-  const ModelData data = model_data(raster, 0.0, lambda, 1.0 / std::max(width, height), options);
+  ModelData data;
+  if (reads_radius(options) || keeps_thin_parts(options)) {
+    std::vector<Contour> outline;
+    for (const Ring& ring : rings) outline.push_back(Contour{ring, false, -1});
+    const cv::Mat raster = rasterize(outline, cv::Size(width, height));
+    lambda = model_lambda(lambda, options, raster, estimate);
+    data = model_data(raster, 0.0, lambda, 1.0 / std::max(width, height), options);
+  }
   Result result = smooth_normalized(curves, width, height, lambda, options, data);
-  result.report.radius_auto = estimate.radius_auto;
-  result.report.noise_boundary_px = estimate.noise_boundary_px;
-  result.report.noise_speck_px = estimate.noise_speck_px;
+  record_estimate(estimate, result.report);
   return result;
 }
 

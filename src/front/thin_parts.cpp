@@ -63,8 +63,8 @@ double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
   return farthest_from(labels, piece, end, distance).second;
 }
 
-// The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px and
-// returns how many there were.
+// The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px (made,
+// all zero, at the first part) and returns how many there were.
 int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px) {
   // Opening by a disk of diameter R removes every part narrower than R, which is what TV-L1 at radius R removes
   // from a band (docs/SPEC.md section 2); the smallest odd kernel at least R + 1 px wide (R 4: 5 px; R 3.3: 5 px,
@@ -95,8 +95,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(candidates, labels, stats, centroids, 8, CV_32S);
-  cv::Mat to_other_side;  // distance of each inside pixel to the nearest outside pixel, in pixels
-  cv::distanceTransform(inside, to_other_side, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::Mat to_other_side;  // distance of each inside pixel to the nearest outside pixel, px (at the first candidate)
   const double min_length = settings.min_length_radii * radius_px;
   int thin = 0;
   for (int label = 1; label < count; ++label) {
@@ -105,6 +104,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
                 label, stats.at<int>(label, cv::CC_STAT_AREA)};
     // A path through the piece is at most area * sqrt(2) long: the cheap test first.
     if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
+    if (to_other_side.empty()) cv::distanceTransform(inside, to_other_side, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     const cv::Mat part = labels(piece.box) == label;
     // The width is the narrow pixels' (the beads are wider than the band that threads them).
     const cv::Mat part_narrow = part & narrow(piece.box);
@@ -119,6 +119,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
     if (attached > settings.max_attached * length) continue;
     const float floor = static_cast<float>(2.0 / (settings.keep_width * width));
     if (floor <= 2.0 / radius_px) continue;  // no more than the base lambda asks for
+    if (lambda_px.empty()) lambda_px = cv::Mat(inside.size(), CV_32FC1, cv::Scalar(0.0f));
     cv::Mat region = lambda_px(piece.box);
     const cv::Mat raise = part & (region < floor);
     region.setTo(cv::Scalar(floor), raise);
@@ -134,7 +135,7 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   ThinParts parts;
   cv::Mat inside;
   cv::compare(binary, 0, inside, cv::CMP_NE);
-  cv::Mat lambda_px(binary.size(), CV_32FC1, cv::Scalar(0.0f));
+  cv::Mat lambda_px;  // made by the first thin part: a mask with none costs no float image
   parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px);
   parts.background = paint_thin_parts(~inside, radius_px, settings, lambda_px);
   if (parts.foreground + parts.background == 0) return parts;

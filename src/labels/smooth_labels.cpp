@@ -83,9 +83,11 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   result.width = width;
   result.height = height;
   result.background_label = background;
-  // --radius auto reads one radius for the whole image from the union of the labels.
-  SmoothReport estimate;
-  result.lambda = model_lambda(options.smoothing, input != background, estimate);
+  result.lambda = effective_lambda(options.smoothing, width, height);
+  if (reads_radius(options.smoothing)) {  // one radius for the whole image, read from the union of the labels
+    SmoothReport estimate;
+    result.lambda = model_lambda(result.lambda, options.smoothing, input != background, estimate);
+  }
   const double pixel = 1.0 / std::max(width, height);
   const double radius_px = critical_radius_px(result.lambda, pixel);
   const double margin_real = std::ceil(options.margin_radii * radius_px) + 2.0;

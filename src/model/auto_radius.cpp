@@ -7,9 +7,8 @@
 
 namespace curvesmooth {
 
-double model_lambda(const Options& options, const cv::Mat& binary, SmoothReport& report) {
-  const double lambda = effective_lambda(options, binary.cols, binary.rows);
-  if (!options.radius_auto || options.lambda > 0.0) return lambda;
+double model_lambda(double lambda, const Options& options, const cv::Mat& binary, SmoothReport& report) {
+  if (!reads_radius(options)) return lambda;
   const NoiseScale noise = estimate_noise_scale(data_mask(binary, 1.0));
   report.radius_auto = true;
   report.noise_boundary_px = noise.boundary_px;

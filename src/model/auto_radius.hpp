@@ -7,9 +7,12 @@
 
 namespace curvesmooth {
 
-/// lambda for `binary` (the whole image, CV_8UC1, non-zero = foreground): effective_lambda(options), or, with
-/// options.radius_auto and no lambda given, 2 / (R * pixel) with R read from the mask seen at the pixel scale
-/// (sigma 1 px, the scale the estimate was measured at). Records the estimate in `report` when it reads one.
-double model_lambda(const Options& options, const cv::Mat& binary, SmoothReport& report);
+/// Whether the radius is to be read from the mask: options.radius_auto and no lambda given.
+inline bool reads_radius(const Options& options) { return options.radius_auto && !(options.lambda > 0.0); }
+
+/// lambda for `binary` (the whole image, CV_8UC1, non-zero = foreground): `lambda` (effective_lambda, already
+/// resolved by the caller), or when reads_radius(options), 2 / (R * pixel) with R read from the mask seen at the
+/// pixel scale (sigma 1 px, the scale the estimate was measured at), recording the estimate in `report`.
+double model_lambda(double lambda, const Options& options, const cv::Mat& binary, SmoothReport& report);
 
 }  // namespace curvesmooth

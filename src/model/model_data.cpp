@@ -9,7 +9,7 @@ namespace curvesmooth {
 ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options) {
   ModelData data;
   data.mask = data_mask(binary, data_sigma);
-  if (options.model != Model::Polished || !options.keep_thin) return data;
+  if (!keeps_thin_parts(options)) return data;
   const ThinParts thin = find_thin_parts(data.mask, critical_radius_px(lambda, pixel));
   data.thin_parts = thin.foreground + thin.background;
   if (thin.lambda_px.empty()) return data;

@@ -22,4 +22,7 @@ struct ModelData {
 /// \param lambda, pixel: normalized, as the solver takes them (pixel = 1 / the image's longer side).
 ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options);
 
+/// Whether model_data looks for thin parts: Model::Polished with options.keep_thin.
+inline bool keeps_thin_parts(const Options& options) { return options.model == Model::Polished && options.keep_thin; }
+
 }  // namespace curvesmooth
