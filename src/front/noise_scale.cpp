@@ -10,6 +10,8 @@ namespace curvesmooth {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 // Median distance of the chain points to their degree-2 Savitzky-Golay fit over +-h samples (closed chains of at
 // least 4 h + 4 points). The fit's centre weights: (3 (3h^2 + 3h - 1) - 15 k^2) / ((2h + 3)(2h + 1)(2h - 1)).
 double median_fit_distance(const cv::Mat& inside, int h) {
@@ -57,18 +59,41 @@ std::vector<Region> regions(const cv::Mat& inside) {
   return found;
 }
 
-// Regions sorted by equivalent radius sqrt(area / pi); the specks are those below the widest gap (a ratio of at least
-// settings.speck_gap) when at least settings.min_specks lie below it: noise specks are many and much smaller than
-// the objects, whatever the objects' size. Returns how many of the sorted regions are specks.
-std::size_t speck_count(std::vector<Region>& all, const NoiseScaleSettings& settings) {
-  std::sort(all.begin(), all.end(), [](const Region& a, const Region& b) { return a.area < b.area; });
+// A region is compact, a speck's shape, when its area is at most compact_fill disks of its inscribed radius (a
+// disk: 1; three disks in a row: 3); longer regions (a band of 4 widths: 5) are pieces of objects, such as twigs
+// that noise cut off, and thin parts keep or remove them (front/thin_parts.hpp), not the radius.
+bool is_compact(const Region& region, const NoiseScaleSettings& settings) {
+  return region.area <= settings.compact_fill * kPi * region.inscribed * region.inscribed;
+}
+
+// The specks: compact regions far smaller than the rest. Sorted by size, the equivalent radius sqrt(area / pi)
+// plus half a pixel (what digitization adds to or takes from a radius: the tiny specks' 1, 5 and 13 pixels are
+// not sizes three times apart), they are those below the widest gap when at least settings.min_specks lie below
+// it: noise specks are many and much smaller than the objects, whatever the objects' size. The gaps are those
+// between compact regions (a ratio of at least speck_gap) and the one from the largest compact region to the
+// largest region when that is long (at least object_gap: one shape whose twigs noise cut into pieces of every
+// size, which are not in the list). Returns the specks' largest inscribed radius, 0 with none.
+double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& settings) {
+  if (all.empty()) return 0.0;
+  const auto by_area = [](const Region& a, const Region& b) { return a.area < b.area; };
+  std::vector<Region> sorted;
+  for (const Region& region : all)
+    if (is_compact(region, settings)) sorted.push_back(region);
+  std::sort(sorted.begin(), sorted.end(), by_area);
+  const std::size_t compact = sorted.size();
+  const Region largest = *std::max_element(all.begin(), all.end(), by_area);
+  if (!is_compact(largest, settings)) sorted.push_back(largest);
+  const auto size = [](const Region& region) { return std::sqrt(region.area / kPi) + 0.5; };
   std::size_t cut = 0;
-  double widest = settings.speck_gap;
-  for (std::size_t k = 1; k < all.size(); ++k) {
-    const double ratio = std::sqrt(static_cast<double>(all[k].area) / all[k - 1].area);
-    if (ratio >= widest && k >= static_cast<std::size_t>(settings.min_specks)) widest = ratio, cut = k;
+  double widest = 0.0;
+  for (std::size_t k = std::max<std::size_t>(1, settings.min_specks); k < sorted.size(); ++k) {
+    const double ratio = size(sorted[k]) / size(sorted[k - 1]);
+    const double needed = k < compact ? settings.speck_gap : settings.object_gap;
+    if (ratio >= needed && ratio > widest) widest = ratio, cut = k;
   }
-  return cut;
+  double speck = 0.0;
+  for (std::size_t k = 0; k < cut; ++k) speck = std::max(speck, sorted[k].inscribed);
+  return speck;
 }
 
 }  // namespace
@@ -88,8 +113,7 @@ NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings&
     holes.pop_back();  // the largest background region: what surrounds the objects, not a hole
   }
   all.insert(all.end(), holes.begin(), holes.end());
-  const std::size_t specks = speck_count(all, settings);
-  for (std::size_t k = 0; k < specks; ++k) scale.speck_px = std::max(scale.speck_px, all[k].inscribed);
+  scale.speck_px = largest_speck(all, settings);
   const double wanted = std::max(settings.boundary_factor * scale.boundary_px, settings.speck_factor * scale.speck_px);
   scale.radius_px = std::clamp(wanted, settings.min_radius_px, settings.max_radius_px);
   return scale;

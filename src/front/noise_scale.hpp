@@ -12,6 +12,10 @@ struct NoiseScaleSettings {
   double speck_factor = 1.5;     // radius per pixel of the largest speck's inscribed radius (a disk goes below R)
   double speck_gap = 3.0;        // specks lie below a gap of at least this ratio in the regions' equivalent radii ...
   int min_specks = 3;            // ... and are at least this many
+  double compact_fill = 4.0;     // a speck's area is at most this many disks of its inscribed radius (longer
+                                 // regions are pieces of objects)
+  double object_gap = 6.0;       // with no gap, the compact regions are specks when a long largest region is this
+                                 // many times larger in equivalent radius
   double min_radius_px = 2.0;    // the radius never goes below this ...
   double max_radius_px = 16.0;   // ... nor above this
 };
@@ -26,9 +30,10 @@ struct NoiseScale {
 };
 
 /// Reads the noise of a binary mask. The quadratic fit is exact on circles to second order, so small round
-/// objects do not count as wiggle. Specks are the many regions far smaller than the rest (a gap of speck_gap in
-/// their equivalent radii, with at least min_specks below it), so a mask of small nuclei does not read its own
-/// objects as specks; with no such gap there are no specks.
+/// objects do not count as wiggle. Specks are the many compact regions far smaller than the rest (a gap of
+/// speck_gap in their equivalent radii, with at least min_specks below it), so a mask of small nuclei does not
+/// read its own objects as specks; with no such gap, they are specks only below a long object object_gap times
+/// larger (one shape whose twigs noise cut into pieces of every size); otherwise there are no specks.
 /// \pre binary is CV_8UC1, non-zero = foreground.
 NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings& settings = {});
 

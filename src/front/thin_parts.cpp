@@ -63,6 +63,19 @@ double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
   return farthest_from(labels, piece, end, distance).second;
 }
 
+// Per pixel of `candidates`: 2 max(distance to outside `inside`) - 1 over the candidates within the disk of
+// `diameter`, at least 1 px; 0 elsewhere (CV_32FC1).
+cv::Mat width_map(const cv::Mat& inside, const cv::Mat& candidates, int diameter) {
+  cv::Mat to_other_side, among_candidates(inside.size(), CV_32FC1, cv::Scalar(0.0f)), widest;
+  cv::distanceTransform(inside, to_other_side, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  to_other_side.copyTo(among_candidates, candidates);
+  cv::dilate(among_candidates, widest, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(diameter, diameter)));
+  cv::Mat width = cv::max(2.0 * widest - 1.0, 1.0);
+  cv::Mat result(inside.size(), CV_32FC1, cv::Scalar(0.0f));
+  width.copyTo(result, candidates);
+  return result;
+}
+
 // The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px (made,
 // all zero, at the first part) and returns how many there were.
 int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px) {
@@ -95,7 +108,10 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(candidates, labels, stats, centroids, 8, CV_32S);
-  cv::Mat to_other_side;  // distance of each inside pixel to the nearest outside pixel, px (at the first candidate)
+  // Each pixel's width: 2 max(distance to the other side) - 1 within a disk of radius R / 2 among the candidates
+  // (no band narrower than R is wider than that disk), so a twig that tapers gets the floor of its own width
+  // where it is thin, not of its widest point. Made at the first piece that may be long enough.
+  cv::Mat local_width;
   const double min_length = settings.min_length_radii * radius_px;
   int thin = 0;
   for (int label = 1; label < count; ++label) {
@@ -104,25 +120,31 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
                 label, stats.at<int>(label, cv::CC_STAT_AREA)};
     // A path through the piece is at most area * sqrt(2) long: the cheap test first.
     if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
-    if (to_other_side.empty()) cv::distanceTransform(inside, to_other_side, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    if (local_width.empty()) local_width = width_map(inside, candidates, diameter);
     const cv::Mat part = labels(piece.box) == label;
-    // The width is the narrow pixels' (the beads are wider than the band that threads them).
+    // The piece's width is its narrow pixels' median (the beads are wider than the band that threads them).
     const cv::Mat part_narrow = part & narrow(piece.box);
-    if (cv::countNonZero(part_narrow) == 0) continue;
-    double widest = 0.0;
-    cv::minMaxLoc(to_other_side(piece.box), nullptr, &widest, nullptr, nullptr, part_narrow);
-    const double width = std::max(1.0, 2.0 * widest - 1.0);
+    std::vector<float> widths;
+    const cv::Mat width_box = local_width(piece.box);
+    for (int y = 0; y < part_narrow.rows; ++y)
+      for (int x = 0; x < part_narrow.cols; ++x)
+        if (part_narrow.at<unsigned char>(y, x) != 0) widths.push_back(width_box.at<float>(y, x));
+    if (widths.empty()) continue;
+    std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+    const double width = widths[widths.size() / 2];
     const double length = geodesic_diameter(labels, piece) + 1.0;
     const int attached = cv::countNonZero(part & touching_body(piece.box));
     if (length < settings.elongation * width || length < min_length) continue;
     if (piece.area > settings.max_fill * length * width) continue;
     if (attached > settings.max_attached * length) continue;
-    const float floor = static_cast<float>(2.0 / (settings.keep_width * width));
-    if (floor <= 2.0 / radius_px) continue;  // no more than the base lambda asks for
+    // Each pixel's floor 2 / (keep_width w), where it asks more than the base lambda 2 / R.
+    cv::Mat floor = 2.0 / (settings.keep_width * width_box);
+    const cv::Mat raise = part & (floor > 2.0 / radius_px);
+    if (cv::countNonZero(raise) == 0) continue;
     if (lambda_px.empty()) lambda_px = cv::Mat(inside.size(), CV_32FC1, cv::Scalar(0.0f));
     cv::Mat region = lambda_px(piece.box);
-    const cv::Mat raise = part & (region < floor);
-    region.setTo(cv::Scalar(floor), raise);
+    cv::max(region, floor, floor);  // parts do not overlap; keeps what a wider neighbour's reach already painted
+    floor.copyTo(region, raise);
     ++thin;
   }
   return thin;
