@@ -28,6 +28,14 @@ cv::Mat wiggly_disk(int size, double r, double a, int waves) {
   return mask;
 }
 
+// A cross of two bands 10 px wide and 200 px long: one long object (its area is 50 disks of its inscribed radius).
+cv::Mat cross() {
+  cv::Mat mask(256, 256, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(28, 123, 200, 10)).setTo(255);
+  mask(cv::Rect(123, 28, 10, 200)).setTo(255);
+  return mask;
+}
+
 }  // namespace
 
 TEST_CASE("a clean disk reads no noise: the quadratic fit is exact on circles, the radius is the floor",
@@ -78,4 +86,29 @@ TEST_CASE("objects of one size with a smaller one among them are not specks", "[
   const double read = estimate_noise_scale(data_mask(mask, 1.0)).radius_px;
   CHECK(result.report.lambda == Approx(2.0 / (read / 256.0)));
   CHECK(cv::countNonZero(result.mask(cv::Rect(234, 234, 12, 12))) > 30);  // the small nucleus stays
+}
+
+TEST_CASE("pieces that noise cut off a long object are not specks; the compact specks beside them are", "[noise]") {
+  // Specks of radius 1, 2 and 3 (5, 13 and 29 px: no gap of 3 between them) and three bands 9 px wide, 40 to
+  // 80 px long, as twigs cut off: long, so not specks, though their sizes fill the gap up to the object.
+  cv::Mat mask = cross();
+  for (int k = 0; k < 9; ++k) cv::circle(mask, {12 + 24 * (k % 3), 12 + 24 * (k / 3)}, 1 + k % 3, cv::Scalar(255), cv::FILLED);
+  for (int k = 0; k < 3; ++k) mask(cv::Rect(150, 160 + 25 * k, 40 + 20 * k, 9)).setTo(255);
+  // The largest speck's inscribed radius, measured on the radius-3 disk alone (the bands' is 5 px).
+  cv::Mat disk(16, 16, CV_8UC1, cv::Scalar(0)), distance;
+  cv::circle(disk, {8, 8}, 3, cv::Scalar(255), cv::FILLED);
+  cv::distanceTransform(disk, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  double inscribed = 0.0;
+  cv::minMaxLoc(distance, nullptr, &inscribed);
+  const NoiseScale noise = estimate_noise_scale(mask);
+  CHECK(noise.speck_px == Approx(inscribed));
+  CHECK(noise.radius_px == Approx(NoiseScaleSettings{}.speck_factor * inscribed));
+}
+
+TEST_CASE("objects beside a long object less than six times their size are not specks", "[noise]") {
+  // 12 nuclei of radius 10 beside the cross (equivalent radius 35 px: 3.4 times theirs).
+  cv::Mat mask = cross();
+  const int rows[6] = {20, 50, 80, 170, 200, 230};  // clear of the cross's horizontal band (y 123 to 133)
+  for (int k = 0; k < 12; ++k) cv::circle(mask, {20 + 40 * (k % 2), rows[k / 2]}, 10, cv::Scalar(255), cv::FILLED);
+  CHECK(estimate_noise_scale(mask).speck_px == 0.0);
 }

@@ -40,6 +40,21 @@ TEST_CASE("a band thinner than the radius and long is a thin part, and its floor
   CHECK(find_thin_parts(disk_with_band(7), 4.0).lambda_px.empty());
 }
 
+TEST_CASE("a tapering twig gets the floor of its own width at each place, not of its widest point", "[thin]") {
+  // From the disk, 40 px of band 5 px wide then 40 px of band 3 px wide, at R 8 (both narrower than R).
+  // Each pixel's width is 2 max(distance) - 1 within R / 2 among the candidates: 5 and 3, so the floor is
+  // 2 / (0.5 * 5) on the wide half and 2 / (0.5 * 3) on the thin one (with one width, the thin end would get the
+  // wide half's floor and lose its tip).
+  cv::Mat mask(128, 220, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {50, 64}, 30, cv::Scalar(255), cv::FILLED);
+  mask(cv::Rect(78, 62, 42, 5)).setTo(255);
+  mask(cv::Rect(120, 63, 40, 3)).setTo(255);
+  const ThinParts parts = find_thin_parts(mask, 8.0);
+  REQUIRE(parts.foreground == 1);
+  CHECK(floor_at(parts, 150, 64) == Approx(2.0 / 1.5));
+  CHECK(floor_at(parts, 95, 64) == Approx(2.0 / 2.5));
+}
+
 TEST_CASE("specks, short stubs and clusters of touching disks are not thin parts", "[thin]") {
   cv::Mat mask(100, 100, CV_8UC1, cv::Scalar(0));
   cv::circle(mask, {20, 20}, 1, cv::Scalar(255), cv::FILLED);  // a speck

@@ -36,7 +36,7 @@ double ring_lambda(const Polyline& ring, const std::vector<Corner>& corners, dou
 int halve_sizes_near_corners(const std::vector<Vec2>& points, std::vector<double>& size,
                              const std::vector<Corner>& corners, double lambda, double pixel, double min_size,
                              const CornerSettings& settings) {
-  const double radius = std::max(4.0 * pixel, settings.refine_radius / lambda);
+  const double radius = std::max(settings.refine_min_px * pixel, settings.refine_radius / lambda);
   int changed = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (distance_to_tips(points[i], corners) >= radius) continue;

@@ -16,7 +16,8 @@ struct CornerSettings {
   double strength = 3.0;        // c in lambda(d) = c / d near a tip (dimensionless, see corner_lambda)
   double tip_floor_px = 1.0;    // lambda(d) stops growing at d = this (pixels)
   double elsewhere = 1.0;       // lambda factor away from corners (the paper lowers it to 2/3; 1 = keep the user's scale)
-  double refine_radius = 1.0;   // mesh sizes are halved within this many base arc radii of a tip (>= 4 px)
+  double refine_radius = 1.0;   // mesh sizes are halved within this many base arc radii of a tip ...
+  double refine_min_px = 4.0;   // ... and at least within this many pixels
 };
 
 /// A corner of a curve: the estimated tip (where the two straight sides would meet) and the signed

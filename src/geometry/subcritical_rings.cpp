@@ -7,26 +7,28 @@
 
 namespace curvesmooth {
 
-bool is_subcritical(const Polyline& ring, double width, double height, double critical_radius) {
+bool is_subcritical(const Polyline& ring, double width, double height, double critical_radius,
+                    const SubcriticalRule& rule) {
   const double disk = M_PI * critical_radius * critical_radius;
-  const double tolerance = 1e-9 * std::max(width, height);
+  const double tolerance = rule.border_tolerance * std::max(width, height);
   const bool on_border = std::any_of(ring.begin(), ring.end(), [&](const Vec2& p) {
     return p.x <= tolerance || p.y <= tolerance || p.x >= width - tolerance || p.y >= height - tolerance;
   });
-  return std::abs(0.5 * twice_signed_area(ring)) < (on_border ? 0.25 * disk : disk);
+  return std::abs(0.5 * twice_signed_area(ring)) < (on_border ? rule.border_share * disk : disk);
 }
 
-void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px) {
-  drop_subcritical_rings(contours, mask, [=](const Ring&) { return critical_radius_px; });
+void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px,
+                            const SubcriticalRule& rule) {
+  drop_subcritical_rings(contours, mask, [=](const Ring&) { return critical_radius_px; }, rule);
 }
 
 void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask,
-                            const std::function<double(const Ring&)>& critical_radius_px) {
+                            const std::function<double(const Ring&)>& critical_radius_px, const SubcriticalRule& rule) {
   const double w = mask.cols, h = mask.rows;
   const int count = static_cast<int>(contours.size());
   std::vector<char> doomed(count, 0);
   for (int i = 0; i < count; ++i) {
-    doomed[i] = is_subcritical(to_polyline(contours[i].points), w, h, critical_radius_px(contours[i].points));
+    doomed[i] = is_subcritical(to_polyline(contours[i].points), w, h, critical_radius_px(contours[i].points), rule);
   }
   // A ring inside a removed one goes too (it is smaller still); only the outermost removed ring
   // needs its pixels changed, since everything inside it takes its outside's value.

@@ -10,9 +10,17 @@
 
 namespace curvesmooth {
 
-/// Whether a closed ring is below the critical area: |area| < pi r_c^2, or a quarter of it when the
+/// The rule's two constants. Held by ModelSettings (model/model_settings.hpp), which hands it here.
+struct SubcriticalRule {
+  double border_share = 0.25;       // a ring on the border goes below this share of the critical disk's area
+                                    // (the quarter disk of drop_subcritical_rings' proof; a bound, not a knob)
+  double border_tolerance = 1e-9;   // a point within this fraction of the image size of a side is on the border
+};
+
+/// Whether a closed ring is below the critical area: |area| < pi r_c^2, or rule.border_share of it when the
 /// ring touches the border of [0, width] x [0, height] (see drop_subcritical_rings for why).
-bool is_subcritical(const Polyline& ring, double width, double height, double critical_radius);
+bool is_subcritical(const Polyline& ring, double width, double height, double critical_radius,
+                    const SubcriticalRule& rule = {});
 
 /// Removes the components and holes that no minimizer of Per(S) + lambda |S symdiff S0| can have,
 /// and clears them from the mask. Keeping a component C pays its perimeter and gains at most
@@ -26,9 +34,11 @@ bool is_subcritical(const Polyline& ring, double width, double height, double cr
 /// the largest lambda the ring sits in.
 /// Descendants of a removed ring go with it; parents are renumbered.
 void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask,
-                            const std::function<double(const Ring&)>& critical_radius_px);
+                            const std::function<double(const Ring&)>& critical_radius_px,
+                            const SubcriticalRule& rule = {});
 
 /// The same with one critical radius (pixels) for every ring.
-void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px);
+void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px,
+                            const SubcriticalRule& rule = {});
 
 }  // namespace curvesmooth

@@ -5,6 +5,7 @@
 #include "front/mask_boundary.hpp"
 #include "model/model.hpp"
 #include "model/model_data.hpp"
+#include "model/model_settings.hpp"
 #include "render/sample_phi.hpp"
 #include "seconds_since.hpp"
 
@@ -31,7 +32,8 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
   }
   const std::vector<Polyline> curves = scaled(mask_boundary(binary), pixel);
   Options crop_options = options;
-  crop_options.h0 = std::min(options.h0, 0.25 * pixel * std::max(binary.cols, binary.rows));
+  crop_options.h0 =
+      std::min(options.h0, model_settings().labels.crop_start_size * pixel * std::max(binary.cols, binary.rows));
   LevelSetSolution solution =
       run_model(curves, binary.cols * pixel, binary.rows * pixel, pixel, lambda, crop_options, data.floor);
   crop.phi = sample_phi(solution.mesh, solution.phi, binary.cols, binary.rows, pixel);

@@ -12,7 +12,8 @@ inline bool reads_radius(const Options& options) { return options.radius_auto &&
 
 /// lambda for `binary` (the whole image, CV_8UC1, non-zero = foreground): `lambda` (effective_lambda, already
 /// resolved by the caller), or when reads_radius(options), 2 / (R * pixel) with R read from the mask seen at the
-/// pixel scale (sigma 1 px, the scale the estimate was measured at), recording the estimate in `report`.
+/// pixel scale (AutoRadiusSettings::data_sigma_px, the scale the estimate was measured at), recording the estimate
+/// in `report`.
 double model_lambda(double lambda, const Options& options, const cv::Mat& binary, SmoothReport& report);
 
 }  // namespace curvesmooth

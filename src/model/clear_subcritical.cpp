@@ -2,6 +2,7 @@
 
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
+#include "model/model_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +12,10 @@ namespace curvesmooth {
 
 int clear_subcritical_regions(const FlatMesh& mesh, const std::vector<Polyline>& rings, std::vector<double>& phi,
                               double width, double height, const RingCriticalRadius& critical_radius) {
+  const SubcriticalSettings& settings = model_settings().subcritical;
   std::vector<std::pair<double, int>> doomed;  // (|area|, ring)
   for (int r = 0; r < static_cast<int>(rings.size()); ++r)
-    if (is_subcritical(rings[r], width, height, critical_radius(rings[r])))
+    if (is_subcritical(rings[r], width, height, critical_radius(rings[r]), settings.rule))
       doomed.push_back({std::abs(0.5 * twice_signed_area(rings[r])), r});
   if (doomed.empty()) return 0;
 
@@ -37,7 +39,8 @@ int clear_subcritical_regions(const FlatMesh& mesh, const std::vector<Polyline>&
       const Vec2 p = mesh.point[*it];
       if (p.y < y0 || p.y > y1) continue;
       // phi = 0 on the ring itself goes too, so no point of the cleared curve is left behind.
-      if (phi[*it] == 0.0 || point_in_ring(p, ring)) phi[*it] = outside * std::max(std::abs(phi[*it]), 1e-12);
+      if (phi[*it] == 0.0 || point_in_ring(p, ring))
+        phi[*it] = outside * std::max(std::abs(phi[*it]), settings.cleared_phi);
     }
   }
   return static_cast<int>(doomed.size());

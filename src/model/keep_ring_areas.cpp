@@ -1,5 +1,6 @@
 #include "model/keep_ring_areas.hpp"
 
+#include "model/model_settings.hpp"
 #include "model/polish.hpp"
 #include "geometry/point_grid.hpp"
 #include "geometry/rings.hpp"
@@ -30,7 +31,7 @@ RingPoints ring_points(const std::vector<Polyline>& rings) {
 // Integral of the weight along a ring (the weight of a segment: the mean of its ends'), without the
 // pieces along the image's sides.
 double free_weighted_length(const Polyline& ring, const double* weight, double width, double height) {
-  const double tolerance = 1e-12 * std::max(width, height);
+  const double tolerance = model_settings().ring_areas.side_tolerance * std::max(width, height);
   auto on_same_side = [&](Vec2 a, Vec2 b) {
     auto near = [&](double v, double side) { return std::abs(v - side) <= tolerance; };
     return (near(a.x, 0.0) && near(b.x, 0.0)) || (near(a.x, width) && near(b.x, width)) ||
@@ -44,10 +45,11 @@ double free_weighted_length(const Polyline& ring, const double* weight, double w
   return length;
 }
 
-// The ring of `before` that most of `ring`'s points (up to 64 of them, evenly spaced) lie nearest to,
-// within the grid's reach; -1 when fewer than half of them find one.
+// The ring of `before` that most of `ring`'s points (up to match_samples of them, evenly spaced) lie nearest to,
+// within the grid's reach; -1 when fewer than match_share of them find one.
 int matching_ring(const Polyline& ring, const PointGrid& before_grid, const RingPoints& before) {
-  const int samples = std::min<int>(64, static_cast<int>(ring.size()));
+  const RingAreaSettings& settings = model_settings().ring_areas;
+  const int samples = std::min<int>(settings.match_samples, static_cast<int>(ring.size()));
   std::map<int, int> votes;
   for (int s = 0; s < samples; ++s) {
     const int nearest = before_grid.nearest(ring[s * ring.size() / samples]);
@@ -56,7 +58,7 @@ int matching_ring(const Polyline& ring, const PointGrid& before_grid, const Ring
   int best = -1, best_votes = 0;
   for (const auto& [candidate, count] : votes)
     if (count > best_votes) best = candidate, best_votes = count;
-  return 2 * best_votes >= samples ? best : -1;
+  return best_votes >= settings.match_share * samples ? best : -1;
 }
 
 }  // namespace

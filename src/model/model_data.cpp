@@ -3,6 +3,7 @@
 #include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/thin_parts.hpp"
+#include "model/model_settings.hpp"
 
 namespace curvesmooth {
 
@@ -10,7 +11,7 @@ ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, do
   ModelData data;
   data.mask = data_mask(binary, data_sigma);
   if (!keeps_thin_parts(options)) return data;
-  const ThinParts thin = find_thin_parts(data.mask, critical_radius_px(lambda, pixel));
+  const ThinParts thin = find_thin_parts(data.mask, critical_radius_px(lambda, pixel), model_settings().thin);
   data.thin_parts = thin.foreground + thin.background;
   if (thin.lambda_px.empty()) return data;
   data.floor.value = thin.lambda_px / pixel;  // pixel units to normalized: lambda = 2 / (R px * pixel)

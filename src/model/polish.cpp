@@ -56,9 +56,10 @@ void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sig
   // CG with the previous step as the guess (Lower: reads one triangle, runs without OpenMP threads);
   // a sparse Cholesky factorization when CG does not converge. A relative residual of 1e-7 leaves errors
   // near 1e-7 of the image size, far below the clamp and a pixel (1e-10 cost 30 % more time on 0.5 M vertices).
+  const PolishSettings& settings = model_settings().polish;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> cg;
-  cg.setTolerance(1e-7);
-  cg.setMaxIterations(std::max(500, n));
+  cg.setTolerance(settings.cg_tolerance);
+  cg.setMaxIterations(std::max(settings.cg_min_iterations, n));
   cg.compute(matrix);
   for (int j = 0; j < steps; ++j) {
     const Eigen::VectorXd rhs = mass.cwiseProduct(u);

@@ -1,31 +1,11 @@
 #pragma once
 #include "mesh/flat_mesh.hpp"
+#include "model/model_settings.hpp"
 
 #include <limits>
 #include <vector>
 
 namespace curvesmooth {
-
-/// Implicit steps of the polish (issue 8). One implicit Euler step damps a wiggle of wavenumber k by
-/// 1 / (1 + t k^2), far less than the Gaussian's exp(-t k^2); n steps of t / n give (1 + t k^2 / n)^-n,
-/// within a few per cent of the Gaussian on the wiggles that matter, for n solves.
-inline constexpr int kPolishSteps = 4;
-
-/// The default polish's guards, in units of its sigma, chosen by tools/bench_accuracy and the corner
-/// tests (BENCHMARKS.md, issues 6 and 8; the truncation from the 256 px cases): the diffusivity rises from 0 at a sharp turn of the curve
-/// (corners/corners.hpp, sharp_turn_points) to 1 at kPolishGuardRadius sigma from it, or with corner
-/// keeping from 0 at a detected corner's peak to 1 at kPolishCornerGuardRadius sigma; the zero set
-/// moves by at most kPolishMaxShift sigma.
-inline constexpr double kPolishGuardRadius = 2.0;
-inline constexpr double kPolishCornerGuardRadius = 3.0;
-inline constexpr double kPolishTruncate = 0.5;  // the signed distance is truncated to +-0.5 sigma first
-
-/// The default polish's scale (src/polish_solution.cpp): Options::polish_px pixels on images up to
-/// kPolishReferenceSize px (longer side), the same fraction of the image above, and never more than
-/// kPolishRadiusCap times the radius 2 / lambda.
-inline constexpr double kPolishReferenceSize = 512.0;
-inline constexpr double kPolishRadiusCap = 1.5;
-inline constexpr double kPolishMaxShift = 0.3;
 
 /// The polish after the TV-L1 solve (issue 8, Options::polish_px): phi is replaced by a heat flow of
 /// its own signed distance d (sign from phi, distance exact to the zero level set) for time
@@ -45,7 +25,8 @@ inline constexpr double kPolishMaxShift = 0.3;
 /// \throw SolverError when the linear solve fails.
 void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma, double max_shift,
                       const std::vector<double>& diffusivity = {},
-                      double truncate = std::numeric_limits<double>::infinity(), int steps = kPolishSteps);
+                      double truncate = std::numeric_limits<double>::infinity(),
+                      int steps = model_settings().polish.steps);
 
 /// Diffusivity of the polish near sharp turns (issue 8), per point:
 /// w(x) = min(1, (d(x) / radius)^2), d(x) = distance to the nearest of `centres`, so the heat flow that

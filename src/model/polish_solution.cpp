@@ -3,6 +3,7 @@
 #include "corners/corners.hpp"
 #include "model/clear_subcritical.hpp"
 #include "model/keep_ring_areas.hpp"
+#include "model/model_settings.hpp"
 #include "model/polish.hpp"
 #include "level_set/zero_contour.hpp"
 #include "seconds_since.hpp"
@@ -17,30 +18,34 @@ namespace curvesmooth {
 void polish_solution(LevelSetSolution& solution, double width, double height, double pixel, double lambda,
                      const Options& options) {
   const auto clock = std::chrono::steady_clock::now();
+  const ModelSettings& settings = model_settings();
+  const PolishSettings& polish = settings.polish;
   // polish_px pixels up to 512 px images, then the same fraction of the image: shapes grow with the image and the
   // pixel noise does not, so a larger image affords more smoothing for the same shrinkage t kappa (measured at
-  // 1024 px, BENCHMARKS.md). Never more than kPolishRadiusCap times the model's own scale 2 / lambda: what a small
+  // 1024 px, BENCHMARKS.md). Never more than radius_cap times the model's own scale 2 / lambda: what a small
   // radius keeps, the polish keeps.
   const double sigma =
-      std::min(options.polish_px * std::max(pixel, 1.0 / kPolishReferenceSize), kPolishRadiusCap * 2.0 / lambda);
+      std::min(options.polish_px * std::max(pixel, 1.0 / polish.reference_size), polish.radius_cap * 2.0 / lambda);
   std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
-  const int cleared = clear_subcritical_regions(solution.mesh, rings, solution.phi, width, height,
-                                                [&](const Polyline& ring) {
-                                                  return 2.0 / largest_ring_lambda(ring, solution.corners, lambda, pixel, solution.lambda_floor);
-                                                });
+  const int cleared =
+      clear_subcritical_regions(solution.mesh, rings, solution.phi, width, height, [&](const Polyline& ring) {
+        const double largest =
+            largest_ring_lambda(ring, solution.corners, lambda, pixel, solution.lambda_floor, settings.corners);
+        return 2.0 / largest;
+      });
   if (cleared > 0) rings = zero_contour(solution.mesh, solution.phi);
   // Where the polish holds off. With corner keeping, at the corners the corner field made sharp (the
   // rest of the curve is smoothed fully); without, at every sharp turn, short features included.
   std::vector<Vec2> guarded;
   if (options.corners)
-    for (const Corner& corner : detect_corners(rings, pixel, lambda)) guarded.push_back(corner.peak);
+    for (const Corner& corner : detect_corners(rings, pixel, lambda, settings.corners)) guarded.push_back(corner.peak);
   else
-    guarded = sharp_turn_points(rings, pixel, lambda);
-  const double guard_radius = (options.corners ? kPolishCornerGuardRadius : kPolishGuardRadius) * sigma;
+    guarded = sharp_turn_points(rings, pixel, lambda, settings.corners);
+  const double guard_radius = (options.corners ? polish.corner_guard_radius : polish.guard_radius) * sigma;
   // The truncation keeps thin parts from thinning (polish.hpp); with corner keeping it is left out, since
   // it also leaves the largest steps of a staircase side in place (measured: a triangle's sides go from
   // 0.96 to 1.01 px off straight, over the issue-6 bar).
-  const double truncate = options.corners ? std::numeric_limits<double>::infinity() : kPolishTruncate * sigma;
+  const double truncate = options.corners ? std::numeric_limits<double>::infinity() : polish.truncate * sigma;
   std::vector<double> diffusivity = distance_guard(solution.mesh.point, guarded, guard_radius);
   // On a kept thin part the polish's scale follows the local radius as it follows the base one elsewhere:
   // the diffusivity (time) goes down by (lambda / floor)^2 (docs/SPEC.md, "Thin parts").
@@ -49,9 +54,9 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
       const double floor = solution.lambda_floor.at(solution.mesh.point[i].x, solution.mesh.point[i].y);
       if (floor > lambda) diffusivity[i] *= (lambda / floor) * (lambda / floor);
     }
-  polish_level_set(solution.mesh, solution.phi, sigma, kPolishMaxShift * sigma, diffusivity, truncate);
+  polish_level_set(solution.mesh, solution.phi, sigma, polish.max_shift * sigma, diffusivity, truncate, polish.steps);
   // The heat flow's k t shrinkage, undone ring by ring where the flow ran (BENCHMARKS.md, "Ring areas").
-  keep_ring_areas(solution.mesh, solution.phi, rings, width, height, sigma, kPolishMaxShift * sigma, guarded,
+  keep_ring_areas(solution.mesh, solution.phi, rings, width, height, sigma, polish.max_shift * sigma, guarded,
                   guard_radius);
   solution.report.polish_px = sigma / pixel;
   solution.report.polish_guard_points = static_cast<int>(guarded.size());

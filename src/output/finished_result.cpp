@@ -6,7 +6,7 @@
 #include "geometry/subcritical_rings.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangle_locator.hpp"
-#include "model/polish.hpp"
+#include "model/model_settings.hpp"
 #include "render/diagonal_contacts.hpp"
 #include "render/rasterize_mesh.hpp"
 #include "solve/lambda_field.hpp"
@@ -25,13 +25,19 @@ Result finished_result(const LevelSetSolution& solution, int width, int height, 
   // max shift, so a critical disk may have shrunk by that much. Below that, a floor of one pixel (or the
   // base radius when it is smaller): near a kept corner the two terms leave nothing, and a star's tip,
   // pinched by the polish, left a one-pixel island there (1024 px, --corners).
-  const double polish_shift_px = kPolishMaxShift * solution.report.polish_px;
-  const double floor_px = std::min(1.0, critical_radius_px(lambda, pixel));
-  drop_subcritical_rings(result.contours, result.mask, [&](const Ring& ring_px) {
-    const double radius_px = critical_radius_px(
-        largest_ring_lambda(to_polyline(ring_px, pixel), solution.corners, lambda, pixel, solution.lambda_floor), pixel);
-    return std::max(floor_px, radius_px - polish_shift_px);
-  });
+  const ModelSettings& settings = model_settings();
+  const double polish_shift_px = settings.polish.max_shift * solution.report.polish_px;
+  const double floor_px = std::min(settings.subcritical.floor_px, critical_radius_px(lambda, pixel));
+  drop_subcritical_rings(
+      result.contours, result.mask,
+      [&](const Ring& ring_px) {
+        const double radius_px = critical_radius_px(largest_ring_lambda(to_polyline(ring_px, pixel), solution.corners,
+                                                                        lambda, pixel, solution.lambda_floor,
+                                                                        settings.corners),
+                                                    pixel);
+        return std::max(floor_px, radius_px - polish_shift_px);
+      },
+      settings.subcritical.rule);
   // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.
   std::optional<TriangleLocator> locator;
   clear_diagonal_contacts(result.mask, [&](double x, double y) {

@@ -98,38 +98,39 @@ class AdaptiveMesh {
   LevelSetSolution& solution_;
 };
 
-// The automatic vertex budget: the smaller of an image term, one vertex per pixel plus 100000 (a uniform mesh
-// at about a pixel: it binds on noise, where the boundary is everywhere), and a boundary term, so that the mesh,
-// and the memory, follow the boundary. At the finest size the band |psi0| < band_factor * min_size holds
+// The automatic vertex budget: the smaller of an image term, one vertex per pixel plus budget_base (a uniform
+// mesh at about a pixel: it binds on noise, where the boundary is everywhere), and a boundary term, so that the
+// mesh, and the memory, follow the boundary. At the finest size the band |psi0| < band_factor * min_size holds
 // 4 band_factor / sqrt(3) vertices per min_size of boundary; the graded layers around it and phi's own band
 // bring that to 14 to 18 at band_factor 3 on the samples (BENCHMARKS.md, "Vertex budget"). The boundary
-// term allows 16 band_factor per min_size, 2.7 times the most measured, plus the same 100000 for the
-// coarse mesh.
+// term allows budget_per_band (16) band_factor per min_size, 2.7 times the most measured, plus the same
+// budget_base for the coarse mesh.
 double automatic_vertex_budget(double boundary_length, double width, double height, double pixel, double min_size,
-                               double band_factor) {
-  constexpr double kBase = 100000.0;
-  const double image = width * height / (pixel * pixel) + kBase;
-  const double boundary = 16.0 * band_factor * boundary_length / min_size + kBase;
+                               double band_factor, const AdaptiveSettings& settings) {
+  const double image = width * height / (pixel * pixel) + settings.budget_base;
+  const double boundary = settings.budget_per_band * band_factor * boundary_length / min_size + settings.budget_base;
   return std::min(image, boundary);
 }
 
 }  // namespace
 
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
-                                const Options& options, const PixelMap& floor) {
+                                const Options& options, const PixelMap& floor, const AdaptiveSettings& settings,
+                                const CornerSettings& corner_settings) {
   auto clock = std::chrono::steady_clock::now();
   // Never coarser than a quarter of the model's radius 2 / lambda (the arcs TV-L1 draws have radius 1 / lambda; the
   // default radius 4 px meets min_size 1 px exactly) nor of the shorter side (a band one pixel high needs a mesh
   // finer than a pixel).
   const double min_size =
-      std::min({options.min_size_px * pixel, 0.25 * 2.0 / lambda, 0.25 * std::min(width, height)});
+      std::min({options.min_size_px * pixel, settings.min_size_radius * 2.0 / lambda,
+                settings.min_size_side * std::min(width, height)});
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
   // lands on min_size exactly instead of stalling within sqrt(2) of it.
   const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));
   const double max_vertices =
       options.max_vertices > 0
           ? static_cast<double>(options.max_vertices)
-          : automatic_vertex_budget(psi.length(), width, height, pixel, min_size, options.band_factor);
+          : automatic_vertex_budget(psi.length(), width, height, pixel, min_size, options.band_factor, settings);
   LevelSetSolution solution;
   solution.lambda_floor = floor;
   solution.report.vertex_budget = static_cast<long>(max_vertices);
@@ -138,11 +139,12 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   // The first mesh is graded to the data before any solve: halve in the band of psi0's zero set until all of it
   // is at min_size (no solve needed: psi0 is exact at every vertex). Every component of the data is then seen
   // by the first solve, wherever it sits and however small (issue 13), and the loop skips the coarse cycles.
-  for (int pass = 0; pass < 64; ++pass) {
+  for (int pass = 0; pass < settings.grading_passes; ++pass) {
     std::vector<double> size = mesh.sizes();
     std::vector<double> data_distance(solution.psi0.size());
     for (std::size_t i = 0; i < data_distance.size(); ++i) data_distance[i] = std::abs(solution.psi0[i]);
-    if (halve_sizes_in_band(size, data_distance, options.band_factor, min_size) <= 1.01 * min_size) break;
+    if (halve_sizes_in_band(size, data_distance, options.band_factor, min_size) <= settings.size_slack * min_size)
+      break;
     const AdaptiveMesh::Refined refined = mesh.refine_to(std::move(size), options.gradation, max_vertices);
     over_budget = refined == AdaptiveMesh::Refined::OverBudget;
     if (refined != AdaptiveMesh::Refined::Changed) break;
@@ -155,24 +157,24 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   // Corner keeping (issue 6, src/corners): the loop first runs at the constant lambda; when it stops,
   // corners are detected on its zero level set, and a second phase of max_cycles cycles runs with
   // lambda raised towards each tip and the mesh refined there. phase_start = first cycle of the phase.
-  // The corner phase stops on energy or after kCornerCycles (measured: its energy settles within 0.5 %
+  // The corner phase stops on energy or after settings.corner_cycles (measured: its energy settles within 0.5 %
   // by its second cycle, and the solver's own tolerance keeps it from meeting energy_rel_tol).
-  constexpr int kCornerCycles = 3;
   std::vector<Corner> corners;
   bool corners_pending = options.corners;
   int phase_start = 0;
   auto start_corner_phase = [&](int cycle) {
     if (!corners_pending) return false;
     corners_pending = false;
-    corners = detect_corners(zero_contour(solution.mesh, solution.phi), pixel, lambda);
+    corners = detect_corners(zero_contour(solution.mesh, solution.phi), pixel, lambda, corner_settings);
     if (corners.empty()) return false;
     phase_start = cycle + 1;
     report.stop = StopReason::MaxCycles;
     return true;
   };
-  auto phase_end = [&] { return phase_start + (corners.empty() ? options.max_cycles : kCornerCycles); };
+  auto phase_end = [&] { return phase_start + (corners.empty() ? options.max_cycles : settings.corner_cycles); };
   for (int cycle = 0; cycle < phase_end(); ++cycle) {
-    const std::vector<double> field = lambda_field(solution.mesh.point, corners, lambda, pixel, floor);  // issues 6, 14
+    const std::vector<double> field =
+        lambda_field(solution.mesh.point, corners, lambda, pixel, floor, corner_settings);  // issues 6, 14
     CycleStats stats = solve_on_mesh(solution.mesh, solution.psi0, field, solution.phi, options, &mesh.dual);
     stats.remesh_seconds = remesh_seconds;
     report.cycles.push_back(stats);
@@ -185,7 +187,7 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     // The energy test counts only once all of the band resolves the data, at a pixel or the finest size
     // allowed: two coarse meshes can give the same energy by chance (a 1024 px mask stopped at a
     // 14 px mesh that way, with a wedge across the background where one triangle spanned it).
-    const bool resolved = coarsest_in_band <= 1.01 * std::max(pixel, min_size);
+    const bool resolved = coarsest_in_band <= settings.size_slack * std::max(pixel, min_size);
     if (cycle > phase_start && resolved) {
       const double previous = report.cycles[cycle - 1].energy;
       if (std::abs(stats.energy - previous) < options.energy_rel_tol * std::abs(previous)) {
@@ -194,12 +196,13 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
       }
     }
     if (cycle + 1 == phase_end() && !start_corner_phase(cycle)) break;
-    if (coarsest_in_band <= 1.01 * min_size && corners.empty() &&
+    if (coarsest_in_band <= settings.size_slack * min_size && corners.empty() &&
         !start_corner_phase(cycle)) {  // issue 6: the corner phase has its own cycle cap
       report.stop = StopReason::MinSize;  // all of the band is already at the smallest size allowed
       break;
     }
-    if (!corners.empty()) halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size);
+    if (!corners.empty())
+      halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size, corner_settings);
     const AdaptiveMesh::Refined refined = over_budget ? AdaptiveMesh::Refined::OverBudget
                                                       : mesh.refine_to(std::move(size), options.gradation, max_vertices);
     if (refined != AdaptiveMesh::Refined::Changed) {

@@ -3,6 +3,7 @@
 #include "front/pixel_map.hpp"
 #include "level_set/signed_distance.hpp"
 #include "mesh/flat_mesh.hpp"
+#include "solve/adaptive_settings.hpp"
 
 #include <curvesmooth/options.hpp>
 #include <curvesmooth/smooth.hpp>
@@ -25,8 +26,10 @@ struct LevelSetSolution {
 /// or by the adaptive loop as options.mesh says, with the corner phase when options.corners; no polish
 /// (model/model.hpp runs the whole model). `pixel` is the pixel size in normalized
 /// units (the floor of mesh sizes). lambda is options' effective lambda, already resolved; `floor` raises it
-/// where thin parts are kept (front/thin_parts.hpp).
+/// where thin parts are kept (front/thin_parts.hpp). `adaptive` and `corner_settings` are the model's
+/// (ModelSettings, model/model_settings.hpp), handed down by run_model.
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
-                                 double lambda, const Options& options, const PixelMap& floor = {});
+                                 double lambda, const Options& options, const PixelMap& floor = {},
+                                 const AdaptiveSettings& adaptive = {}, const CornerSettings& corner_settings = {});
 
 }  // namespace curvesmooth

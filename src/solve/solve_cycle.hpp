@@ -19,6 +19,7 @@ LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double h
 
 /// The adaptive loop SOLVE -> SIZING -> MODIFY -> REFINE (SPEC.md section 5).
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
-                                const Options& options, const PixelMap& floor = {});
+                                const Options& options, const PixelMap& floor = {},
+                                const AdaptiveSettings& settings = {}, const CornerSettings& corner_settings = {});
 
 }  // namespace curvesmooth

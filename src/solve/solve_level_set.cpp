@@ -5,11 +5,13 @@
 namespace curvesmooth {
 
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
-                                 double lambda, const Options& options, const PixelMap& floor) {
+                                 double lambda, const Options& options, const PixelMap& floor,
+                                 const AdaptiveSettings& adaptive, const CornerSettings& corner_settings) {
   const SignedDistance psi(curves);
-  if (options.mesh == MeshMode::Adaptive) return solve_adaptive(psi, width, height, pixel, lambda, options, floor);
+  if (options.mesh == MeshMode::Adaptive)
+    return solve_adaptive(psi, width, height, pixel, lambda, options, floor, adaptive, corner_settings);
   LevelSetSolution solution = solve_uniform(psi, width, height, options.h > 0 ? options.h : pixel, lambda, options, floor);
-  if (options.corners) solve_again_with_corners(solution, pixel, lambda, options);
+  if (options.corners) solve_again_with_corners(solution, pixel, lambda, options, corner_settings);
   return solution;
 }
 

@@ -1,0 +1,20 @@
+#pragma once
+// The adaptive loop's constants (SPEC.md section 5). Held by ModelSettings (model/model_settings.hpp), which the
+// model hands to solve_level_set; defined here because solve must not include model.
+
+namespace curvesmooth {
+
+/// Tuning of the adaptive loop (solve/solve_cycle.hpp, solve_adaptive), beyond the public Options.
+struct AdaptiveSettings {
+  double min_size_radius = 0.25;  // the finest mesh size is at most this many radii R = 2 / lambda (R / 4 meets
+                                  // min_size_px 1 px at the default 4 px) ...
+  double min_size_side = 0.25;    // ... and this fraction of the shorter side (a band 1 px high needs < 1 px)
+  double size_slack = 1.01;       // a band within this factor of a size counts as at it (dimensionless)
+  int grading_passes = 64;        // most halving passes of the first mesh to the data, before any solve (a cap)
+  double budget_base = 100000.0;  // vertices added to both terms of the automatic vertex budget (the coarse mesh)
+  double budget_per_band = 16.0;  // boundary term: this times band_factor vertices per min_size of boundary
+                                  // (2.7 times the most measured, BENCHMARKS.md "Vertex budget")
+  int corner_cycles = 3;          // most cycles of the corner phase (its energy settles within 0.5 % by the 2nd)
+};
+
+}  // namespace curvesmooth
