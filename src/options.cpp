@@ -2,6 +2,8 @@
 #include <curvesmooth/options.hpp>
 
 #include "format_number.hpp"
+#include "model/auto_radius.hpp"
+#include "model/model_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +19,9 @@ void require(bool ok, const char* name, const char* rule, double value) {
 
 void validate(const Options& o) {
   require(std::isfinite(o.lambda) && o.lambda >= 0.0, "lambda", "finite and >= 0 (0 = use the radius)", o.lambda);
-  if (!(o.lambda > 0.0)) require(std::isfinite(o.radius_px) && o.radius_px > 0.0, "radius", "finite and > 0", o.radius_px);
+  if (!(o.lambda > 0.0))
+    require(std::isfinite(o.radius_px) && o.radius_px >= 0.0, "radius", "finite and >= 0 (0 = read from the mask)",
+            o.radius_px);
   require(std::isfinite(o.eps) && o.eps > 0.0, "eps", "finite and > 0", o.eps);
   require(std::isfinite(o.paper_dt) && o.paper_dt > 0.0, "paper_dt", "finite and > 0", o.paper_dt);
   require(o.reinit_every >= 0, "reinit_every", ">= 0", o.reinit_every);
@@ -50,6 +54,8 @@ double effective_lambda(const Options& options, int width, int height) {
     throw InvalidInput("image size must be positive, got " + std::to_string(width) + " x " + std::to_string(height));
   if (options.lambda > 0.0) return options.lambda;
   const double pixel = 1.0 / std::max(width, height);
+  // Read from the mask later (model/auto_radius.hpp): until then, the radius of a mask with no noise.
+  if (reads_radius(options)) return 2.0 / (model_settings().auto_radius.noise.min_radius_px * pixel);
   return 2.0 / (options.radius_px * pixel);
 }
 

@@ -250,7 +250,9 @@ TEST_CASE("the automatic vertex budget follows the boundary, not the image, and 
   const int n = 2048;
   cv::Mat disk(n, n, CV_8UC1, cv::Scalar(0));
   cv::circle(disk, {900, 700}, 100, cv::Scalar(255), cv::FILLED);
-  const Result result = smooth(disk, Options{});
+  Options options;
+  options.radius_px = 4.0;  // min_size is min(min_size_px, R / 4): 1 px here (a clean disk reads R 2 px)
+  const Result result = smooth(disk, options);
   // The data's boundary is the pixel staircase: 4 / pi times the circle's length, 800 px.
   const double boundary_over_min_size = 4.0 / std::acos(-1.0) * 2.0 * std::acos(-1.0) * 100.0 / Options{}.min_size_px;
   // 48 vertices per min_size of boundary plus 100000 (options.hpp): far below one per pixel.

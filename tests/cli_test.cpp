@@ -348,7 +348,7 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   REQUIRE(out.type() == CV_8UC1);
   cv::Mat not_binary = (out != 0) & (out != 255);
   CHECK(cv::countNonZero(not_binary) == 0);
-  // Smoothing at 4 px moves the boundary, it does not replace the shapes: IoU with the input.
+  // Smoothing at the radius read from it moves the boundary, it does not replace the shapes: IoU with the input.
   const double intersection = cv::countNonZero((in != 0) & (out != 0));
   const double uni = cv::countNonZero((in != 0) | (out != 0));
   CHECK(intersection / uni > 0.9);
@@ -366,14 +366,19 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
   CHECK(stats["energy"].get<double>() > 0);
   CHECK(stats["seconds"].get<double>() > 0);
-  CHECK(stats["lambda"].get<double>() == Approx(2.0 / (4.0 / 130.0)));
+  // The default reads the radius from the mask (2 to 16 px), and lambda is 2 / (R * pixel).
+  CHECK(stats["radius_auto"] == true);
+  const double radius = stats["radius_px"].get<double>();
+  CHECK(radius >= 2.0);
+  CHECK(radius <= 16.0);
+  CHECK(stats["lambda"].get<double>() == Approx(2.0 / (radius / 130.0)));
   CHECK(stats["vertices"].get<int>() > 0);
   REQUIRE(!stats["cycles"].empty());
   CHECK(stats["cycles"][0]["triangles"].get<int>() > 0);
   CHECK(stats["model"] == "polished");  // the default model (issue 8)
-  CHECK(stats["polish_px"].get<double>() == curvesmooth::Options{}.polish_px);
+  CHECK(stats["polish_px"].get<double>() == Approx(std::min(curvesmooth::Options{}.polish_px, 1.5 * radius)));
   CHECK(stats["polish_guard_points"].get<int>() > 0);  // Voronoi cells meet at sharp corners: the polish holds off
-  CHECK(stats["data_sigma_px"].get<double>() == curvesmooth::Options{}.data_sigma_px);
+  CHECK(stats["data_sigma_px"].get<double>() == Approx(std::min(curvesmooth::Options{}.data_sigma_px, radius / 4)));
 
   const cv::Mat overlay = cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED);
   CHECK(overlay.size() == in.size());
@@ -706,7 +711,7 @@ TEST_CASE("a label image without --labels, and clamped values, each print one wa
 
   // --polish 10 runs as 6 (1.5 x radius 4) and --data-sigma 3 as 1 (radius / 4): said, and in the stats.
   cv::imwrite(folder / "disk.png", disks_mask({64, 64}, {{32, 32, 20}}));
-  const Run clamped = folder.run("disk.png -o out.png --stats s.json --polish 10 --data-sigma 3 -q");
+  const Run clamped = folder.run("disk.png -o out.png --stats s.json --radius 4 --polish 10 --data-sigma 3 -q");
   CHECK(clamped.status == 0);
   INFO(clamped.err);
   REQUIRE(clamped.lines().size() == 2);
@@ -717,7 +722,7 @@ TEST_CASE("a label image without --labels, and clamped values, each print one wa
   CHECK(stats["polish_px_requested"] == 10.0);
   CHECK(stats["data_sigma_px"] == 1.0);
   CHECK(stats["data_sigma_px_requested"] == 3.0);
-  CHECK(folder.run("disk.png -o out.png --polish 5 --data-sigma 0.5 -q").err.empty());  // within the caps
+  CHECK(folder.run("disk.png -o out.png --radius 4 --polish 5 --data-sigma 0.5 -q").err.empty());  // within the caps
 }
 
 TEST_CASE("several --contours from one solve, without -o, with coordinates at --precision", "[cli][contours]") {
@@ -1075,8 +1080,8 @@ TEST_CASE("a thin long band is kept and counted by default, and removed with --n
   cv::circle(mask, {40, 50}, 25, cv::Scalar(255), cv::FILLED);
   mask(cv::Rect(64, 49, 70, 3)).setTo(255);
   cv::imwrite(folder / "in.png", mask);
-  REQUIRE(folder.run("in.png -o kept.png --stats kept.json -q").status == 0);
-  REQUIRE(folder.run("in.png -o cut.png --stats cut.json -q --no-keep-thin").status == 0);
+  REQUIRE(folder.run("in.png -o kept.png --stats kept.json --radius 4 -q").status == 0);
+  REQUIRE(folder.run("in.png -o cut.png --stats cut.json --radius 4 -q --no-keep-thin").status == 0);
   CHECK(nlohmann::json::parse(read_text(folder / "kept.json"))["thin_parts"] == 1);
   CHECK(nlohmann::json::parse(read_text(folder / "cut.json"))["thin_parts"] == 0);
   const cv::Mat kept = cv::imread(folder / "kept.png", cv::IMREAD_GRAYSCALE);
@@ -1096,6 +1101,14 @@ TEST_CASE("a radius read from the mask (--radius auto) is reported with its esti
   CHECK(stats["radius_auto"] == true);
   CHECK(stats["noise_boundary_px"].get<double>() < 0.1);  // a clean disk
   CHECK(stats["radius_px"].get<double>() == Approx(2.0));   // the estimate's floor
+  // It is the default: the same bytes without --radius; --verbose names the radius and what it was read from.
+  const Run plain = folder.run("in.png -o default.png --verbose");
+  REQUIRE(plain.status == 0);
+  CHECK(read_text(folder / "default.png") == read_text(folder / "out.png"));
+  INFO(plain.err);
+  CHECK(plain.err.find("radius 2.00 px (read from the mask: boundary wiggle 0.00 px, largest speck 0.00 px)") !=
+        std::string::npos);
+  CHECK(folder.run("in.png -o fixed.png --radius 4 --verbose").err.find("radius 4.00 px, ") != std::string::npos);
   const Run bad = folder.run("in.png -o bad.png --radius automatic");
   CHECK(bad.status == 2);
   CHECK(bad.err.find("--radius automatic") != std::string::npos);

@@ -77,11 +77,12 @@ TEST_CASE("SVG has one evenodd path per outer ring with its holes, and stats JSO
   Options options;
   options.mesh = MeshMode::Uniform;
   options.h = 1.0 / 40.0;
+  options.radius_px = 4.0;
   const Result result = smooth(mask, options);
   const nlohmann::json stats = nlohmann::json::parse(stats_to_json(result));
   for (const char* key : {"energy", "seconds", "lambda", "vertices", "stop", "width", "height", "radius_px", "cycles"})
     CHECK(stats.contains(key));
-  CHECK(stats["lambda"].get<double>() == Approx(2.0 / (4.0 / 40.0)));  // default radius 4 px, p = 1/40
+  CHECK(stats["lambda"].get<double>() == Approx(2.0 / (4.0 / 40.0)));  // radius 4 px, p = 1/40
   CHECK(stats["radius_px"].get<double>() == Approx(4.0));
   REQUIRE(stats["cycles"].size() >= 1);
   for (const char* key : {"vertices", "triangles", "min_size", "energy", "steps", "solve_seconds", "remesh_seconds"})

@@ -98,7 +98,7 @@ TEST_CASE("with corners, each corner of a noisy polygon is kept within 2 px, and
     if (angle > M_PI) angle = 2 * M_PI - angle;
     opening.push_back(angle);  // the inner corner of the L is 90 degrees of background: same rounding
   }
-  for (const double radius : {Options{}.radius_px, 30.0}) {
+  for (const double radius : {4.0, 30.0}) {
     INFO(shape.name << ", radius " << radius << " px");
     Options options;
     options.radius_px = radius;
@@ -127,13 +127,13 @@ TEST_CASE("with corners, each corner of a noisy polygon is kept within 2 px, and
     // noise (1.0 to 1.65 px, BENCHMARKS.md "Corner keeping"); the default model's polish (issue 8)
     // evens them out while its corner guard leaves the tips alone.
     CHECK(on.side_max < 1.0);
-    if (radius == Options{}.radius_px) CHECK(on.side_max <= off.side_max + 0.1);
+    if (radius == 4.0) CHECK(on.side_max <= off.side_max + 0.1);
   }
 }
 
 TEST_CASE("a noisy circle comes out no worse with corners than without", "[corners][smooth]") {
   const synthetic::CornerShape shape = synthetic::noisy_circle(512, kNoisePx);
-  for (const double radius : {Options{}.radius_px, 30.0}) {
+  for (const double radius : {4.0, 30.0}) {
     INFO("radius " << radius << " px");
     Options options;
     options.radius_px = radius;

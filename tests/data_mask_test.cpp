@@ -56,7 +56,9 @@ TEST_CASE("a bar broken by one-pixel gaps is kept by the default and removed by 
   for (int x = 22; x < 140; x += 3) mask(cv::Rect(x, 28, 1, 8)).setTo(0);
   Options paper;
   paper.model = Model::Paper;
-  const Result tv = smooth(mask, paper), ours = smooth(mask);
+  Options defaults;
+  defaults.radius_px = paper.radius_px = 4.0;  // the gaps are no specks to read a radius from
+  const Result tv = smooth(mask, paper), ours = smooth(mask, defaults);
   CHECK(ours.report.data_sigma_px == 1.0);
   CHECK(cv::countNonZero(tv.mask) < 50);
   REQUIRE(ours.contours.size() == 1);

@@ -174,7 +174,8 @@ TEST_CASE("a real label image runs end to end and no touching nuclei merge", "[l
                  cv::IMREAD_UNCHANGED);
   REQUIRE(!input.empty());
   REQUIRE(input.type() == CV_16UC1);
-  const Options options;  // R = 4 px
+  Options options;
+  options.radius_px = 4.0;
   const LabelResult result = smooth_labels(input, options);
   check_partition(input, result);
   cv::Mat in32, out32;

@@ -20,7 +20,9 @@ TEST_CASE("Model::Paper ignores the polish and the data blur, and with both at 0
   Options zero;  // the polished model with both of its stages off
   zero.polish_px = 0.0;
   zero.data_sigma_px = 0.0;
-  const Result a = smooth(shape.mask, paper), b = smooth(shape.mask, zero), polished = smooth(shape.mask);
+  Options defaults;
+  defaults.radius_px = paper.radius_px = zero.radius_px = 4.0;  // the polish and data sigma are capped by R
+  const Result a = smooth(shape.mask, paper), b = smooth(shape.mask, zero), polished = smooth(shape.mask, defaults);
   CHECK(a.report.polish_px == 0.0);
   CHECK(a.report.polish_guard_points == 0);
   CHECK(a.report.data_sigma_px == 0.0);

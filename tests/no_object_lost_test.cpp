@@ -53,6 +53,7 @@ TEST_CASE("squares below the critical size vanish and squares above it stay, at 
   // 0.66 and 1.46 times that, far from the edge of the discrete problem.
   Options options;
   options.model = Model::Paper;
+  options.radius_px = 4.0;
   for (const int size : {512, 1024, 2048, 4096}) {
     INFO(size << " px");
     CHECK(components(smooth(squares(size, 11, 3.3, 1.7), options).mask) == 8);

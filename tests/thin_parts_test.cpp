@@ -95,9 +95,12 @@ TEST_CASE("smooth() keeps a thin band that the paper's model removes, and a spec
           "[thin][model]") {
   cv::Mat mask = disk_with_band(3);
   cv::circle(mask, {100, 20}, 2, cv::Scalar(255), cv::FILLED);  // a speck 5 px across, no longer than wide
-  const Result ours = smooth(mask);
+  // At radius 4 px: read from this mask, the radius would be 2 px (one speck is no evidence of noise).
+  Options defaults;
+  defaults.radius_px = 4.0;
+  const Result ours = smooth(mask, defaults);
   CHECK(ours.report.thin_parts == 1);
-  Options without;
+  Options without = defaults;
   without.keep_thin = false;
   const Result plain = smooth(mask, without);
   CHECK(plain.report.thin_parts == 0);

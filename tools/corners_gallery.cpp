@@ -24,7 +24,7 @@ using namespace curvesmooth;
 
 int main(int argc, char** argv) {
   const std::string folder = argc > 1 ? argv[1] : "";
-  std::vector<double> radii{Options{}.radius_px, 30.0};
+  std::vector<double> radii{4.0, 30.0};  // the former default radius and a large one
   if (argc > 2) {
     radii.clear();
     std::stringstream list(argv[2]);

@@ -122,7 +122,7 @@ std::string smoothing_keywords_doc() {
     return out.str();
   };
   return "Smoothing keywords (the command line's flags; the defaults are the C++ Options'):\n"
-         "    radius=" + number(d.radius_px) + "  blobs thinner than about this radius (pixels) vanish; lambda = 2 / (radius * pixel size); 'auto' reads it from the mask\n"
+         "    radius=" + (d.radius_px > 0.0 ? number(d.radius_px) : std::string("'auto'")) + "  blobs thinner than about this radius (pixels) vanish; lambda = 2 / (radius * pixel size); 'auto' reads it from the mask\n"
          "    lambda_=" + number(d.lambda) + "  the fidelity weight in normalized units (longer side = 1); > 0 overrides radius\n"
          "    corners=" + (d.corners ? "True" : "False") + "  keep corners (lambda raised towards detected corners)\n"
          "    model='" + (d.model == Model::Polished ? "polished" : "paper") + "'  'polished' (TV-L1, then the polish) or 'paper' (TV-L1 alone)\n"

@@ -7,8 +7,10 @@
 
 namespace curvesmooth {
 
-/// Whether the radius is to be read from the mask: options.radius_auto and no lambda given.
-inline bool reads_radius(const Options& options) { return options.radius_auto && !(options.lambda > 0.0); }
+/// Whether the radius is to be read from the mask: no lambda given, and radius_px 0 (the default) or radius_auto.
+inline bool reads_radius(const Options& options) {
+  return !(options.lambda > 0.0) && (options.radius_auto || options.radius_px == 0.0);
+}
 
 /// lambda for `binary` (the whole image, CV_8UC1, non-zero = foreground): `lambda` (effective_lambda, already
 /// resolved by the caller), or when reads_radius(options), 2 / (R * pixel) with R read from the mask seen at the

@@ -117,9 +117,9 @@ CommandLine parse_command_line(int argc, char** argv) {
   std::string radius_text;
   CLI::Option* radius_option = app.add_option(
       "--radius", radius_text,
-      "smoothing scale in pixels: blobs thinner than about R px vanish; lambda = 2 / (R * pixel size) (default " +
-          number(curvesmooth::Options{}.radius_px) + "); auto = read from the mask (its boundary wiggle and specks; "
-          "the stats report the estimate)");
+      "smoothing scale in pixels: blobs thinner than about R px vanish; lambda = 2 / (R * pixel size); auto (the "
+      "default) = read from the mask, 2 to 16 px from its boundary's wiggle and its specks' sizes (the stats and "
+      "--verbose report the estimate)");
   lambda_option->excludes(radius_option);
   app.add_option("--threshold", threshold,
                  "otsu, adaptive or a fixed VALUE (foreground where intensity > VALUE; use 0 for label images); "
@@ -169,6 +169,10 @@ CommandLine parse_command_line(int argc, char** argv) {
                  "to each file in folder mode; the results are the same bits for every N")
       ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose,
+               "the summary line also gives the radius used, the noise it was read from (--radius auto, the default), "
+               "the thin parts kept, the polish and the mesh");
   bool progress = false;
   app.add_flag("--progress", progress,
                "a progress line per adaptive cycle from the start, even when stderr is not a terminal (without it: "
@@ -198,6 +202,7 @@ CommandLine parse_command_line(int argc, char** argv) {
 
   Settings& settings = command.settings;
   settings.quiet = quiet;
+  settings.verbose = verbose;
   settings.labels = labels;
   settings.background_label = background_label;
   settings.precision = precision;
@@ -240,6 +245,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     require(max_pixels > 0, "--max-pixels " + std::to_string(max_pixels) + ": must be > 0");
     require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
     require(!(progress && quiet), "--progress and --quiet contradict each other");
+    require(!(verbose && quiet), "--verbose and --quiet contradict each other");
     settings.world = world;
     // Options that would be ignored are errors, never silent (issue 17).
     for (const char* option : {"--invert", "--threshold", "--blur"})

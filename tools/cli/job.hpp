@@ -23,6 +23,7 @@ struct Settings {
   int jobs = 0;
   bool threads_given = false;  // --threads N > 0; else all cores for one file, cores / workers in folder mode
   bool quiet = false;
+  bool verbose = false;      // --verbose: the summary line also names the radius used and what it was read from
   bool labels = false;       // --labels: a label image, each label smoothed on its own (issue 7)
   int background_label = 0;  // --background-label
   int precision = 3;         // --precision: decimals of contour coordinates (-1: exact)

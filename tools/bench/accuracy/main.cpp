@@ -90,8 +90,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-ours-sweep", no_ours_sweep, "drop ours' radius sweep");
   app.add_flag("--only-default", only_default, "ours at the default only (no sweep, no paper model)");
   app.add_flag("--no-potrace", no_potrace, "leave potrace out");
-  bool without_thin = false, radius_auto = false;
-  app.add_flag("--radius-auto", radius_auto, "an extra row of ours with the radius read from each mask (--radius auto)");
+  bool without_thin = false;
+  std::vector<double> fixed_radii;
+  app.add_option("--fixed-radius", fixed_radii,
+                 "extra rows of ours at these fixed radii, px (the default reads the radius from each mask)");
   app.add_flag("--without-thin", without_thin, "an extra row of ours with keep_thin off (thin parts not kept)");
   CLI11_PARSE(app, argc, argv);
   levels.clear();
@@ -199,7 +201,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s, %s done\n", family.c_str(), setting.c_str());
     return run;
   };
-  const std::string default_text = setting_text("radius %g px", defaults.radius_px) +
+  const std::string default_text = std::string("radius read from the mask") +
                                    setting_text(", polish %g px", defaults.polish_px) +
                                    setting_text(", data sigma %g px", defaults.data_sigma_px);
   const Run ours_default = run_ours("ours, default", default_text, defaults);
@@ -208,14 +210,7 @@ int main(int argc, char** argv) {
     for (double radius : {2.0, 4.0, 6.0, 8.0, 12.0}) {
       Options o = defaults;
       o.radius_px = radius;
-      const std::string text = setting_text("radius %g px", radius);
-      if (radius == defaults.radius_px) {  // the default's scores, not a second run
-        Run same = ours_default;
-        same.family = "ours, best single radius", same.setting = text;
-        runs.push_back(std::move(same));
-      } else {
-        runs.push_back(run_ours("ours, best single radius", text, o));
-      }
+      runs.push_back(run_ours("ours, best single radius", setting_text("radius %g px", radius), o));
     }
   }
   for (double sigma : polish_sigmas) {
@@ -233,10 +228,10 @@ int main(int argc, char** argv) {
     o.min_size_px = px;
     runs.push_back(run_ours(setting_text("ours, min size %g px", px), default_text + setting_text(", min size %g px", px), o));
   }
-  if (radius_auto) {
+  for (double radius : fixed_radii) {
     Options o = defaults;
-    o.radius_auto = true;
-    runs.push_back(run_ours("ours, radius auto", "radius read from the mask", o));
+    o.radius_px = radius;
+    runs.push_back(run_ours(setting_text("ours, radius %g px", radius), setting_text("radius %g px", radius), o));
   }
   if (without_thin) {
     Options o = defaults;
@@ -246,7 +241,7 @@ int main(int argc, char** argv) {
   if (with_paper) {
     Options paper = defaults;
     paper.model = Model::Paper;
-    runs.push_back(run_ours("ours, paper model", setting_text("radius %g px", paper.radius_px), paper));
+    runs.push_back(run_ours("ours, paper model", "radius read from the mask", paper));
   }
 
   std::printf("# bench_accuracy: %zu cases (%d px): %zu shapes x %zu noise models x %zu levels\n", cases.size(), size,

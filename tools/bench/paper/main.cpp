@@ -307,12 +307,16 @@ void print_peers(const Experiment& e, const Settings& settings) {
       all += fmt("%g", radius) + ":" + fmt("%.2f", dm) + "/" + fmt("%.2f", dc) + " ";
       if (dm < best_mask.distance) best_mask = {fmt("%g px radius", radius), dm};
       if (dc < best_contour.distance) best_contour = {fmt("%g px radius", radius), dc};
-      if (radius == Options{}.radius_px) default_mask = dm, default_contour = dc;
+    }
+    {  // the defaults: the radius read from the mask
+      const Result result = smooth(e.mask, Options{});
+      default_mask = score(result.mask);
+      default_contour = baselines::curve_distance(contour_polylines(result.contours), clean_px, 0.25).mean;
     }
     std::printf("| ours, mask (pixel edges) | %s | %.2f | radius:mask/contour %s|\n", best_mask.parameter.c_str(),
                 best_mask.distance, all.c_str());
     std::printf("| ours, sub-pixel contour | %s | %.2f | |\n", best_contour.parameter.c_str(), best_contour.distance);
-    std::printf("| ours, default (radius %g px), mask / contour | | %.2f / %.2f | |\n", Options{}.radius_px, default_mask,
+    std::printf("| ours, default (radius read from the mask), mask / contour | | %.2f / %.2f | |\n", default_mask,
                 default_contour);
   }
 }
