@@ -93,7 +93,9 @@ int main(int argc, char** argv) {
   bool without_thin = false;
   std::vector<double> fixed_radii;
   app.add_option("--fixed-radius", fixed_radii,
-                 "extra rows of ours at these fixed radii, px (the default reads the radius from each mask)");
+                 "extra rows of ours at these fixed radii, px");
+  bool radius_auto = false;
+  app.add_flag("--radius-auto", radius_auto, "an extra row of ours with the radius read from each mask (--radius auto)");
   app.add_flag("--without-thin", without_thin, "an extra row of ours with keep_thin off (thin parts not kept)");
   CLI11_PARSE(app, argc, argv);
   levels.clear();
@@ -201,7 +203,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s, %s done\n", family.c_str(), setting.c_str());
     return run;
   };
-  const std::string default_text = std::string("radius read from the mask") +
+  const std::string default_text = (defaults.radius_px > 0.0 ? setting_text("radius %g px", defaults.radius_px)
+                                                               : std::string("radius read from the mask")) +
                                    setting_text(", polish %g px", defaults.polish_px) +
                                    setting_text(", data sigma %g px", defaults.data_sigma_px);
   const Run ours_default = run_ours("ours, default", default_text, defaults);
@@ -228,6 +231,11 @@ int main(int argc, char** argv) {
     o.min_size_px = px;
     runs.push_back(run_ours(setting_text("ours, min size %g px", px), default_text + setting_text(", min size %g px", px), o));
   }
+  if (radius_auto) {
+    Options o = defaults;
+    o.radius_auto = true;
+    runs.push_back(run_ours("ours, radius auto", "radius read from the mask", o));
+  }
   for (double radius : fixed_radii) {
     Options o = defaults;
     o.radius_px = radius;
@@ -241,7 +249,7 @@ int main(int argc, char** argv) {
   if (with_paper) {
     Options paper = defaults;
     paper.model = Model::Paper;
-    runs.push_back(run_ours("ours, paper model", "radius read from the mask", paper));
+    runs.push_back(run_ours("ours, paper model", setting_text("radius %g px", paper.radius_px), paper));
   }
 
   std::printf("# bench_accuracy: %zu cases (%d px): %zu shapes x %zu noise models x %zu levels\n", cases.size(), size,
