@@ -112,3 +112,18 @@ TEST_CASE("objects beside a long object less than six times their size are not s
   for (int k = 0; k < 12; ++k) cv::circle(mask, {20 + 40 * (k % 2), rows[k / 2]}, 10, cv::Scalar(255), cv::FILLED);
   CHECK(estimate_noise_scale(mask).speck_px == 0.0);
 }
+
+TEST_CASE("dots of one size far below a large region are objects, not specks: their median is too large", "[noise]") {
+  // samples/opencv_pic1.png's pattern: seven dots of radius 6 px (inscribed about 6.3) in a large region, a gap of
+  // 20 in equivalent radius below it. Noise specks are mostly a few pixels across; these are not.
+  cv::Mat mask(256, 256, CV_8UC1, cv::Scalar(255));
+  mask(cv::Rect(20, 20, 216, 120)).setTo(0);
+  for (int k = 0; k < 7; ++k) cv::circle(mask, {40 + 28 * k, 80}, 6, cv::Scalar(255), cv::FILLED);
+  const NoiseScale noise = estimate_noise_scale(mask);
+  CHECK(noise.speck_px == 0.0);
+  CHECK(noise.radius_px < 3.0);
+  // The same layout with dots of radius 2 px: specks.
+  mask(cv::Rect(20, 20, 216, 120)).setTo(0);
+  for (int k = 0; k < 7; ++k) cv::circle(mask, {40 + 28 * k, 80}, 2, cv::Scalar(255), cv::FILLED);
+  CHECK(estimate_noise_scale(mask).speck_px == Approx(std::sqrt(5.0)));
+}

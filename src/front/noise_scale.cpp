@@ -69,10 +69,10 @@ bool is_compact(const Region& region, const NoiseScaleSettings& settings) {
 // The specks: compact regions far smaller than the rest. Sorted by size, the equivalent radius sqrt(area / pi)
 // plus half a pixel (what digitization adds to or takes from a radius: the tiny specks' 1, 5 and 13 pixels are
 // not sizes three times apart), they are those below the widest gap when at least settings.min_specks lie below
-// it: noise specks are many and much smaller than the objects, whatever the objects' size. The gaps are those
-// between compact regions (a ratio of at least speck_gap) and the one from the largest compact region to the
-// largest region when that is long (at least object_gap: one shape whose twigs noise cut into pieces of every
-// size, which are not in the list). Returns the specks' largest inscribed radius, 0 with none.
+// it (a ratio of at least speck_gap): noise specks are many and much smaller than the objects, whatever the
+// objects' size. The list is the compact regions and, when it is long, the largest region (one shape whose twigs
+// noise cut into pieces of every size, which are not in the list). Returns the specks' largest inscribed radius,
+// 0 with none.
 double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& settings) {
   if (all.empty()) return 0.0;
   const auto by_area = [](const Region& a, const Region& b) { return a.area < b.area; };
@@ -80,7 +80,6 @@ double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& s
   for (const Region& region : all)
     if (is_compact(region, settings)) sorted.push_back(region);
   std::sort(sorted.begin(), sorted.end(), by_area);
-  const std::size_t compact = sorted.size();
   const Region largest = *std::max_element(all.begin(), all.end(), by_area);
   if (!is_compact(largest, settings)) sorted.push_back(largest);
   const auto size = [](const Region& region) { return std::sqrt(region.area / kPi) + 0.5; };
@@ -88,9 +87,12 @@ double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& s
   double widest = 0.0;
   for (std::size_t k = std::max<std::size_t>(1, settings.min_specks); k < sorted.size(); ++k) {
     const double ratio = size(sorted[k]) / size(sorted[k - 1]);
-    const double needed = k < compact ? settings.speck_gap : settings.object_gap;
-    if (ratio >= needed && ratio > widest) widest = ratio, cut = k;
+    if (ratio >= settings.speck_gap && ratio > widest) widest = ratio, cut = k;
   }
+  if (cut == 0) return 0.0;
+  // Noise specks are mostly a few pixels across; below a gap, regions whose median is larger are objects (dots,
+  // nuclei: holes in a thresholded tissue), whatever lies above the gap.
+  if (std::sqrt(sorted[cut / 2].area / kPi) > settings.speck_median_px) return 0.0;
   double speck = 0.0;
   for (std::size_t k = 0; k < cut; ++k) speck = std::max(speck, sorted[k].inscribed);
   return speck;

@@ -14,8 +14,8 @@ struct NoiseScaleSettings {
   int min_specks = 3;            // ... and are at least this many
   double compact_fill = 4.0;     // a speck's area is at most this many disks of its inscribed radius (longer
                                  // regions are pieces of objects)
-  double object_gap = 6.0;       // with no gap, the compact regions are specks when a long largest region is this
-                                 // many times larger in equivalent radius
+  double speck_median_px = 4.0;  // ... and the median of their equivalent radii is at most this (px): noise specks
+                                 // are mostly a few pixels across, dots and nuclei are larger
   double min_radius_px = 2.0;    // the radius never goes below this ...
   double max_radius_px = 16.0;   // ... nor above this
 };
@@ -31,9 +31,9 @@ struct NoiseScale {
 
 /// Reads the noise of a binary mask. The quadratic fit is exact on circles to second order, so small round
 /// objects do not count as wiggle. Specks are the many compact regions far smaller than the rest (a gap of
-/// speck_gap in their equivalent radii, with at least min_specks below it), so a mask of small nuclei does not
-/// read its own objects as specks; with no such gap, they are specks only below a long object object_gap times
-/// larger (one shape whose twigs noise cut into pieces of every size); otherwise there are no specks.
+/// speck_gap in their equivalent radii, with at least min_specks below it, the largest region counted when it is
+/// long) and mostly a few pixels across (their median at most speck_median_px), so a mask of small nuclei or dots
+/// does not read its own objects as specks; otherwise there are no specks.
 /// \pre binary is CV_8UC1, non-zero = foreground.
 NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings& settings = {});
 
