@@ -92,9 +92,13 @@ double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& s
   if (cut == 0) return 0.0;
   // Noise specks are mostly a few pixels across; below a gap, regions whose median is larger are objects (dots,
   // nuclei: holes in a thresholded tissue), whatever lies above the gap.
-  if (std::sqrt(sorted[cut / 2].area / kPi) > settings.speck_median_px) return 0.0;
+  const double median = size(sorted[cut / 2]);
+  if (median - 0.5 > settings.speck_median_px) return 0.0;
+  // The specks' radius is that of the noise population: regions within the gap ratio of its median. Larger ones
+  // below the gap are objects among the noise (nuclei in a thresholded image), not specks.
   double speck = 0.0;
-  for (std::size_t k = 0; k < cut; ++k) speck = std::max(speck, sorted[k].inscribed);
+  for (std::size_t k = 0; k < cut && size(sorted[k]) <= settings.speck_gap * median; ++k)
+    speck = std::max(speck, sorted[k].inscribed);
   return speck;
 }
 
