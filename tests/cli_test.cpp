@@ -348,7 +348,7 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   REQUIRE(out.type() == CV_8UC1);
   cv::Mat not_binary = (out != 0) & (out != 255);
   CHECK(cv::countNonZero(not_binary) == 0);
-  // Smoothing at 4 px moves the boundary, it does not replace the shapes: IoU with the input.
+  // Smoothing at the radius read from it moves the boundary, it does not replace the shapes: IoU with the input.
   const double intersection = cv::countNonZero((in != 0) & (out != 0));
   const double uni = cv::countNonZero((in != 0) | (out != 0));
   CHECK(intersection / uni > 0.9);
@@ -366,10 +366,11 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
   CHECK(stats["energy"].get<double>() > 0);
   CHECK(stats["seconds"].get<double>() > 0);
-  // The default radius, 4 px: lambda is 2 / (R * pixel).
-  CHECK(stats["radius_auto"] == false);
+  // The default reads the radius from the mask (2 to 16 px), and lambda is 2 / (R * pixel).
+  CHECK(stats["radius_auto"] == true);
   const double radius = stats["radius_px"].get<double>();
-  CHECK(radius == Approx(4.0));
+  CHECK(radius >= 2.0);
+  CHECK(radius <= 16.0);
   CHECK(stats["lambda"].get<double>() == Approx(2.0 / (radius / 130.0)));
   CHECK(stats["vertices"].get<int>() > 0);
   REQUIRE(!stats["cycles"].empty());
@@ -1100,8 +1101,8 @@ TEST_CASE("a radius read from the mask (--radius auto) is reported with its esti
   CHECK(stats["radius_auto"] == true);
   CHECK(stats["noise_boundary_px"].get<double>() < 0.1);  // a clean disk
   CHECK(stats["radius_px"].get<double>() == Approx(2.0));   // the estimate's floor
-  // --verbose names the radius and what it was read from.
-  const Run plain = folder.run("in.png -o verbose.png --radius auto --verbose");
+  // It is the default: the same bytes without --radius; --verbose names the radius and what it was read from.
+  const Run plain = folder.run("in.png -o verbose.png --verbose");
   REQUIRE(plain.status == 0);
   CHECK(read_text(folder / "verbose.png") == read_text(folder / "out.png"));
   INFO(plain.err);

@@ -8,7 +8,8 @@
 //               output mask's pixel-edge boundary and them (baselines::curve_distance, samples every 0.25 px).
 //   bbbc039     samples/bbbc039_crop.png (U2OS nuclei, 232 px) tiled to 2048 px; no truth.
 //   labels      a 1000 x 1000 16-bit label image of 2500 touching, Voronoi-ish cells; no truth.
-// Methods (ours at its defaults; the yardsticks at R = 4 px, the default radius):
+// Methods (ours at its defaults, the radius read from each image; the yardsticks at R = 4 px, the radius ours
+// used by default before it read it from the data):
 //   ours             smooth() (smooth_labels() for labels) with default options (one solver thread)
 //   ours, all cores  the same with Options::threads = 0; its note says whether it wrote the same bytes
 //   blur+threshold   Gaussian blur, sigma = R, threshold at 1/2 (baselines::blur_threshold)

@@ -29,11 +29,10 @@ enum class Model {
 struct Options {
   // --- strength ---
   double lambda = 0.0;     // fidelity weight, normalized units; when <= 0 it comes from the radius
-  double radius_px = 4.0;  // blobs thinner than about this radius (pixels) vanish: lambda = 2 / (R * p);
-                           // 0 = read R from the mask, as radius_auto does
-  bool radius_auto = false;  // read the radius from the mask (--radius auto; docs/SPEC.md section 2, "The radius
-                             // read from the data"): from its boundary's wiggle and its specks' sizes; opt-in, since
-                             // it can read small objects below a size gap as specks; a lambda given wins
+  double radius_px = 0.0;  // blobs thinner than about this radius (pixels) vanish: lambda = 2 / (R * p);
+                           // 0 (the default) = read R from the mask (--radius auto; docs/SPEC.md section 2, "The
+                           // radius read from the data"): from its boundary's wiggle and its specks' sizes
+  bool radius_auto = false;  // read the radius from the mask even when radius_px is set; a lambda given wins
   double eps = 1e-6;       // regularizes |grad phi| and |phi - psi0| (SPEC.md section 2)
   bool corners = false;    // keep corners: after a first solve, corners of its curve are detected and
                            // lambda is raised towards each tip as c / distance, with the mesh refined there

@@ -95,7 +95,8 @@ def test_the_report_is_the_stats_json(reference):
     report = result.report
     assert report["width"] == 72 and report["height"] == 72
     assert report["contours"] == len(result.contours)
-    assert not report["radius_auto"] and report["radius_px"] == pytest.approx(4.0)
+    # the default reads the radius from the mask: a clean blob reads the floor, 2 px
+    assert report["radius_auto"] and report["radius_px"] == pytest.approx(2.0)
     assert report["cycles"] and report["stop"] in ("converged", "min_size", "max_cycles")
 
 

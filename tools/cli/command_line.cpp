@@ -117,9 +117,9 @@ CommandLine parse_command_line(int argc, char** argv) {
   std::string radius_text;
   CLI::Option* radius_option = app.add_option(
       "--radius", radius_text,
-      "smoothing scale in pixels: blobs thinner than about R px vanish; lambda = 2 / (R * pixel size) (default " +
-          number(curvesmooth::Options{}.radius_px) + "); auto = read from the mask, 2 to 16 px from its boundary's "
-          "wiggle and its specks' sizes (the stats and --verbose report the estimate)");
+      "smoothing scale in pixels: blobs thinner than about R px vanish; lambda = 2 / (R * pixel size); auto (the "
+      "default) = read from the mask, 2 to 16 px from its boundary's wiggle and its specks' sizes (the stats and "
+      "--verbose report the estimate)");
   lambda_option->excludes(radius_option);
   app.add_option("--threshold", threshold,
                  "otsu, adaptive or a fixed VALUE (foreground where intensity > VALUE; use 0 for label images); "
@@ -171,7 +171,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose,
-               "the summary line also gives the radius used, the noise it was read from (--radius auto), "
+               "the summary line also gives the radius used, the noise it was read from (--radius auto, the default), "
                "the thin parts kept, the polish and the mesh");
   bool progress = false;
   app.add_flag("--progress", progress,

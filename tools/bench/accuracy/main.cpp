@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
   if (with_paper) {
     Options paper = defaults;
     paper.model = Model::Paper;
-    runs.push_back(run_ours("ours, paper model", setting_text("radius %g px", paper.radius_px), paper));
+    runs.push_back(run_ours("ours, paper model", "radius read from the mask", paper));
   }
 
   std::printf("# bench_accuracy: %zu cases (%d px): %zu shapes x %zu noise models x %zu levels\n", cases.size(), size,

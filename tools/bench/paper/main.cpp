@@ -316,8 +316,8 @@ void print_peers(const Experiment& e, const Settings& settings) {
     std::printf("| ours, mask (pixel edges) | %s | %.2f | radius:mask/contour %s|\n", best_mask.parameter.c_str(),
                 best_mask.distance, all.c_str());
     std::printf("| ours, sub-pixel contour | %s | %.2f | |\n", best_contour.parameter.c_str(), best_contour.distance);
-    std::printf("| ours, default (radius %g px), mask / contour | | %.2f / %.2f | |\n", Options{}.radius_px,
-                default_mask, default_contour);
+    std::printf("| ours, default (radius read from the mask), mask / contour | | %.2f / %.2f | |\n", default_mask,
+                default_contour);
   }
 }
 
