@@ -89,3 +89,32 @@ TEST_CASE("an all-background or all-foreground mask is answered without a mesh",
     CHECK(result.contours.size() == (value ? 1u : 0u));
   }
 }
+
+TEST_CASE("a curve far outside the image is answered at once and converged on either mesh", "[reliability][solver]") {
+  // The fuzz finding smooth_contours_no_convergence_14x17: corners at 1e88 to 1e228 px. psi0 was 1e87 at every
+  // vertex, so P(phi) was 1e-16 of rounding and the relative gap stayed at 0.26 for 2 million steps (86 s
+  // sanitized). Now psi0 is capped at the domain's diameter and the gap rule reads only what rounding resolves.
+  const std::vector<Ring> far{{{1.7166868798909351e+88, -1.1831921229491204e+83},
+                               {-7.6444996233199763e-200, 6.5602884420734828e+195},
+                               {1.1757949593504143e+214, 5.7095143501568076e+228},
+                               {3.9435593806258863e+180, 3.68523182856127e+123}}};
+  for (const MeshMode mesh : {MeshMode::Uniform, MeshMode::Adaptive}) {
+    Options options;
+    options.radius_px = 6.4;
+    options.mesh = mesh;
+    const Result result = smooth_contours(far, 14, 17, options);
+    CHECK(cv::countNonZero(result.mask) == 0);
+    CHECK(result.contours.empty());
+    for (const CycleStats& cycle : result.report.cycles) {
+      CHECK(cycle.steady);
+      CHECK(cycle.steps <= 100);  // a constant problem: steady at its first checks
+    }
+  }
+  // A square meeting the image and the same square moved 1e12 px away give the answers they must: kept, empty.
+  const std::vector<Ring> square{{{4, 4}, {12, 4}, {12, 12}, {4, 12}}};
+  const std::vector<Ring> moved{{{4e12, 4}, {12e12, 4}, {12e12, 12}, {4e12, 12}}};
+  CHECK(cv::countNonZero(smooth_contours(square, 16, 16).mask) > 40);
+  const Result away = smooth_contours(moved, 16, 16);
+  CHECK(cv::countNonZero(away.mask) == 0);
+  for (const CycleStats& cycle : away.report.cycles) CHECK(cycle.steady);
+}

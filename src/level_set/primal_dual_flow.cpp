@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <omp.h>
@@ -35,6 +36,16 @@ inline double dual_term(double q, double psi0, double w, double box) {
 }
 
 double relative_gap(double primal, double dual) { return (primal - dual) / std::max(primal, 1e-300); }
+
+// The gap the sums can resolve. P and D are each summed term by term in blocks of kSumBlock, then block by block,
+// so each carries a rounding error of at most (kSumBlock + blocks) eps times the sum of its terms' magnitudes
+// (the recursive-summation bound; a term itself is a few products, inside the same bound's slack). Of P - D,
+// only the part above that floor is a distance to the minimum: on a mesh where phi is constant (a curve far
+// outside the image, psi0 capped), P is 1e-16 of pure rounding and the relative gap stayed 1 for ever.
+double resolvable_relative_gap(double primal, double dual, double magnitude, int blocks) {
+  const double floor = (kSumBlock + blocks) * std::numeric_limits<double>::epsilon() * magnitude;
+  return std::max(0.0, primal - dual - floor) / std::max(primal, floor + 1e-300);
+}
 
 // P(phi) and D(y) of the boxed problem (see relative_duality_gap), given q = K^T y.
 struct GapTerms {
@@ -139,7 +150,11 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   }
   // The gap's sums, by fixed blocks summed in block order: the same bits for every thread count.
   const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
-  std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks);
+  std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks),
+      magnitude_sum(vertex_blocks);
+  // sum over T at i of |T| |grad(hat_i)_T|: |phi_i| times it bounds vertex i's share of the TV terms' magnitudes.
+  std::vector<double> variation_weight(n);
+  for (int i = 0; i < n; ++i) variation_weight[i] = c / tau[i];
 
   // One parallel region for the whole solve, each thread on a fixed range of blocks, with our own barrier between
   // the half-steps: libgomp's joins spin long before they sleep, which made 2 threads slower than 1 on a loaded
@@ -195,7 +210,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       // phi_checked); then the primal descent and the prox of tau_i w_i |. - psi0_i| on the box (a shrink toward
       // psi0, then a clamp).
       for (int block = vertex_begin; block < vertex_end; ++block) {
-        double fidelity = 0.0, dual_value = 0.0;
+        double fidelity = 0.0, dual_value = 0.0, magnitude = 0.0;
         for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) {
           double q = 0.0;
           for (int e = first[i]; e < first[i + 1]; ++e) {
@@ -208,6 +223,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
             fidelity += w * std::abs(old - psi0);
             dual_value += dual_term(q, psi0, w, box);
             phi_checked[i] = old;
+            // The magnitudes of vertex i's terms in P and D, for the rounding floor of the gap.
+            magnitude += (variation_weight[i] + w) * std::abs(old) + w * std::abs(psi0) +
+                         std::abs(q) * (std::abs(psi0) + box) + w * box;
           }
           const double moved = old - tau[i] * q - psi0;
           const double residual =
@@ -215,22 +233,23 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
           phi[i] = psi0 + std::clamp(residual, -box, box);
           phi_bar[i] = 2.0 * phi[i] - old;
         }
-        fidelity_sum[block] = fidelity, dual_sum[block] = dual_value;
+        fidelity_sum[block] = fidelity, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
       }
       barrier.wait();
       ++steps;
       if (check) {
         // Every member sums the blocks in the same order, so all take the same decision.
-        double primal = 0.0, dual_total = 0.0;
+        double primal = 0.0, dual_total = 0.0, magnitude = 0.0;
         for (double v : variation_sum) primal += v;
         for (double v : fidelity_sum) primal += v;
         for (double v : dual_sum) dual_total += v;
+        for (double v : magnitude_sum) magnitude += v;
         barrier.wait();  // the sums are read before the next check overwrites them
         if (!std::isfinite(primal)) {
           non_finite = true;
           break;
         }
-        gap = relative_gap(primal, dual_total);
+        gap = resolvable_relative_gap(primal, dual_total, magnitude, triangle_blocks + vertex_blocks);
         if (gap <= settings.gap_tol) {
           steady = true;
           break;

@@ -24,7 +24,7 @@ struct PrimalDualSettings {
 /// Chambolle (ICCV 2011), over the box |phi_i - psi0_i| <= B (see PrimalDualSettings::box_factor).
 /// Stops when the duality gap P(phi) - D(y), an upper bound of P(phi) - min P, is at most
 /// settings.gap_tol * P(phi) (result.steady = true), or at settings.max_steps; result.gap is the last gap
-/// relative to P(phi). The reported energy is the paper's E(phi). Steps are iterations; pseudo_time stays 0.
+/// relative to P(phi), less the rounding bound of its sums (docs/SPEC.md, "Rounding"). The reported energy is the paper's E(phi). Steps are iterations; pseudo_time stays 0.
 /// \throw SolverError when phi becomes non-finite.
 /// `dual`, when given, is the per-triangle dual variable y: the start when it has one entry per triangle (a warm
 /// start carried from a previous mesh), else the regularized normal of phi; the final y on return.

@@ -69,11 +69,12 @@ SegmentDistance ring_segments(const std::vector<Polyline>& rings) {
 }
 }  // namespace
 
-SignedDistance::SignedDistance(const std::vector<Polyline>& rings)
-    : distance_(ring_segments(rings)), rule_(rings), length_(total_length(rings)) {}
+SignedDistance::SignedDistance(const std::vector<Polyline>& rings, double cap)
+    : distance_(ring_segments(rings)), rule_(rings), length_(total_length(rings)), cap_(cap) {}
 
 double SignedDistance::operator()(Vec2 p) const {
-  const double d = distance_(p);
+  const double exact = distance_(p);
+  const double d = exact < cap_ ? exact : cap_;  // also a NaN or infinite distance from overflowing coordinates
   return rule_.inside(p) ? -d : d;
 }
 

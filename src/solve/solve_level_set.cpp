@@ -2,12 +2,14 @@
 #include "solve/level_set_solver.hpp"
 #include "solve/solve_cycle.hpp"
 
+#include <cmath>
+
 namespace curvesmooth {
 
 LevelSetSolution solve_level_set(const std::vector<Polyline>& curves, double width, double height, double pixel,
                                  double lambda, const Options& options, const PixelMap& floor,
                                  const AdaptiveSettings& adaptive, const CornerSettings& corner_settings) {
-  const SignedDistance psi(curves);
+  const SignedDistance psi(curves, std::hypot(width, height));  // the domain's diameter: see SignedDistance
   if (options.mesh == MeshMode::Adaptive)
     return solve_adaptive(psi, width, height, pixel, lambda, options, floor, adaptive, corner_settings);
   LevelSetSolution solution = solve_uniform(psi, width, height, options.h > 0 ? options.h : pixel, lambda, options, floor);

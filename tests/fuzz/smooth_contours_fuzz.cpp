@@ -19,9 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.corners = in.byte() % 4 == 0;
   options.mesh = in.byte() % 3 == 0 ? curvesmooth::MeshMode::Uniform : curvesmooth::MeshMode::Adaptive;
   options.max_pixels = 32 * 32;
-  // A solve that does not converge runs to the step cap: 2 million steps took 86 s sanitized on 325 vertices
-  // (findings/smooth_contours_no_convergence_14x17, issue 18). A tenth of it keeps such inputs under the timeout.
-  options.max_steps = 200000;
   const bool raw = in.byte() % 4 == 0;  // raw doubles (NaN, inf, 1e300) or points on a 1/4 px grid
   std::vector<curvesmooth::Ring> rings(in.in(0, 6));
   for (curvesmooth::Ring& ring : rings) {

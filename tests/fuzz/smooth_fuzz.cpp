@@ -23,9 +23,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!options.corners) options.data_sigma_px = in.byte() / 64.0;
   }
   options.max_pixels = 32 * 32;
-  // A solve that does not converge runs to the step cap: 2 million steps took 86 s sanitized on 325 vertices
-  // (findings/smooth_contours_no_convergence_14x17, issue 18). A tenth of it keeps such inputs under the timeout.
-  options.max_steps = 200000;
 
   cv::Mat image(height, width, kind == 2 ? CV_16UC1 : CV_8UC1, cv::Scalar(0));
   std::uint8_t bits = 0;
