@@ -10,6 +10,7 @@
 #include "model/model_data.hpp"
 #include "output/finished_result.hpp"
 #include "pixel_budget.hpp"
+#include "critical_radius.hpp"
 #include "seconds_since.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -40,6 +41,7 @@ Result trivial_result(const cv::Mat& binary, double lambda, bool full) {
   }
   result.report.stop = StopReason::Trivial;
   result.report.lambda = lambda;
+  result.report.radius_px = critical_radius_px(lambda, 1.0 / std::max(binary.cols, binary.rows));
   return result;
 }
 
@@ -53,6 +55,7 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   Result result = finished_result(solution, width, height, pixel, lambda);
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
+  result.report.radius_px = critical_radius_px(lambda, pixel);
   result.report.seconds = seconds_since(start);
   return result;
 }

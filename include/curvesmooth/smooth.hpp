@@ -36,6 +36,7 @@ struct CycleStats {
 struct SmoothReport {
   StopReason stop = StopReason::Converged;
   double lambda = 0.0;   // normalized units
+  double radius_px = 0.0;  // the smoothing radius it stands for, 2 / (lambda p) pixels (read or given)
   double energy = 0.0;   // final energy, normalized units
   double seconds = 0.0;  // wall time of the whole smoothing
   int vertices = 0;      // vertices of the final mesh

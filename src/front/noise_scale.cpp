@@ -10,8 +10,6 @@ namespace curvesmooth {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Median distance of the chain points to their degree-2 Savitzky-Golay fit over +-h samples (closed chains of at
 // least 4 h + 4 points). The fit's centre weights: (3 (3h^2 + 3h - 1) - 15 k^2) / ((2h + 3)(2h + 1)(2h - 1)).
 double median_fit_distance(const cv::Mat& inside, int h) {
@@ -63,7 +61,7 @@ std::vector<Region> regions(const cv::Mat& inside) {
 // disk: 1; three disks in a row: 3); longer regions (a band of 4 widths: 5) are pieces of objects, such as twigs
 // that noise cut off, and thin parts keep or remove them (front/thin_parts.hpp), not the radius.
 bool is_compact(const Region& region, const NoiseScaleSettings& settings) {
-  return region.area <= settings.compact_fill * kPi * region.inscribed * region.inscribed;
+  return region.area <= settings.compact_fill * M_PI * region.inscribed * region.inscribed;
 }
 
 // The specks: compact regions far smaller than the rest. Sorted by size, the equivalent radius sqrt(area / pi)
@@ -82,7 +80,9 @@ double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& s
   std::sort(sorted.begin(), sorted.end(), by_area);
   const Region largest = *std::max_element(all.begin(), all.end(), by_area);
   if (!is_compact(largest, settings)) sorted.push_back(largest);
-  const auto size = [](const Region& region) { return std::sqrt(region.area / kPi) + 0.5; };
+  const auto equivalent_radius = [](const Region& region) { return std::sqrt(region.area / M_PI); };
+  // Gap ratios compare sizes with half a pixel added, so that 1- and 2-pixel specks are not a gap of 1.4.
+  const auto size = [&](const Region& region) { return equivalent_radius(region) + 0.5; };
   std::size_t cut = 0;
   double widest = 0.0;
   for (std::size_t k = std::max<std::size_t>(1, settings.min_specks); k < sorted.size(); ++k) {
@@ -92,8 +92,8 @@ double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& s
   if (cut == 0) return 0.0;
   // Noise specks are mostly a few pixels across; below a gap, regions whose median is larger are objects (dots,
   // nuclei: holes in a thresholded tissue), whatever lies above the gap.
+  if (equivalent_radius(sorted[cut / 2]) > settings.speck_median_px) return 0.0;
   const double median = size(sorted[cut / 2]);
-  if (median - 0.5 > settings.speck_median_px) return 0.0;
   // The specks' radius is that of the noise population: regions within the gap ratio of its median. Larger ones
   // below the gap are objects among the noise (nuclei in a thresholded image), not specks.
   double speck = 0.0;

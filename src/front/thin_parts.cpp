@@ -14,8 +14,6 @@ namespace curvesmooth {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // One component of what the opening removed, in its bounding box.
 struct Piece {
   cv::Rect box;
@@ -93,7 +91,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   cv::Mat opened_labels, opened_stats, opened_centroids;
   const int opened_count =
       cv::connectedComponentsWithStats(opened, opened_labels, opened_stats, opened_centroids, 8, CV_32S);
-  const double body_area = settings.body_radii * settings.body_radii * kPi * radius_px * radius_px;
+  const double body_area = settings.body_radii * settings.body_radii * M_PI * radius_px * radius_px;
   std::vector<unsigned char> is_body(static_cast<std::size_t>(opened_count), 0);  // one pass over the image
   for (int label = 1; label < opened_count; ++label)
     is_body[label] = opened_stats.at<int>(label, cv::CC_STAT_AREA) >= body_area ? 255 : 0;

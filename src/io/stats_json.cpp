@@ -1,6 +1,5 @@
 #include <curvesmooth/contours.hpp>
 
-#include "critical_radius.hpp"
 #include "io/json_enums.hpp"
 
 #include <nlohmann/json.hpp>
@@ -38,7 +37,7 @@ std::string stats_to_json(const Result& result) {
       {"width", width},
       {"height", height},
       {"pixel_size", pixel},
-      {"radius_px", critical_radius_px(report.lambda, pixel)},
+      {"radius_px", report.radius_px},
       {"contours", result.contours.size()},
       {"model", report.polish_px > 0 || report.data_sigma_px > 0 ? "polished" : "paper"},
       {"polish_px", report.polish_px},

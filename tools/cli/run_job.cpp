@@ -160,10 +160,10 @@ curvesmooth::CocoOptions coco_options(const Job& job, const Settings& settings) 
 
 // What --verbose adds to the summary line: the radius and where it came from, the thin parts, the polish and
 // the mesh (issue 14: the chosen values and the estimate, as the stats give them).
-std::string model_summary(const curvesmooth::SmoothReport& report, int longer_side) {
+std::string model_summary(const curvesmooth::SmoothReport& report) {
   std::ostringstream out;
   out.precision(2);
-  out << std::fixed << "radius " << 2.0 * longer_side / report.lambda << " px";
+  out << std::fixed << "radius " << report.radius_px << " px";
   if (report.radius_auto)
     out << " (read from the mask: boundary wiggle " << report.noise_boundary_px << " px, largest speck "
         << report.noise_speck_px << " px)";
@@ -380,7 +380,7 @@ Outcome run_job(const Job& job, const Settings& settings) {
     summary << std::fixed;
     summary.precision(2);
     summary << result.report.seconds << " s";
-    if (settings.verbose) summary << "; " << model_summary(result.report, std::max(mask.cols, mask.rows));
+    if (settings.verbose) summary << "; " << model_summary(result.report);
     outcome.message = summary.str();
   } catch (const Failure& failure) {
     outcome = {failure.status, failure.message, {}};
