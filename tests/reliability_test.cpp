@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -117,4 +118,20 @@ TEST_CASE("a curve far outside the image is answered at once and converged on ei
   const Result away = smooth_contours(moved, 16, 16);
   CHECK(cv::countNonZero(away.mask) == 0);
   for (const CycleStats& cycle : away.report.cycles) CHECK(cycle.steady);
+}
+
+TEST_CASE("a radius below a pixel does not refine the mesh below a quarter pixel", "[reliability][mesh]") {
+  // The mesh resolves a quarter of the radius, but R 0.5 px asked for 1/8 px: 73223 vertices and 30 s sanitized on a
+  // 32 x 32 noise mask (a fuzz input). An equilateral mesh of size s holds 2 / (sqrt(3) s^2) vertices per px^2;
+  // at s = 1/4 px over the whole image that is 18919 here, and half again allows the boundary and the gradation.
+  cv::Mat noise(32, 32, CV_8UC1);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 2);
+  noise *= 255;
+  Options options;
+  options.radius_px = 0.5;
+  const Result result = smooth(noise, options);
+  const double quarter_pixel_mesh = 2.0 / (std::sqrt(3.0) * 0.25 * 0.25) * 32 * 32;
+  CHECK(result.report.vertices <= 1.5 * quarter_pixel_mesh);
+  for (const CycleStats& cycle : result.report.cycles) CHECK(cycle.steady);
 }

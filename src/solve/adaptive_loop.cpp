@@ -119,11 +119,11 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
                                 const CornerSettings& corner_settings) {
   auto clock = std::chrono::steady_clock::now();
   // Never coarser than a quarter of the model's radius 2 / lambda (the arcs TV-L1 draws have radius 1 / lambda; the
-  // default radius 4 px meets min_size 1 px exactly) nor of the shorter side (a band one pixel high needs a mesh
-  // finer than a pixel).
+  // default radius 4 px meets min_size 1 px exactly), though never finer for it than a quarter pixel, nor coarser
+  // than a quarter of the shorter side (a band one pixel high needs a mesh finer than a pixel).
+  const double resolves_radius = std::max(settings.min_size_radius * 2.0 / lambda, settings.min_size_pixel * pixel);
   const double min_size =
-      std::min({options.min_size_px * pixel, settings.min_size_radius * 2.0 / lambda,
-                settings.min_size_side * std::min(width, height)});
+      std::min({options.min_size_px * pixel, resolves_radius, settings.min_size_side * std::min(width, height)});
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
   // lands on min_size exactly instead of stalling within sqrt(2) of it.
   const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));

@@ -7,7 +7,9 @@ namespace curvesmooth {
 /// Tuning of the adaptive loop (solve/solve_cycle.hpp, solve_adaptive), beyond the public Options.
 struct AdaptiveSettings {
   double min_size_radius = 0.25;  // the finest mesh size is at most this many radii R = 2 / lambda (R / 4 meets
-                                  // min_size_px 1 px at the default 4 px) ...
+                                  // min_size_px 1 px at the default 4 px), ...
+  double min_size_pixel = 0.25;   // ... which needs no finer than this many pixels (the output is read at pixel
+                                  // centres; R 0.5 px made 1/8 px meshes, 73000 vertices on 32 x 32 px), ...
   double min_size_side = 0.25;    // ... and this fraction of the shorter side (a band 1 px high needs < 1 px)
   double size_slack = 1.01;       // a band within this factor of a size counts as at it (dimensionless)
   int grading_passes = 64;        // most halving passes of the first mesh to the data, before any solve (a cap)
