@@ -8,6 +8,9 @@
 #include <catch2/catch.hpp>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
 
 using namespace curvesmooth;
 
@@ -56,4 +59,27 @@ TEST_CASE("the polish removes the wiggle TV-L1 keeps on a noisy circle", "[model
   // largest deviation goes down too (seeds 1 to 8: 0.82 to 1.16 px, against TV-L1's 1.6 here).
   CHECK(polished.mean < 0.67 * tv.mean);
   CHECK(polished.max < 0.8 * tv.max);
+}
+
+TEST_CASE("at a small radius the polish leaves a band the solve kept in one piece", "[model][thin]") {
+  // A disk with a straight and a slanted band 3 px wide. TV-L1 at R 2.5 to 3 px keeps them; the polish, capped at
+  // 1.5 R only, was 3.75 to 4 px, moved each side by up to 0.3 sigma (1.1 to 1.2 px) and cut the slanted band into
+  // 4 pieces. Its sigma is now at most (R - 1 px) / (2 * 0.3): a band R wide keeps at least 1 px.
+  cv::Mat mask(80, 160, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {30, 40}, 20, cv::Scalar(255), cv::FILLED);
+  mask(cv::Rect(45, 39, 105, 3)).setTo(255);
+  for (int t = 0; t < 90; ++t) {
+    const int x = 45 + t, y = 40 + static_cast<int>(std::lround(t * 0.35));
+    mask(cv::Rect(x, y - 1, 1, 3)).setTo(255);
+  }
+  for (const double radius : {2.0, 2.5, 3.0}) {
+    INFO("radius " << radius << " px");
+    Options options;
+    options.radius_px = radius;
+    const Result result = smooth(mask, options);
+    CHECK(result.contours.size() == 1);
+    cv::Mat labels;
+    CHECK(cv::connectedComponents(result.mask, labels, 8) == 2);  // the background and one piece
+    CHECK(result.report.polish_px <= (radius - 1.0) / 0.6 + 1e-9);
+  }
 }

@@ -23,6 +23,9 @@ struct PolishSettings {
   double reference_size = 512.0;     // px: sigma = Options::polish_px up to this longer side, the same fraction of
                                      // the image above (the noise does not grow with the image, the shapes do)
   double radius_cap = 1.5;           // sigma is at most this many radii R = 2 / lambda: what R keeps, the polish keeps
+  double kept_width_px = 1.0;        // px: a strip R wide (the thinnest TV-L1 keeps) keeps this much after the polish
+                                     // moved both sides by max_shift: sigma <= (R - this) / (2 max_shift). At R 2 px
+                                     // sigma 3 px cut tentacle tips into 20 to 40 px pieces; binds below R 3.4 px
   int steps = 4;                     // implicit Euler steps of t / steps: (1 + t k^2 / n)^-n is within a few % of
                                      // the Gaussian's exp(-t k^2) on the wiggles that matter, for n solves
   double guard_radius = 2.0;         // sigma units: the diffusivity rises from 0 at a sharp turn to 1 this far off

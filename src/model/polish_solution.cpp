@@ -22,10 +22,13 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   const PolishSettings& polish = settings.polish;
   // polish_px pixels up to 512 px images, then the same fraction of the image: shapes grow with the image and the
   // pixel noise does not, so a larger image affords more smoothing for the same shrinkage t kappa (measured at
-  // 1024 px, BENCHMARKS.md). Never more than radius_cap times the model's own scale 2 / lambda: what a small
+  // 1024 px, BENCHMARKS.md). Never more than radius_cap times the model's own scale R = 2 / lambda, nor so much that
+  // its shifts from both sides thin a strip R wide, the thinnest TV-L1 keeps, below kept_width_px: what a small
   // radius keeps, the polish keeps.
-  const double sigma =
-      std::min(options.polish_px * std::max(pixel, 1.0 / polish.reference_size), polish.radius_cap * 2.0 / lambda);
+  const double radius = 2.0 / lambda;
+  const double sigma = std::max(0.0, std::min({options.polish_px * std::max(pixel, 1.0 / polish.reference_size),
+                                               polish.radius_cap * radius,
+                                               (radius - polish.kept_width_px * pixel) / (2.0 * polish.max_shift)}));
   std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
   const int cleared =
       clear_subcritical_regions(solution.mesh, rings, solution.phi, width, height, [&](const Polyline& ring) {
