@@ -39,11 +39,28 @@ def rasterize_polygons(polygons, shape):
     return inside
 
 
-def objects(coco, shape):
+def cleared_diagonal_contact(mask, r, c):
+    """Whether pixel (r, c), background in the mask, touches a foreground pixel only at a corner."""
+    h, w = mask.shape
+    for dr in (-1, 1):
+        for dc in (-1, 1):
+            rr, cc = r + dr, c + dc
+            if 0 <= rr < h and 0 <= cc < w and mask[rr, cc] and not mask[rr, c] and not mask[r, cc]:
+                return True
+    return False
+
+
+def objects(coco, shape, mask=None):
+    """Each annotation's pixels. A polygon's pixel centres are the object's pixels, except where smooth() cleared
+    a diagonal contact (formats.hpp): given the mask, those are checked to be such pixels and left out."""
     out = []
     for annotation in coco["annotations"]:
         segmentation = annotation["segmentation"]
         pixels = decode_rle(segmentation) if isinstance(segmentation, dict) else rasterize_polygons(segmentation, shape)
+        if mask is not None and not isinstance(segmentation, dict):
+            for r, c in np.argwhere(pixels & ~(mask > 0)):
+                assert cleared_diagonal_contact(mask > 0, r, c), (r, c)
+            pixels = pixels & (mask > 0)
         assert annotation["area"] == pixels.sum()
         rows, cols = np.nonzero(pixels)
         assert annotation["bbox"] == [cols.min(), rows.min(), cols.max() - cols.min() + 1, rows.max() - rows.min() + 1]
@@ -96,7 +113,7 @@ def test_smooth_file_writes_coco_and_labelme_next_to_the_mask(samples, tmp_path)
     labelme = json.loads((tmp_path / "a.labelme.json").read_text())
     assert os.path.normpath(tmp_path / labelme["imagePath"]) == os.path.normpath(source)
     mask = curvesmooth.read_image(str(tmp_path / "a.png"))
-    assert np.array_equal(np.sum(objects(coco, mask.shape), axis=0) > 0, mask > 0)
+    assert np.array_equal(np.sum(objects(coco, mask.shape, mask), axis=0) > 0, mask > 0)
 
 
 def test_a_bad_precision_is_a_value_error():
