@@ -113,7 +113,8 @@ target_link_libraries(curvesmooth PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohm
 set(CURVESMOOTH_SUPPORT ${PROJECT_SOURCE_DIR}/tools/bench/support)
 add_library(curvesmooth_synthetic STATIC
   ${CURVESMOOTH_SUPPORT}/synthetic/noisy_shapes.cpp
-  ${CURVESMOOTH_SUPPORT}/synthetic/corner_shapes.cpp)
+  ${CURVESMOOTH_SUPPORT}/synthetic/corner_shapes.cpp
+  ${CURVESMOOTH_SUPPORT}/synthetic/random_mask.cpp)
 target_link_libraries(curvesmooth_synthetic PUBLIC curvesmooth)
 target_include_directories(curvesmooth_synthetic PUBLIC ${CURVESMOOTH_SUPPORT} ${PROJECT_SOURCE_DIR}/src)
 

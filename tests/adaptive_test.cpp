@@ -7,6 +7,7 @@
 #include "mesh/triangulation.hpp"
 #include "solve/solve_cycle.hpp"
 #include "synthetic/noisy_shapes.hpp"
+#include "synthetic/random_mask.hpp"
 
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/smooth.hpp>
@@ -227,10 +228,7 @@ TEST_CASE("the vertex budget bounds the mesh on a noise mask and the stop says s
   // Random pixels: boundary everywhere, so the data band asks for the finest size over the whole image. The
   // estimate integrates the density 2 / (sqrt(3) size^2) of an equilateral mesh; refinement accepts edges
   // down to 1/sqrt(2) of their size, up to twice that density: the bound checked.
-  cv::Mat noise(200, 200, CV_8UC1);
-  cv::RNG rng(5);
-  rng.fill(noise, cv::RNG::UNIFORM, 0, 2);
-  noise *= 255;
+  const cv::Mat noise = synthetic::random_mask(200, 200, 5);
   Options options;
   options.model = Model::Paper;
   options.max_vertices = 20000;

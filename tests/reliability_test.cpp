@@ -2,6 +2,8 @@
 // through the library's entry points.
 #include <curvesmooth/curvesmooth.hpp>
 
+#include "synthetic/random_mask.hpp"
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -124,10 +126,7 @@ TEST_CASE("a radius below a pixel does not refine the mesh below a quarter pixel
   // The mesh resolves a quarter of the radius, but R 0.5 px asked for 1/8 px: 73223 vertices and 30 s sanitized on a
   // 32 x 32 noise mask (a fuzz input). An equilateral mesh of size s holds 2 / (sqrt(3) s^2) vertices per px^2;
   // at s = 1/4 px over the whole image that is 18919 here, and half again allows the boundary and the gradation.
-  cv::Mat noise(32, 32, CV_8UC1);
-  cv::RNG rng(7);
-  rng.fill(noise, cv::RNG::UNIFORM, 0, 2);
-  noise *= 255;
+  const cv::Mat noise = synthetic::random_mask(32, 32, 7);
   Options options;
   options.radius_px = 0.5;
   const Result result = smooth(noise, options);
