@@ -2,6 +2,7 @@
 #include <curvesmooth/render.hpp>
 #include <curvesmooth/smooth.hpp>
 
+#include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/foreground.hpp"
 #include "front/mask_boundary.hpp"
@@ -10,7 +11,6 @@
 #include "model/model_data.hpp"
 #include "output/finished_result.hpp"
 #include "pixel_budget.hpp"
-#include "critical_radius.hpp"
 #include "seconds_since.hpp"
 
 #include <opencv2/imgproc.hpp>

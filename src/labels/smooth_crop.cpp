@@ -18,9 +18,10 @@ namespace curvesmooth {
 CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   CropLevelSet crop;
+  const double radius_px = critical_radius_px(lambda, pixel);
   crop.report.lambda = lambda;
-  crop.report.radius_px = critical_radius_px(lambda, pixel);
-  const double data_sigma = data_sigma_applied(options, critical_radius_px(lambda, pixel));
+  crop.report.radius_px = radius_px;
+  const double data_sigma = data_sigma_applied(options, radius_px);
   crop.report.data_sigma_px = data_sigma;
   const ModelData data = model_data(label_mask, data_sigma, lambda, pixel, options);
   const cv::Mat& binary = data.mask;
@@ -40,7 +41,7 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
   crop.phi = sample_phi(solution.mesh, solution.phi, binary.cols, binary.rows, pixel);
   crop.report = std::move(solution.report);
   crop.report.lambda = lambda;
-  crop.report.radius_px = critical_radius_px(lambda, pixel);
+  crop.report.radius_px = radius_px;
   crop.report.data_sigma_px = data_sigma;
   crop.report.thin_parts = data.thin_parts;
   crop.report.seconds = seconds_since(start);

@@ -125,7 +125,11 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       y[t] = g / std::sqrt(dot(g, g) + problem.eps);
     }
   }
+  // Before inverting, tau_i is sum over T at i of |T| |grad(hat_i)_T|: |phi_i| times it bounds vertex i's share of
+  // the TV terms' magnitudes, for the gap's rounding floor.
+  std::vector<double> variation_weight(n);
   for (int i = 0; i < n; ++i) {
+    variation_weight[i] = tau[i];
     tau[i] = c / tau[i];
     shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
   }
@@ -152,9 +156,6 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
   std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks),
       magnitude_sum(vertex_blocks);
-  // sum over T at i of |T| |grad(hat_i)_T|: |phi_i| times it bounds vertex i's share of the TV terms' magnitudes.
-  std::vector<double> variation_weight(n);
-  for (int i = 0; i < n; ++i) variation_weight[i] = c / tau[i];
 
   // One parallel region for the whole solve, each thread on a fixed range of blocks, with our own barrier between
   // the half-steps: libgomp's joins spin long before they sleep, which made 2 threads slower than 1 on a loaded
