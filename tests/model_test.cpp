@@ -83,3 +83,20 @@ TEST_CASE("at a small radius the polish leaves a band the solve kept in one piec
     CHECK(result.report.polish_px <= (radius - 1.0) / 0.6 + 1e-9);
   }
 }
+
+TEST_CASE("a one-pixel line that is a thin part survives the data blur", "[model][thin]") {
+  // The data blur (sigma 1 px) erases a 1 px line: G_1 * line peaks at erf(0.5 / sqrt 2) = 0.38 < 1/2. Found on the
+  // blurred mask, the line was gone before it could be a thin part (0 kept, 0 of its 80 px). The blur now follows
+  // the thin part's local radius R(x) / 4 = 0.125 px, so the line is data, found, and kept at its width.
+  cv::Mat mask(80, 160, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {30, 40}, 20, cv::Scalar(255), cv::FILLED);
+  mask(cv::Rect(45, 40, 95, 1)).setTo(255);
+  Options options;
+  options.radius_px = 5.0;
+  const Result result = smooth(mask, options);
+  CHECK(result.report.thin_parts == 1);
+  CHECK(result.report.data_sigma_px == 1.0);
+  CHECK(cv::countNonZero(result.mask(cv::Rect(60, 38, 80, 5))) >= 70);  // the line, nearly to its end
+  cv::Mat labels;
+  CHECK(cv::connectedComponents(result.mask, labels, 8) == 2);
+}

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 
 namespace curvesmooth {
 
@@ -17,6 +19,31 @@ cv::Mat data_mask(const cv::Mat& binary, double sigma_px) {
   // BORDER_REFLECT mirrors about the image's edge, so an edge that meets the border at a right angle
   // sees no border at all.
   return gaussian_threshold(binary, sigma_px, cv::BORDER_REFLECT);
+}
+
+cv::Mat data_mask(const cv::Mat& binary, double sigma_px, const cv::Mat& lambda_px) {
+  const cv::Mat global = data_mask(binary, sigma_px);
+  if (lambda_px.empty() || !(sigma_px > 0.0)) return global;
+  // sigma(x) = min(sigma, R(x) / 4) with R(x) = 2 / lambda(x), rounded down to a level of 1/8 px: one blur a level.
+  constexpr double kLevel = 0.125;
+  const auto level_at = [&](float lambda) {
+    return lambda > 0.0f ? std::min(static_cast<int>(std::floor(0.5 / lambda / kLevel)),
+                                    static_cast<int>(std::floor(sigma_px / kLevel)))
+                         : -1;
+  };
+  std::map<int, cv::Mat> blurred;  // level -> the mask at that scale
+  cv::Mat out = global.clone();
+  for (int y = 0; y < binary.rows; ++y) {
+    const float* lambda = lambda_px.ptr<float>(y);
+    for (int x = 0; x < binary.cols; ++x) {
+      const int level = level_at(lambda[x]);
+      if (level < 0 || level * kLevel >= sigma_px) continue;
+      auto at = blurred.find(level);
+      if (at == blurred.end()) at = blurred.emplace(level, data_mask(binary, level * kLevel)).first;
+      out.at<std::uint8_t>(y, x) = at->second.at<std::uint8_t>(y, x) ? 255 : 0;
+    }
+  }
+  return out;
 }
 
 cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {

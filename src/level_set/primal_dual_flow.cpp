@@ -80,17 +80,17 @@ double relative_duality_gap(const FlowProblem& problem, const std::vector<double
 // The saddle-point form: min over phi in the box, max over |y_T| <= 1 of <K phi, y> + F(phi), where
 // (K phi)_T = |T| g_T (per triangle, 2 components) and F(phi) = sum_i w_i |phi_i - psi0_i|, w_i = |C_i| lambda_i.
 // K^T y at vertex i is sum over T at i of |T| y_T . grad(hat_i)_T, minus the curvature flux of SPEC.md
-// section 3 when y_T = n_T. Pock-Chambolle diagonal steps (alpha = 1) with a_Tk = |T| |grad(hat_k)_T|:
-// sigma_T = 1 / sum_k a_Tk, tau_i = 1 / sum_{T at i} a_Tk; then ||Sigma^1/2 K Tau^1/2|| <= 1 and the
-// iteration converges for any c > 0 (tau -> c tau, sigma -> sigma / c). K^T y is O(|T| |grad hat|), so a primal
-// step moves phi by about c (normalized length): c = step_scale / lambda_max matches the step to the distance
-// phi must travel, at most 2 / lambda (docs/SPEC.md, "Duality gap").
+// section 3 when y_T = n_T. Pock-Chambolle diagonal steps (alpha = 1) applied to phi = diag(c) u, with
+// a_Tk = |T| |grad(hat_k)_T|: tau_i = c_i / sum_{T at i} a_Ti, sigma_T = 1 / sum_k a_Tk c_k; then
+// ||Sigma^1/2 K C Tau'^1/2|| <= 1 and the iteration converges for any c_i > 0. K^T y is O(|T| |grad hat|), so a
+// primal step moves phi_i by about c_i (normalized length): c_i = step_scale / lambda_i matches the step to the
+// distance phi_i may travel, 2 / lambda_i, at every vertex (docs/SPEC.md, "Duality gap"). One c for all, read
+// at lambda_max, shrank every step where a thin part or a corner raised lambda locally.
 FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& phi, const FlowSettings& settings,
                              const PrimalDualSettings& primal_dual, std::vector<Vec2>* dual) {
   const auto start = std::chrono::steady_clock::now();
   const FlatMesh& mesh = problem.mesh;
   const int n = mesh.vertex_count(), triangles = mesh.triangle_count();
-  const double c = primal_dual.step_scale / *std::max_element(problem.lambda.begin(), problem.lambda.end());
   const double box = box_half_width(problem.lambda, primal_dual.box_factor);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 
@@ -103,16 +103,18 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   };
   std::vector<DualStep> dual_step(triangles);
   std::vector<Vec2> y(triangles);
-  // Per vertex: tau_i, the shrink tau_i w_i, and the over-relaxed phi_bar = 2 phi_new - phi_old.
-  std::vector<double> tau(n, 0.0), shrink(n), phi_bar(n), phi_checked(n);
+  // Per vertex: the step scale c_i, tau_i, the shrink tau_i w_i, and the over-relaxed phi_bar = 2 phi_new - phi_old.
+  std::vector<double> c(n), tau(n, 0.0), shrink(n), phi_bar(n), phi_checked(n);
+  for (int i = 0; i < n; ++i) c[i] = primal_dual.step_scale / problem.lambda[i];
   for (int i = 0; i < n; ++i) phi[i] = std::clamp(phi[i], problem.psi0[i] - box, problem.psi0[i] + box);
   phi_bar = phi;
   for (int t = 0; t < triangles; ++t) {
     const HatGradients& grad = mesh.grad_hat[t];
-    const double sigma_area = 1.0 / (c * (norm(grad[0]) + norm(grad[1]) + norm(grad[2])));
     DualStep& p = dual_step[t];
+    for (int k = 0; k < 3; ++k) p.v[k] = mesh.triangle[t][k];
+    const double sigma_area =
+        1.0 / (c[p.v[0]] * norm(grad[0]) + c[p.v[1]] * norm(grad[1]) + c[p.v[2]] * norm(grad[2]));
     for (int k = 0; k < 3; ++k) {
-      p.v[k] = mesh.triangle[t][k];
       p.sx[k] = sigma_area * grad[k].x, p.sy[k] = sigma_area * grad[k].y;
       tau[p.v[k]] += mesh.area[t] * norm(grad[k]);
     }
@@ -130,7 +132,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   std::vector<double> variation_weight(n);
   for (int i = 0; i < n; ++i) {
     variation_weight[i] = tau[i];
-    tau[i] = c / tau[i];
+    tau[i] = c[i] / tau[i];
     shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
   }
   // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, in triangle order), so that

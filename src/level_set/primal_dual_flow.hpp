@@ -7,9 +7,10 @@ namespace curvesmooth {
 
 /// Knobs of the primal-dual solver; the defaults are the measured best (BENCHMARKS.md, "Stopping rule").
 struct PrimalDualSettings {
-  // Primal steps are multiplied by c = step_scale / lambda_max, dual steps divided (tau * sigma fixed): a primal
-  // step then moves phi by about step_scale / lambda, a fixed fraction of the 2 / lambda it may travel, at
-  // every lambda and image size. Measured best of 0.25 / 0.5 / 1 / 2 on four samples (BENCHMARKS.md).
+  // Vertex i's primal steps are scaled by c_i = step_scale / lambda_i, the dual steps of its triangles by the
+  // inverse (Pock-Chambolle steps of phi = diag(c) u): a primal step moves phi_i by about step_scale / lambda_i,
+  // a fixed fraction of the 2 / lambda_i it may travel, at every lambda and image size. Measured best of
+  // 0.25 / 0.5 / 1 / 2 on four samples (BENCHMARKS.md).
   double step_scale = 0.5;
   int check_every = 10;      // iterations between two evaluations of the duality gap
   // Half-width of the box |phi - psi0| <= box_factor * 2 / lambda_min the iterate is kept in. The continuum

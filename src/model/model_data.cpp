@@ -9,9 +9,14 @@ namespace curvesmooth {
 
 ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options) {
   ModelData data;
-  data.mask = data_mask(binary, data_sigma);
-  if (!keeps_thin_parts(options)) return data;
-  const ThinParts thin = find_thin_parts(data.mask, critical_radius_px(lambda, pixel), model_settings().thin);
+  if (!keeps_thin_parts(options)) {
+    data.mask = data_mask(binary, data_sigma);
+    return data;
+  }
+  // Thin parts are found on the mask as given, and the data blur follows their local radius: blurred first, a
+  // tip 1 to 2 px wide was gone before it could be found.
+  const ThinParts thin = find_thin_parts(binary, critical_radius_px(lambda, pixel), model_settings().thin);
+  data.mask = data_mask(binary, data_sigma, thin.lambda_px);
   data.thin_parts = thin.foreground + thin.background;
   if (thin.lambda_px.empty()) return data;
   data.floor.value = thin.lambda_px / pixel;  // pixel units to normalized: lambda = 2 / (R px * pixel)

@@ -15,10 +15,9 @@ struct ModelData {
   int thin_parts = 0;
 };
 
-/// The data mask is data_mask(binary, data_sigma); for Model::Polished with options.keep_thin, thin parts are
-/// found on it (front/thin_parts.hpp). The blur keeps a straight band 2 px wide or wider at its width (a 3 px
-/// band stays 3 px, a 2 px band 1.9 px) and joins fragments one pixel apart, so a band cut by pixel noise is
-/// measured as one part.
+/// The data mask is data_mask(binary, data_sigma). For Model::Polished with options.keep_thin, thin parts are
+/// found on the mask as given (front/thin_parts.hpp) and the blur follows their local radius there
+/// (data_mask's lambda_px overload): blurred first, a 1 px line was erased before it could be found.
 /// \param lambda, pixel: normalized, as the solver takes them (pixel = 1 / the image's longer side).
 ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options);
 
