@@ -127,6 +127,16 @@ double explicit_potential(const Setup& s, const std::vector<double>& phi, double
   return total_variation_energy(s.mesh, phi, s.psi0, s.lambda, eps) - correction;
 }
 
+// The lumped TV-L1 functional the primal-dual solver minimizes (SPEC section 3):
+// P(phi) = sum_T |T| |grad phi|_T + sum_i |C_i| lambda_i |phi_i - psi0_i|.
+double lumped_functional(const Setup& s, const std::vector<double>& phi) {
+  double total = 0.0;
+  for (int t = 0; t < s.mesh.triangle_count(); ++t) total += s.mesh.area[t] * norm(p1_gradient(s.mesh, t, phi));
+  for (int i = 0; i < s.mesh.vertex_count(); ++i)
+    total += s.mesh.dual_area[i] * s.lambda[i] * std::abs(phi[i] - s.psi0[i]);
+  return total;
+}
+
 }  // namespace
 
 TEST_CASE("with lambda large a straight boundary does not move", "[flow][analytic]") {
@@ -290,18 +300,11 @@ TEST_CASE("the primal-dual solver's duality gap bounds its distance to the minim
   const double lambda = 20.0;
   const Polyline noisy = synthetic::radial_noise(synthetic::circle(kCentre, 0.3, 60), kCentre, 0.03, 7);
   const Setup s({noisy}, 0.02, lambda);
-  auto lumped_functional = [&](const std::vector<double>& phi) {
-    double total = 0.0;
-    for (int t = 0; t < s.mesh.triangle_count(); ++t) total += s.mesh.area[t] * norm(p1_gradient(s.mesh, t, phi));
-    for (int i = 0; i < s.mesh.vertex_count(); ++i)
-      total += s.mesh.dual_area[i] * lambda * std::abs(phi[i] - s.psi0[i]);
-    return total;
-  };
   FlowSettings reference_settings = fast_settings();
   reference_settings.gap_tol = 1e-9;
   std::vector<double> reference = s.psi0;
   REQUIRE(solve_flow(s.problem(), reference, reference_settings).steady);
-  const double minimum = lumped_functional(reference);
+  const double minimum = lumped_functional(s, reference);
   for (const double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
     INFO("gap tolerance " << tol);
     FlowSettings settings = fast_settings();
@@ -310,10 +313,39 @@ TEST_CASE("the primal-dual solver's duality gap bounds its distance to the minim
     const FlowResult result = solve_flow(s.problem(), phi, settings);
     REQUIRE(result.steady);
     CHECK(result.gap <= tol);
-    const double value = lumped_functional(phi);
+    const double value = lumped_functional(s, phi);
     CHECK(value - minimum <= result.gap * value + 1e-9 * minimum);
     CHECK(value >= minimum * (1.0 - 1e-9));
   }
+}
+
+TEST_CASE("with lambda 16 times larger on one half each half keeps its own radius and the gap still bounds the "
+          "distance to the minimum",
+          "[flow][analytic][identity]") {
+  // The solver scales each vertex's steps by its own 1 / lambda_i (SPEC section 3, "The steps"), convergent for any
+  // positive scales. Two disks of radius 0.07: on the left lambda = 20 (critical radius 0.1, the disk goes), on
+  // the right lambda = 320 (critical radius 0.00625, the disk is its own minimizer and stays on the P1 circle).
+  // The disks are 0.18 from the jump, farther than the left one's 2 / lambda reach. Then weak duality against
+  // a reference solved to a gap ten thousand times smaller.
+  const double r = 0.07, h = 0.02;
+  const Vec2 left{0.25, 0.5}, right{0.75, 0.5};
+  Setup s({synthetic::circle(left, r, 256), synthetic::circle(right, r, 256)}, h, 20.0);
+  for (int i = 0; i < s.mesh.vertex_count(); ++i)
+    if (s.mesh.point[i].x >= 0.5) s.lambda[i] = 320.0;
+  std::vector<double> phi = s.psi0;
+  const FlowResult result = solve_flow(s.problem(), phi, fast_settings());
+  REQUIRE(result.steady);
+  const std::vector<Polyline> rings = zero_contour(s.mesh, phi);
+  REQUIRE(rings.size() == 1);
+  for (const Vec2& p : rings[0]) CHECK(std::abs(distance(p, right) - r) < kept_disk_tolerance(s.mesh, r, h));
+
+  FlowSettings reference_settings = fast_settings();
+  reference_settings.gap_tol = 1e-9;
+  std::vector<double> reference = s.psi0;
+  REQUIRE(solve_flow(s.problem(), reference, reference_settings).steady);
+  const double minimum = lumped_functional(s, reference), value = lumped_functional(s, phi);
+  CHECK(value - minimum <= result.gap * value + 1e-9 * minimum);
+  CHECK(value >= minimum * (1.0 - 1e-9));
 }
 
 TEST_CASE("the duality gap is positive away from the saddle point", "[flow][identity]") {
