@@ -4,8 +4,11 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CURVESMOOTH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
 set(CURVESMOOTH_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-# The library is instrumented for coverage, so the fuzzer sees its branches.
-target_compile_options(curvesmooth PRIVATE -fsanitize=fuzzer-no-link ${CURVESMOOTH_FUZZ_FLAGS})
+# The library is instrumented for coverage, so the fuzzer sees its branches, but without comparison tracing:
+# the inputs are drawn byte by byte (fuzz_input.hpp), with no magic values for it to solve, and tracing the
+# solver's loop compares took 45 % of a sanitized run (perf, the noise seed).
+target_compile_options(curvesmooth PRIVATE -fsanitize=fuzzer-no-link -fno-sanitize-coverage=trace-cmp
+                       ${CURVESMOOTH_FUZZ_FLAGS})
 target_link_options(curvesmooth PUBLIC ${CURVESMOOTH_FUZZ_FLAGS})
 foreach(target smooth_fuzz smooth_contours_fuzz)
   add_executable(${target} ${target}.cpp)
