@@ -10,4 +10,8 @@ inline double critical_radius_px(double lambda, double pixel) {
   return lambda > 0.0 && pixel > 0.0 ? 2.0 / (lambda * pixel) : 0.0;
 }
 
+/// Its inverse, the lambda (normalized) for a radius R in pixels: 2 / (R * pixel), the same expression, since the
+/// relation R lambda pixel = 2 is symmetric in R and lambda.
+inline double lambda_for_radius_px(double radius_px, double pixel) { return critical_radius_px(radius_px, pixel); }
+
 }  // namespace curvesmooth

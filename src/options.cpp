@@ -1,6 +1,7 @@
 #include <curvesmooth/errors.hpp>
 #include <curvesmooth/options.hpp>
 
+#include "critical_radius.hpp"
 #include "format_number.hpp"
 #include "model/auto_radius.hpp"
 #include "model/model_settings.hpp"
@@ -55,8 +56,8 @@ double effective_lambda(const Options& options, int width, int height) {
   if (options.lambda > 0.0) return options.lambda;
   const double pixel = 1.0 / std::max(width, height);
   // Read from the mask later (model/auto_radius.hpp): until then, the radius of a mask with no noise.
-  if (reads_radius(options)) return 2.0 / (model_settings().auto_radius.noise.min_radius_px * pixel);
-  return 2.0 / (options.radius_px * pixel);
+  if (reads_radius(options)) return lambda_for_radius_px(model_settings().auto_radius.noise.min_radius_px, pixel);
+  return lambda_for_radius_px(options.radius_px, pixel);
 }
 
 }  // namespace curvesmooth

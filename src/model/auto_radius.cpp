@@ -1,5 +1,6 @@
 #include "model/auto_radius.hpp"
 
+#include "critical_radius.hpp"
 #include "front/data_mask.hpp"
 #include "front/noise_scale.hpp"
 #include "model/model_settings.hpp"
@@ -15,7 +16,7 @@ double model_lambda(double lambda, const Options& options, const cv::Mat& binary
   report.radius_auto = true;
   report.noise_boundary_px = noise.boundary_px;
   report.noise_speck_px = noise.speck_px;
-  return 2.0 / (noise.radius_px * (1.0 / std::max(binary.cols, binary.rows)));
+  return lambda_for_radius_px(noise.radius_px, 1.0 / std::max(binary.cols, binary.rows));
 }
 
 }  // namespace curvesmooth
