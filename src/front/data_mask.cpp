@@ -1,5 +1,7 @@
 #include "front/data_mask.hpp"
 
+#include "critical_radius.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -9,9 +11,16 @@
 
 namespace curvesmooth {
 
+namespace {
+
+// The data blur is at most a quarter of the radius: the whole image's, and on a thin part its own.
+double sigma_cap_px(double radius_px) { return 0.25 * radius_px; }
+
+}  // namespace
+
 double data_sigma_applied(const Options& options, double radius_px) {
   if (options.model != Model::Polished || options.corners) return 0.0;
-  return std::min(options.data_sigma_px, 0.25 * radius_px);
+  return std::min(options.data_sigma_px, sigma_cap_px(radius_px));
 }
 
 cv::Mat data_mask(const cv::Mat& binary, double sigma_px) {
@@ -26,10 +35,12 @@ cv::Mat data_mask(const cv::Mat& binary, double sigma_px, const cv::Mat& lambda_
   if (lambda_px.empty() || !(sigma_px > 0.0)) return global;
   // sigma(x) = min(sigma, R(x) / 4) with R(x) = 2 / lambda(x), rounded down to a level of 1/8 px: one blur a level.
   constexpr double kLevel = 0.125;
+  const int global_level = static_cast<int>(std::floor(sigma_px / kLevel));
   const auto level_at = [&](float lambda) {
-    return lambda > 0.0f ? std::min(static_cast<int>(std::floor(0.5 / lambda / kLevel)),
-                                    static_cast<int>(std::floor(sigma_px / kLevel)))
-                         : -1;
+    return lambda > 0.0f
+               ? std::min(static_cast<int>(std::floor(sigma_cap_px(critical_radius_px(lambda, 1.0)) / kLevel)),
+                          global_level)
+               : -1;
   };
   std::map<int, cv::Mat> blurred;  // level -> the mask at that scale
   cv::Mat out = global.clone();
