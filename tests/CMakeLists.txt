@@ -50,7 +50,21 @@ if(TARGET curvesmooth_cli)
   target_compile_definitions(curvesmooth_cli_tests PRIVATE CURVESMOOTH_CLI="$<TARGET_FILE:curvesmooth_cli>"
                                                            CURVESMOOTH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
   add_dependencies(curvesmooth_cli_tests curvesmooth_cli)
-  catch_discover_tests(curvesmooth_cli_tests)
+  catch_discover_tests(curvesmooth_cli_tests TEST_PREFIX "cli: ")
+endif()
+
+# The CLI's image codecs against OpenCV's (issue 15): the CLI's own sources, OpenCV's imgcodecs as the reference.
+if(TARGET curvesmooth_cli_codecs)
+  find_package(PNG REQUIRED)
+  find_package(TIFF REQUIRED)
+  add_executable(image_codecs_test image_codecs_test.cpp)
+  target_link_libraries(image_codecs_test PRIVATE curvesmooth_cli_codecs opencv_imgcodecs opencv_imgproc PNG::PNG TIFF::TIFF
+                                                  Catch2::Catch2WithMain)
+  target_compile_options(image_codecs_test PRIVATE -Wall -Wextra -Wpedantic)
+  target_compile_definitions(image_codecs_test PRIVATE
+                             CURVESMOOTH_CODECS_PLUGIN_PATH="$<TARGET_FILE:curvesmooth_opencv_codecs>")
+  add_dependencies(image_codecs_test curvesmooth_opencv_codecs)
+  catch_discover_tests(image_codecs_test TEST_PREFIX "image codecs: ")
 endif()
 
 # The installed CMake package: install into the build tree, then configure, build and run

@@ -19,6 +19,38 @@ target_compile_options(corners_gallery PRIVATE -Wall -Wextra -Wpedantic)
 # The command-line tool (installed as `curvesmooth`).
 include(GNUInstallDirs)
 find_package(CLI11 REQUIRED)
+find_package(TIFF REQUIRED)  # GeoTIFF tags (--world, georeferenced -o) and TIFF images; Debian's libtiff-dev
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+
+# OpenCV's codecs for the formats the CLI does not decode itself, in a plugin loaded only when needed
+# (issue 15: libopencv_imgcodecs loads GDAL and 110 more libraries, 0.15 s at every start). It is found next
+# to the executable (the build tree) or in its installed folder, relative to the installed executable.
+add_library(curvesmooth_opencv_codecs MODULE cli/opencv_codecs_plugin.cpp)
+target_link_libraries(curvesmooth_opencv_codecs PRIVATE opencv_core opencv_imgcodecs)
+target_compile_options(curvesmooth_opencv_codecs PRIVATE -Wall -Wextra -Wpedantic)
+set(CURVESMOOTH_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/curvesmooth)
+file(RELATIVE_PATH CURVESMOOTH_PLUGIN_RELATIVE_DIR ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${CURVESMOOTH_PLUGIN_DIR})
+install(TARGETS curvesmooth_opencv_codecs LIBRARY DESTINATION ${CURVESMOOTH_PLUGIN_DIR})
+
+# The CLI's image codecs: PNG, TIFF and JPEG with their libraries, the rest through the plugin. A library
+# of its own so that tests/image_codecs_test.cpp checks these very sources against OpenCV.
+add_library(curvesmooth_cli_codecs STATIC
+  cli/image_codecs.cpp
+  cli/codec_png.cpp
+  cli/codec_tiff.cpp
+  cli/codec_jpeg.cpp
+  cli/codec_plugin.cpp)
+target_include_directories(curvesmooth_cli_codecs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(curvesmooth_cli_codecs PUBLIC opencv_core PRIVATE opencv_imgproc PNG::PNG TIFF::TIFF JPEG::JPEG
+                                                                       ${CMAKE_DL_LIBS})
+target_compile_features(curvesmooth_cli_codecs PUBLIC cxx_std_17)
+target_compile_definitions(curvesmooth_cli_codecs PRIVATE
+                           CURVESMOOTH_PLUGIN_RELATIVE_DIR="${CURVESMOOTH_PLUGIN_RELATIVE_DIR}")
+target_compile_options(curvesmooth_cli_codecs PRIVATE -Wall -Wextra -Wpedantic)
+add_dependencies(curvesmooth_cli_codecs curvesmooth_opencv_codecs)
+
 add_executable(curvesmooth_cli
   cli/main.cpp
   cli/coco_dataset.cpp
@@ -31,11 +63,11 @@ add_executable(curvesmooth_cli
   cli/read_image.cpp
   cli/run_job.cpp)
 set_target_properties(curvesmooth_cli PROPERTIES OUTPUT_NAME curvesmooth)
-find_package(TIFF REQUIRED)  # GeoTIFF tags (--world, georeferenced -o); Debian's libtiff-dev, which OpenCV pulls in
-target_link_libraries(curvesmooth_cli PRIVATE curvesmooth opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(curvesmooth_cli PRIVATE curvesmooth curvesmooth_cli_codecs CLI11::CLI11 nlohmann_json::nlohmann_json
                                               OpenMP::OpenMP_CXX TIFF::TIFF)
 target_compile_definitions(curvesmooth_cli PRIVATE CURVESMOOTH_VERSION="${PROJECT_VERSION}")
 target_compile_options(curvesmooth_cli PRIVATE -Wall -Wextra -Wpedantic)
+add_dependencies(curvesmooth_cli curvesmooth_opencv_codecs)  # the plugin is part of the CLI
 install(TARGETS curvesmooth_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The paper's experiments with baselines and a gallery (issue 5); reads samples/ only.

@@ -1,8 +1,7 @@
 #include "output_paths.hpp"
 
+#include "image_codecs.hpp"
 #include "messages.hpp"
-
-#include <opencv2/imgcodecs.hpp>
 
 #include <unistd.h>
 
@@ -22,8 +21,13 @@ bool is_lossy_name(const fs::path& path) {
 
 void check_image_output(const std::string& option, const fs::path& path) {
   require(!path.filename().empty(), option + " " + path.string() + ": needs a file name");
-  require(cv::haveImageWriter(path.string()),
-          option + " " + path.string() + ": unknown image type (use .png, .tif, .bmp, ...)");
+  bool known = false;
+  try {
+    known = have_image_writer(path.string());
+  } catch (const CodecPluginMissing& e) {
+    throw Failure{kBadInput, option + " " + path.string() + ": " + e.what()};
+  }
+  require(known, option + " " + path.string() + ": unknown image type (use .png, .tif, .bmp, ...)");
 }
 
 void check_lossless(const std::string& option, const fs::path& path) {

@@ -1,9 +1,9 @@
 #include "read_image.hpp"
 
+#include "image_codecs.hpp"
 #include "messages.hpp"
 
 #include <curvesmooth/image_header.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -46,6 +46,7 @@ cv::Mat read_image(const std::string& name, long long max_pixels) {
   if (const auto size = curvesmooth::image_size_from_header(bytes.data(), bytes.size()))
     check_pixel_budget(name, size->width, size->height, max_pixels);
   cv::Mat image;
+  std::string plugin_error;
   {
     // Codecs (libpng, libtiff) print their own complaints on stderr; hide them, so that each error
     // stays one line of ours. Holding the output lock keeps other threads' lines from being hidden.
@@ -55,15 +56,18 @@ cv::Mat read_image(const std::string& name, long long max_pixels) {
     const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
     if (saved >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
     try {
-      image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+      image = decode_image(bytes);
     } catch (const cv::Exception&) {
       image.release();
+    } catch (const CodecPluginMissing& e) {
+      plugin_error = e.what();
     }
     std::fflush(stderr);
     if (saved >= 0 && null >= 0) ::dup2(saved, STDERR_FILENO);
     if (saved >= 0) ::close(saved);
     if (null >= 0) ::close(null);
   }
+  if (!plugin_error.empty()) throw Failure{kBadInput, name + ": " + plugin_error};
   if (image.empty()) throw Failure{kBadInput, name + ": not an image"};
   check_pixel_budget(name, image.cols, image.rows, max_pixels);
   return image;

@@ -2,11 +2,11 @@
 
 #include "component_counts.hpp"
 #include "georeference.hpp"
+#include "image_codecs.hpp"
 #include "messages.hpp"
 #include "read_image.hpp"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -23,7 +23,11 @@ namespace {
 std::string encode_png_or_other(const fs::path& path, const cv::Mat& image) {
   std::vector<unsigned char> bytes;
   const std::string extension = lower(path.extension().string());
-  if (!cv::imencode(extension, image, bytes)) throw Failure{kFailed, path.string() + ": cannot encode the image"};
+  try {
+    if (!encode_image(extension, image, bytes)) throw Failure{kFailed, path.string() + ": cannot encode the image"};
+  } catch (const CodecPluginMissing& e) {
+    throw Failure{kBadInput, path.string() + ": " + e.what()};
+  }
   return std::string(bytes.begin(), bytes.end());
 }
 
@@ -93,8 +97,8 @@ bool format_keeps(const fs::path& path, int depth) {
   const cv::Mat probe(1, 1, CV_MAKETYPE(depth, 1), cv::Scalar(value));
   try {
     std::vector<unsigned char> bytes;
-    if (!cv::imencode(lower(path.extension().string()), probe, bytes)) return false;
-    const cv::Mat back = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    if (!encode_image(lower(path.extension().string()), probe, bytes)) return false;
+    const cv::Mat back = decode_image(bytes);
     return back.type() == probe.type() && cv::norm(back, probe, cv::NORM_INF) == 0.0;
   } catch (const cv::Exception&) {
     return false;

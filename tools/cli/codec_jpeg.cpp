@@ -1,0 +1,103 @@
+// JPEG decoding with libjpeg(-turbo), as OpenCV 4.6's JpegDecoder (grfmt_jpeg.cpp) calls it: a suspending
+// memory source (no fake EOI), RGB swapped to BGR, no EXIF rotation (IMREAD_UNCHANGED). Its quirks are kept
+// on purpose, since they are what the CLI read before: a truncated baseline file repeats its last decoded
+// row, and an error in jpeg_finish_decompress still returns the image. CMYK / YCCK files are left to OpenCV.
+#include "native_codecs.hpp"
+
+#include <cstdio>  // jpeglib.h needs FILE
+#include <jpeglib.h>
+
+#include <csetjmp>
+
+namespace curvesmooth::cli {
+
+namespace {
+
+struct ErrorManager {
+  jpeg_error_mgr pub;
+  std::jmp_buf jump;
+};
+
+[[noreturn]] void jump_on_error(j_common_ptr cinfo) { std::longjmp(reinterpret_cast<ErrorManager*>(cinfo->err)->jump, 1); }
+void quiet_message(j_common_ptr) {}  // the warnings OpenCV printed ("Corrupt JPEG data: ...")
+
+void do_nothing(j_decompress_ptr) {}
+boolean suspend(j_decompress_ptr) { return FALSE; }  // no more data: libjpeg suspends, as with OpenCV
+void skip_bytes(j_decompress_ptr cinfo, long count) {
+  jpeg_source_mgr& source = *cinfo->src;
+  if (count > static_cast<long>(source.bytes_in_buffer)) {
+    source.next_input_byte += source.bytes_in_buffer;
+    source.bytes_in_buffer = 0;
+  } else {
+    source.next_input_byte += count;
+    source.bytes_in_buffer -= static_cast<std::size_t>(count);
+  }
+}
+
+enum class Outcome { Image, Empty, LeftToOpenCV };
+
+// JpegDecoder::readHeader then readData. No object with a destructor lives here across setjmp; `image` is
+// the caller's. `result` is volatile, like OpenCV's: a longjmp after the rows keeps the image.
+Outcome decode(jpeg_decompress_struct& cinfo, ErrorManager& errors, jpeg_source_mgr& source,
+               const std::vector<unsigned char>& bytes, cv::Mat& image) {
+  volatile Outcome result = Outcome::Empty;
+  if (setjmp(errors.jump)) return result;
+  jpeg_create_decompress(&cinfo);
+  source.init_source = do_nothing;
+  source.fill_input_buffer = suspend;
+  source.skip_input_data = skip_bytes;
+  source.resync_to_restart = jpeg_resync_to_restart;
+  source.term_source = do_nothing;
+  source.next_input_byte = bytes.data();
+  source.bytes_in_buffer = bytes.size();
+  cinfo.src = &source;
+  jpeg_save_markers(&cinfo, JPEG_APP0 + 1, 0xffff);  // OpenCV reads EXIF; kept so libjpeg's work is the same
+  jpeg_read_header(&cinfo, TRUE);
+  cinfo.scale_num = 1;
+  cinfo.scale_denom = 1;
+  jpeg_calc_output_dimensions(&cinfo);
+  const int width = static_cast<int>(cinfo.output_width), height = static_cast<int>(cinfo.output_height);
+  if (cinfo.num_components == 4) return result = Outcome::LeftToOpenCV;  // CMYK: OpenCV's own conversion
+  if (!size_allowed(width, height)) return result;
+  const bool color = cinfo.num_components > 1;
+  image.create(height, width, color ? CV_8UC3 : CV_8UC1);
+  cinfo.out_color_space = color ? JCS_RGB : JCS_GRAYSCALE;
+  cinfo.out_color_components = color ? 3 : 1;
+  jpeg_start_decompress(&cinfo);
+  JSAMPARRAY row = (*cinfo.mem->alloc_sarray)(reinterpret_cast<j_common_ptr>(&cinfo), JPOOL_IMAGE, width * 4, 1);
+  for (int y = 0; y < height; ++y) {
+    jpeg_read_scanlines(&cinfo, row, 1);  // as OpenCV: a suspended read leaves the previous row in place
+    unsigned char* out = image.ptr(y);
+    if (color) {
+      for (int x = 0; x < width; ++x) {
+        out[3 * x] = row[0][3 * x + 2];
+        out[3 * x + 1] = row[0][3 * x + 1];
+        out[3 * x + 2] = row[0][3 * x];
+      }
+    } else {
+      for (int x = 0; x < width; ++x) out[x] = row[0][x];
+    }
+  }
+  result = Outcome::Image;
+  jpeg_finish_decompress(&cinfo);
+  return result;
+}
+
+}  // namespace
+
+std::optional<cv::Mat> decode_jpeg(const std::vector<unsigned char>& bytes) {
+  jpeg_decompress_struct cinfo{};
+  ErrorManager errors{};
+  cinfo.err = jpeg_std_error(&errors.pub);
+  errors.pub.error_exit = jump_on_error;
+  errors.pub.output_message = quiet_message;
+  jpeg_source_mgr source{};
+  cv::Mat image;
+  const Outcome outcome = decode(cinfo, errors, source, bytes, image);
+  jpeg_destroy_decompress(&cinfo);
+  if (outcome == Outcome::LeftToOpenCV) return std::nullopt;
+  if (outcome == Outcome::Empty) image.release();
+  return image;
+}
+
+}  // namespace curvesmooth::cli
