@@ -62,8 +62,9 @@ if(TARGET curvesmooth_cli_codecs)
                                                   Catch2::Catch2WithMain)
   target_compile_options(image_codecs_test PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_definitions(image_codecs_test PRIVATE
-                             CURVESMOOTH_CODECS_PLUGIN_PATH="$<TARGET_FILE:curvesmooth_opencv_codecs>")
-  add_dependencies(image_codecs_test curvesmooth_opencv_codecs)
+                             CURVESMOOTH_CODECS_PLUGIN_PATH="$<TARGET_FILE:curvesmooth_opencv_codecs>"
+                             CURVESMOOTH_CLI="$<TARGET_FILE:curvesmooth_cli>")
+  add_dependencies(image_codecs_test curvesmooth_opencv_codecs curvesmooth_cli)
   catch_discover_tests(image_codecs_test TEST_PREFIX "image codecs: ")
 endif()
 

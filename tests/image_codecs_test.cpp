@@ -9,8 +9,10 @@
 #include <png.h>
 #include <tiffio.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -30,14 +32,6 @@ using Bytes = std::vector<unsigned char>;
 // The plugin is not next to this executable: point at the built one.
 const bool kPluginPath = setenv("CURVESMOOTH_CODECS_PLUGIN", CURVESMOOTH_CODECS_PLUGIN_PATH, 1) == 0;
 
-cv::Mat opencv_decode(const Bytes& bytes) {
-  try {
-    return cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    return cv::Mat();  // the CLI took an exception for "not an image"
-  }
-}
-
 // Type, size and every byte (NaNs included) equal; two empty Mats are equal.
 bool same_image(const cv::Mat& a, const cv::Mat& b) {
   if (a.empty() || b.empty()) return a.empty() && b.empty();
@@ -48,25 +42,50 @@ bool same_image(const cv::Mat& a, const cv::Mat& b) {
   return true;
 }
 
-// decode_image with stderr sent to a file, which must stay empty.
-cv::Mat quiet_decode(const Bytes& bytes) {
+// What `work` prints on stderr (the file descriptor, so that C libraries' output counts too).
+template <class Work>
+std::uintmax_t stderr_bytes(Work&& work) {
   std::fflush(stderr);
   const std::filesystem::path log = std::filesystem::temp_directory_path() / "image_codecs_test.stderr";
   std::FILE* file = std::fopen(log.c_str(), "w");
   const int saved = ::dup(STDERR_FILENO);
   ::dup2(::fileno(file), STDERR_FILENO);
-  cv::Mat image = decode_image(bytes);
+  work();
   std::fflush(stderr);
   ::dup2(saved, STDERR_FILENO);
   ::close(saved);
   std::fclose(file);
-  CHECK(std::filesystem::file_size(log) == 0);
+  return std::filesystem::file_size(log);
+}
+
+// The reference, its complaints on stderr hidden.
+cv::Mat opencv_decode(const Bytes& bytes) {
+  cv::Mat image;
+  stderr_bytes([&] {
+    try {
+      image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception&) {
+      image.release();  // the CLI took an exception for "not an image"
+    }
+  });
+  return image;
+}
+
+// decode_image, which must print nothing.
+cv::Mat quiet_decode(const Bytes& bytes) {
+  cv::Mat image;
+  CHECK(stderr_bytes([&] { image = decode_image(bytes); }) == 0);
   return image;
 }
 
 // decode_image, and for the formats decoded here (not by OpenCV in the plugin, which prints as it always
 // did, hidden by read_image.cpp) no line on stderr.
-cv::Mat checked_decode(const Bytes& bytes, bool native) { return native ? quiet_decode(bytes) : decode_image(bytes); }
+cv::Mat checked_decode(const Bytes& bytes, bool native) {
+  if (native) return quiet_decode(bytes);
+  cv::Mat image;
+  stderr_bytes([&] { image = decode_image(bytes); });
+  return image;
+}
 
 // The file, its prefixes at every 1/16 of its length and 24 copies with a random byte changed: each
 // decodes as OpenCV decodes it.
@@ -367,4 +386,33 @@ TEST_CASE("have_image_writer answers as cv::haveImageWriter", "[codecs][encode]"
     INFO(name);
     CHECK(have_image_writer(name) == cv::haveImageWriter(name));
   }
+}
+
+TEST_CASE("without the plugin the CLI reads PNG and names the plugin in one error line for BMP", "[codecs][plugin][cli]") {
+  // A copy of the CLI in a folder of its own, where neither the build tree's nor the installed plugin is.
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::temp_directory_path() / "image_codecs_test_no_plugin";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  fs::copy_file(CURVESMOOTH_CLI, folder / "curvesmooth");
+  cv::Mat mask(40, 40, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {20, 20}, 12, 255, -1);
+  REQUIRE(cv::imwrite((folder / "in.png").string(), mask));
+  REQUIRE(cv::imwrite((folder / "in.bmp").string(), mask));
+  const auto run = [&](const std::string& arguments) {
+    const std::string command = "cd '" + folder.string() + "' && env -u CURVESMOOTH_CODECS_PLUGIN ./curvesmooth " +
+                                arguments + " -q 2> err.txt";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  CHECK(run("in.png -o out.png") == 0);
+  CHECK(cv::imread((folder / "out.png").string(), cv::IMREAD_UNCHANGED).size() == mask.size());
+  CHECK(run("in.bmp -o out2.png") == 3);  // as for an input that is not an image
+  const Bytes err = read_file(folder / "err.txt");
+  const std::string text(err.begin(), err.end());
+  INFO(text);
+  CHECK(text.rfind("curvesmooth: error: in.bmp: format BMP needs libcurvesmooth_opencv_codecs.so: ", 0) == 0);
+  CHECK(std::count(text.begin(), text.end(), '\n') == 1);
+  CHECK(run("in.png -o out.bmp") == 3);  // a writer only the plugin has
+  fs::remove_all(folder);
 }

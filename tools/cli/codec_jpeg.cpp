@@ -8,6 +8,7 @@
 #include <jpeglib.h>
 
 #include <csetjmp>
+#include <cstring>
 
 namespace curvesmooth::cli {
 
@@ -68,15 +69,12 @@ Outcome decode(jpeg_decompress_struct& cinfo, ErrorManager& errors, jpeg_source_
   for (int y = 0; y < height; ++y) {
     jpeg_read_scanlines(&cinfo, row, 1);  // as OpenCV: a suspended read leaves the previous row in place
     unsigned char* out = image.ptr(y);
-    if (color) {
-      for (int x = 0; x < width; ++x) {
-        out[3 * x] = row[0][3 * x + 2];
-        out[3 * x + 1] = row[0][3 * x + 1];
-        out[3 * x + 2] = row[0][3 * x];
-      }
-    } else {
-      for (int x = 0; x < width; ++x) out[x] = row[0][x];
+    const unsigned char* in = row[0];
+    if (!color) {
+      std::memcpy(out, in, static_cast<std::size_t>(width));
+      continue;
     }
+    for (int x = 0; x < width; ++x, out += 3, in += 3) out[0] = in[2], out[1] = in[1], out[2] = in[0];
   }
   result = Outcome::Image;
   jpeg_finish_decompress(&cinfo);
