@@ -48,7 +48,7 @@ Plugin load() {
   for (const std::string& candidate : candidates) {
     void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
-      if (plugin.error.empty()) plugin.error = ::dlerror();  // the first place's reason is the telling one
+      plugin.error += (plugin.error.empty() ? "" : "; ") + std::string(::dlerror());  // every place tried
       continue;
     }
     plugin.decode = reinterpret_cast<decltype(plugin.decode)>(::dlsym(handle, "curvesmooth_imdecode"));
