@@ -192,6 +192,7 @@ struct TiffVariant {
   bool tiled = false;
   int pages = 1;
   int photometric = -1;  // -1: gray for 1 sample, RGB for more
+  int orientation = ORIENTATION_TOPLEFT;  // OpenCV applies it to TIFF, also with IMREAD_UNCHANGED
 };
 
 Bytes tiff_file(const TiffVariant& variant, int width, int height) {
@@ -210,6 +211,7 @@ Bytes tiff_file(const TiffVariant& variant, int width, int height) {
     TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, photometric);
     TIFFSetField(tif, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
     TIFFSetField(tif, TIFFTAG_COMPRESSION, variant.compression);
+    TIFFSetField(tif, TIFFTAG_ORIENTATION, variant.orientation);
     if (variant.samples == 2 || variant.samples == 4) {
       const uint16_t extra = EXTRASAMPLE_UNASSALPHA;
       TIFFSetField(tif, TIFFTAG_EXTRASAMPLES, 1, &extra);
@@ -306,6 +308,14 @@ TEST_CASE("decode_image reads every TIFF variant as cv::imdecode does", "[codecs
   variants.push_back({"8-bit white is zero", 8, 1, SAMPLEFORMAT_UINT, COMPRESSION_NONE, false, 1, PHOTOMETRIC_MINISWHITE});
   variants.push_back({"8-bit palette", 8, 1, SAMPLEFORMAT_UINT, COMPRESSION_LZW, false, 1, PHOTOMETRIC_PALETTE});
   variants.push_back({"1-bit bilevel", 1, 1, SAMPLEFORMAT_UINT, COMPRESSION_NONE});
+  for (const int orientation : {ORIENTATION_TOPRIGHT, ORIENTATION_BOTRIGHT, ORIENTATION_BOTLEFT, ORIENTATION_LEFTTOP,
+                                ORIENTATION_RIGHTTOP, ORIENTATION_RIGHTBOT, ORIENTATION_LEFTBOT}) {
+    const std::string turned = " orientation " + std::to_string(orientation);
+    variants.push_back({"8-bit RGB" + turned, 8, 3, SAMPLEFORMAT_UINT, COMPRESSION_NONE, false, 1, -1, orientation});
+    variants.push_back({"8-bit gray tiled" + turned, 8, 1, SAMPLEFORMAT_UINT, COMPRESSION_NONE, true, 1, -1, orientation});
+    variants.push_back({"16-bit gray" + turned, 16, 1, SAMPLEFORMAT_UINT, COMPRESSION_NONE, false, 1, -1, orientation});
+    variants.push_back({"32-bit float RGBA" + turned, 32, 4, SAMPLEFORMAT_IEEEFP, COMPRESSION_NONE, false, 1, -1, orientation});
+  }
   for (const TiffVariant& variant : variants) {
     const Bytes bytes = tiff_file(variant, 37, 23);
     if (opencv_decode(bytes).empty()) {  // a variant OpenCV refuses (32-bit integer RGB): so must we
@@ -333,6 +343,14 @@ TEST_CASE("decode_image reads gray colour and progressive JPEGs as cv::imdecode 
                                   (progressive ? " progressive" : ""),
                               bytes);
     }
+  // An EXIF orientation of 6 (turn 90 degrees), which IMREAD_UNCHANGED ignores: APP1 right after SOI.
+  Bytes bytes;
+  cv::imencode(".jpg", colour, bytes);
+  const Bytes app1 = {0xFF, 0xE1, 0, 34, 'E', 'x', 'i', 'f', 0, 0, 'I', 'I', 42, 0, 8, 0, 0, 0, 1, 0,
+                      0x12, 0x01, 3, 0, 1, 0, 0, 0, 6, 0, 0, 0, 0, 0, 0, 0};
+  bytes.insert(bytes.begin() + 2, app1.begin(), app1.end());
+  CHECK(decode_image(bytes).size() == colour.size());
+  check_decodes_as_opencv("JPEG with EXIF orientation 6", bytes);
 }
 
 TEST_CASE("BMP and PGM go through the plugin and read as cv::imdecode does", "[codecs][plugin]") {
