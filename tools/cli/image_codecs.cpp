@@ -34,18 +34,18 @@ std::string encoder_extension(const std::string& name) {
   return extension;
 }
 
-// OpenCV's configuration parameter (utils::getConfigurationParameterSizeT): a number with an optional
-// K, M or G suffix (powers of 1024, "KB" too).
+// OpenCV's configuration parameter (core's parseOption for size_t): digits, then nothing, KB or MB (also Kb, kb,
+// Mb, mb). OpenCV stops at start on anything else; we keep the default then.
 unsigned long long limit(const char* name, unsigned long long fallback) {
   const char* text = std::getenv(name);
-  if (!text || !*text) return fallback;
+  if (!text || !std::isdigit(static_cast<unsigned char>(*text))) return fallback;
   char* end = nullptr;
-  unsigned long long value = std::strtoull(text, &end, 10);
-  const std::string suffix = end ? end : "";
-  if (suffix == "K" || suffix == "Kb" || suffix == "KB") value <<= 10;
-  if (suffix == "M" || suffix == "Mb" || suffix == "MB") value <<= 20;
-  if (suffix == "G" || suffix == "Gb" || suffix == "GB") value <<= 30;
-  return value;
+  const unsigned long long value = std::strtoull(text, &end, 10);
+  const std::string suffix = end;
+  if (suffix.empty()) return value;
+  if (suffix == "KB" || suffix == "Kb" || suffix == "kb") return value << 10;
+  if (suffix == "MB" || suffix == "Mb" || suffix == "mb") return value << 20;
+  return fallback;
 }
 
 }  // namespace
