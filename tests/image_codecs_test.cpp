@@ -1,6 +1,6 @@
 // The CLI's image codecs (tools/cli/image_codecs.hpp) against OpenCV's, which they replace (issue 15): every
 // decoded image equals cv::imdecode(bytes, IMREAD_UNCHANGED) in type, size and every byte, also on truncated
-// and corrupted files, without a line on stderr; PNG and TIFF encode to cv::imencode's very bytes.
+// and corrupted files, without a line on stderr; PNG, TIFF and JPEG encode to cv::imencode's very bytes.
 #include "image_codecs.hpp"
 
 #include <catch2/catch.hpp>
@@ -362,7 +362,7 @@ TEST_CASE("BMP and PGM go through the plugin and read as cv::imdecode does", "[c
   CHECK(decode_image(Bytes{'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'}).empty());
 }
 
-TEST_CASE("encode_image writes the bytes cv::imencode writes and they read back unchanged", "[codecs][encode]") {
+TEST_CASE("encode_image writes the bytes cv::imencode writes and lossless ones read back unchanged", "[codecs][encode]") {
   struct Case {
     const char* extension;
     int type;
@@ -371,6 +371,7 @@ TEST_CASE("encode_image writes the bytes cv::imencode writes and they read back 
   for (const int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3, CV_16UC4}) cases.push_back({".png", type});
   for (const int depth : {CV_8U, CV_8S, CV_16U, CV_16S, CV_32S, CV_32F, CV_64F})
     for (const int channels : {1, 3, 4}) cases.push_back({".tif", CV_MAKETYPE(depth, channels)});
+  for (const int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC3}) cases.push_back({".jpg", type});
   cases.push_back({".tiff", CV_8UC1});
   cases.push_back({".bmp", CV_8UC3});
   cases.push_back({".pgm", CV_8UC1});
@@ -387,7 +388,8 @@ TEST_CASE("encode_image writes the bytes cv::imencode writes and they read back 
     CHECK(encode_image(c.extension, image, ours) == encoded);
     if (!encoded) continue;
     CHECK(ours == theirs);
-    if (c.type != CV_32FC3) CHECK(same_image(opencv_decode(ours), image));  // CV_32FC3 TIFF is SGILOG: lossy
+    const bool lossy = c.type == CV_32FC3 || c.extension == std::string(".jpg");  // CV_32FC3 TIFF is SGILOG
+    if (!lossy) CHECK(same_image(opencv_decode(ours), image));
     CHECK(same_image(decode_image(ours), opencv_decode(ours)));
   }
   // Depths PNG lacks are converted to 8 bits first, as imencode does.

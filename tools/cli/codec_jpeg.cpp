@@ -1,7 +1,8 @@
-// JPEG decoding with libjpeg(-turbo), as OpenCV 4.6's JpegDecoder (grfmt_jpeg.cpp) calls it: a suspending
+// JPEG with libjpeg(-turbo), as OpenCV 4.6's JpegDecoder and JpegEncoder (grfmt_jpeg.cpp) call it. Decoding: a suspending
 // memory source (no fake EOI), RGB swapped to BGR, no EXIF rotation (IMREAD_UNCHANGED). Its quirks are kept
 // on purpose, since they are what the CLI read before: a truncated baseline file repeats its last decoded
 // row, and an error in jpeg_finish_decompress still returns the image. CMYK / YCCK files are left to OpenCV.
+// Encoding: quality 95, baseline, libjpeg's default 4:2:0, alpha dropped.
 #include "native_codecs.hpp"
 
 #include <cstdio>  // jpeglib.h needs FILE
@@ -81,7 +82,79 @@ Outcome decode(jpeg_decompress_struct& cinfo, ErrorManager& errors, jpeg_source_
   return result;
 }
 
+// A growing byte vector as libjpeg's destination, filled in chunks of 4 KB as OpenCV's.
+struct Destination {
+  jpeg_destination_mgr pub;
+  std::vector<unsigned char>* out;
+  std::vector<unsigned char> chunk;
+};
+
+void start_output(j_compress_ptr) {}
+boolean flush_chunk(j_compress_ptr cinfo) {
+  auto& destination = *reinterpret_cast<Destination*>(cinfo->dest);
+  destination.out->insert(destination.out->end(), destination.chunk.begin(), destination.chunk.end());
+  destination.pub.next_output_byte = destination.chunk.data();
+  destination.pub.free_in_buffer = destination.chunk.size();
+  return TRUE;
+}
+void finish_output(j_compress_ptr cinfo) {
+  auto& destination = *reinterpret_cast<Destination*>(cinfo->dest);
+  const std::size_t used = destination.chunk.size() - destination.pub.free_in_buffer;
+  destination.out->insert(destination.out->end(), destination.chunk.begin(), destination.chunk.begin() + used);
+}
+
+// JpegEncoder::write with default parameters; the buffers are the caller's, so nothing is lost to a longjmp.
+bool encode(jpeg_compress_struct& cinfo, ErrorManager& errors, const cv::Mat& image, std::vector<unsigned char>& rgb) {
+  if (setjmp(errors.jump)) return false;
+  const int channels = image.channels() > 1 ? 3 : 1;
+  cinfo.image_width = static_cast<JDIMENSION>(image.cols);
+  cinfo.image_height = static_cast<JDIMENSION>(image.rows);
+  cinfo.input_components = channels;
+  cinfo.in_color_space = channels > 1 ? JCS_RGB : JCS_GRAYSCALE;
+  jpeg_set_defaults(&cinfo);
+  cinfo.restart_interval = 0;
+  jpeg_set_quality(&cinfo, 95, TRUE);
+  jpeg_start_compress(&cinfo, TRUE);
+  for (int y = 0; y < image.rows; ++y) {
+    const unsigned char* in = image.ptr(y);
+    JSAMPROW row = const_cast<JSAMPROW>(in);
+    if (image.channels() > 1) {
+      const int step = image.channels();  // BGR or BGRA to RGB
+      for (int x = 0; x < image.cols; ++x, in += step) rgb[3 * x] = in[2], rgb[3 * x + 1] = in[1], rgb[3 * x + 2] = in[0];
+      row = rgb.data();
+    }
+    jpeg_write_scanlines(&cinfo, &row, 1);
+  }
+  jpeg_finish_compress(&cinfo);
+  return true;
+}
+
 }  // namespace
+
+bool encode_jpeg(const cv::Mat& image, std::vector<unsigned char>& bytes) {
+  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3 && image.channels() != 4)) return false;
+  jpeg_compress_struct cinfo{};
+  ErrorManager errors{};
+  cinfo.err = jpeg_std_error(&errors.pub);
+  errors.pub.error_exit = jump_on_error;
+  errors.pub.output_message = quiet_message;
+  jpeg_create_compress(&cinfo);
+  bytes.clear();
+  Destination destination{};
+  destination.out = &bytes;
+  destination.chunk.resize(1 << 12);
+  destination.pub.init_destination = start_output;
+  destination.pub.empty_output_buffer = flush_chunk;
+  destination.pub.term_destination = finish_output;
+  destination.pub.next_output_byte = destination.chunk.data();
+  destination.pub.free_in_buffer = destination.chunk.size();
+  cinfo.dest = &destination.pub;
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(image.cols) * 3);
+  const bool ok = encode(cinfo, errors, image, rgb);
+  jpeg_destroy_compress(&cinfo);
+  if (!ok) bytes.clear();
+  return ok;
+}
 
 std::optional<cv::Mat> decode_jpeg(const std::vector<unsigned char>& bytes) {
   jpeg_decompress_struct cinfo{};

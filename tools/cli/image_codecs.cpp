@@ -77,7 +77,7 @@ cv::Mat decode_image(const std::vector<unsigned char>& bytes) {
 
 namespace {
 
-// PNG and TIFF here; nullopt for the plugin. cv::Exception (a cvtColor OpenCV's encoder also fails on)
+// PNG, TIFF and JPEG here; nullopt for the plugin. cv::Exception (a cvtColor OpenCV's encoder also fails on)
 // is a failure, as imencode's exception was.
 std::optional<bool> encode_natively(const std::string& format, const cv::Mat& image, std::vector<unsigned char>& bytes) {
   try {
@@ -93,6 +93,12 @@ std::optional<bool> encode_natively(const std::string& format, const cv::Mat& im
       cv::Mat eight_bit;
       image.convertTo(eight_bit, CV_8U);
       return encode_tiff(eight_bit, bytes);
+    }
+    if (format == "jpg" || format == "jpeg" || format == "jpe") {
+      if (image.depth() == CV_8U) return encode_jpeg(image, bytes);
+      cv::Mat eight_bit;
+      image.convertTo(eight_bit, CV_8U);
+      return encode_jpeg(eight_bit, bytes);
     }
   } catch (const cv::Exception&) {
     bytes.clear();

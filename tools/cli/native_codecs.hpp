@@ -19,6 +19,8 @@ std::optional<cv::Mat> decode_jpeg(const std::vector<unsigned char>& bytes);
 
 /// 8/16-bit 1, 3 or 4 channels, as PngEncoder with default parameters; false for other types.
 bool encode_png(const cv::Mat& image, std::vector<unsigned char>& bytes);
+/// 8-bit 1, 3 or 4 channels (alpha dropped), as JpegEncoder with default parameters (quality 95).
+bool encode_jpeg(const cv::Mat& image, std::vector<unsigned char>& bytes);
 /// 1, 3 or 4 channels of 8/16/32-bit integers, 32-bit float but 3 channels, 64-bit float, as TiffEncoder
 /// (LZW with the horizontal predictor for 8 and 16 bits, 32 and 64 bits uncompressed);
 /// std::nullopt for what is left to OpenCV (CV_32FC3, written as SGILOG).
