@@ -42,11 +42,16 @@ bool same_image(const cv::Mat& a, const cv::Mat& b) {
   return true;
 }
 
+// A scratch file of this process (ctest runs the test cases in parallel processes).
+std::filesystem::path scratch(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("image_codecs_test." + std::to_string(::getpid()) + "." + name);
+}
+
 // What `work` prints on stderr (the file descriptor, so that C libraries' output counts too).
 template <class Work>
 std::uintmax_t stderr_bytes(Work&& work) {
   std::fflush(stderr);
-  const std::filesystem::path log = std::filesystem::temp_directory_path() / "image_codecs_test.stderr";
+  const std::filesystem::path log = scratch("stderr");
   std::FILE* file = std::fopen(log.c_str(), "w");
   const int saved = ::dup(STDERR_FILENO);
   ::dup2(::fileno(file), STDERR_FILENO);
@@ -55,7 +60,9 @@ std::uintmax_t stderr_bytes(Work&& work) {
   ::dup2(saved, STDERR_FILENO);
   ::close(saved);
   std::fclose(file);
-  return std::filesystem::file_size(log);
+  const std::uintmax_t bytes = std::filesystem::file_size(log);
+  std::filesystem::remove(log);
+  return bytes;
 }
 
 // The reference, its complaints on stderr hidden.
@@ -196,7 +203,7 @@ struct TiffVariant {
 };
 
 Bytes tiff_file(const TiffVariant& variant, int width, int height) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "image_codecs_test.tif";
+  const std::filesystem::path path = scratch("tif");
   TIFF* tif = TIFFOpen(path.c_str(), "w");
   REQUIRE(tif != nullptr);
   const int photometric = variant.photometric >= 0 ? variant.photometric
@@ -249,7 +256,9 @@ Bytes tiff_file(const TiffVariant& variant, int width, int height) {
     TIFFWriteDirectory(tif);
   }
   TIFFClose(tif);
-  return read_file(path);
+  const Bytes bytes = read_file(path);
+  std::filesystem::remove(path);
+  return bytes;
 }
 
 }  // namespace
@@ -411,7 +420,7 @@ TEST_CASE("have_image_writer answers as cv::haveImageWriter", "[codecs][encode]"
 TEST_CASE("without the plugin the CLI reads PNG and names the plugin in one error line for BMP", "[codecs][plugin][cli]") {
   // A copy of the CLI in a folder of its own, where neither the build tree's nor the installed plugin is.
   namespace fs = std::filesystem;
-  const fs::path folder = fs::temp_directory_path() / "image_codecs_test_no_plugin";
+  const fs::path folder = scratch("no_plugin");
   fs::remove_all(folder);
   fs::create_directories(folder);
   fs::copy_file(CURVESMOOTH_CLI, folder / "curvesmooth");
