@@ -62,17 +62,18 @@ bool size_allowed(long long width, long long height) {
 cv::Mat decode_image(const std::vector<unsigned char>& bytes) {
   // OpenCV picks the decoder by these signatures (imgcodecs' findDecoder); no other decoder claims them.
   std::optional<cv::Mat> image;
+  std::string format;
   if (starts_with(bytes, "\x89PNG\r\n\x1a\n", 8))
-    image = decode_png(bytes);
+    image = decode_png(bytes), format = "PNG";
   else if (starts_with(bytes, "II\x2a\x00", 4) || starts_with(bytes, "MM\x00\x2a", 4) ||
            starts_with(bytes, "II\x2b\x00", 4) || starts_with(bytes, "MM\x00\x2b", 4))
-    image = decode_tiff(bytes);
+    image = decode_tiff(bytes), format = "TIFF";
   else if (starts_with(bytes, "\xFF\xD8\xFF", 3))
-    image = decode_jpeg(bytes);
+    image = decode_jpeg(bytes), format = "JPEG";
   else
     return plugin_decode(bytes, format_name(bytes));
   if (image) return *image;
-  return plugin_decode(bytes, "variant");  // a variant left to OpenCV: see native_codecs.hpp
+  return plugin_decode(bytes, format + " (this variant)");  // left to OpenCV: see native_codecs.hpp
 }
 
 namespace {
