@@ -103,26 +103,26 @@ void finish_output(j_compress_ptr cinfo) {
   destination.out->insert(destination.out->end(), destination.chunk.begin(), destination.chunk.begin() + used);
 }
 
-// JpegEncoder::write with default parameters; the buffers are the caller's, so nothing is lost to a longjmp.
-bool encode(jpeg_compress_struct& cinfo, ErrorManager& errors, const cv::Mat& image, std::vector<unsigned char>& rgb) {
+// JpegEncoder::write with default parameters. OpenCV swaps BGR(A) rows to RGB first; libjpeg-turbo reads BGR
+// and BGRA itself (JCS_EXT_*) with the same colour conversion, so the bytes are the same (tested) and no row is
+// copied.
+bool encode(jpeg_compress_struct& cinfo, ErrorManager& errors, const cv::Mat& image) {
   if (setjmp(errors.jump)) return false;
-  const int channels = image.channels() > 1 ? 3 : 1;
+  const int channels = image.channels();
   cinfo.image_width = static_cast<JDIMENSION>(image.cols);
   cinfo.image_height = static_cast<JDIMENSION>(image.rows);
-  cinfo.input_components = channels;
+  cinfo.input_components = channels > 1 ? 3 : 1;
   cinfo.in_color_space = channels > 1 ? JCS_RGB : JCS_GRAYSCALE;
-  jpeg_set_defaults(&cinfo);
+  jpeg_set_defaults(&cinfo);  // with JCS_RGB, as OpenCV: the defaults then are those of RGB
   cinfo.restart_interval = 0;
   jpeg_set_quality(&cinfo, 95, TRUE);
+  if (channels > 1) {
+    cinfo.input_components = channels;
+    cinfo.in_color_space = channels == 3 ? JCS_EXT_BGR : JCS_EXT_BGRX;  // alpha dropped, as OpenCV does
+  }
   jpeg_start_compress(&cinfo, TRUE);
   for (int y = 0; y < image.rows; ++y) {
-    const unsigned char* in = image.ptr(y);
-    JSAMPROW row = const_cast<JSAMPROW>(in);
-    if (image.channels() > 1) {
-      const int step = image.channels();  // BGR or BGRA to RGB
-      for (int x = 0; x < image.cols; ++x, in += step) rgb[3 * x] = in[2], rgb[3 * x + 1] = in[1], rgb[3 * x + 2] = in[0];
-      row = rgb.data();
-    }
+    JSAMPROW row = const_cast<JSAMPROW>(image.ptr(y));
     jpeg_write_scanlines(&cinfo, &row, 1);
   }
   jpeg_finish_compress(&cinfo);
@@ -149,8 +149,7 @@ bool encode_jpeg(const cv::Mat& image, std::vector<unsigned char>& bytes) {
   destination.pub.next_output_byte = destination.chunk.data();
   destination.pub.free_in_buffer = destination.chunk.size();
   cinfo.dest = &destination.pub;
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(image.cols) * 3);
-  const bool ok = encode(cinfo, errors, image, rgb);
+  const bool ok = encode(cinfo, errors, image);
   jpeg_destroy_compress(&cinfo);
   if (!ok) bytes.clear();
   return ok;
