@@ -41,6 +41,7 @@ add_library(curvesmooth
   src/solve/solve_level_set.cpp
   src/solve/lambda_field.cpp
   src/model/polish_solution.cpp
+  src/model/curve_flow.cpp
   src/model/model.cpp
   src/model/model_data.cpp
   src/model/auto_radius.cpp
@@ -67,7 +68,6 @@ add_library(curvesmooth
   src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
   src/model/polish.cpp
-  src/model/keep_ring_areas.cpp
   src/model/clear_subcritical.cpp
   src/corners/detect_corners.cpp
   src/corners/corner_lambda.cpp

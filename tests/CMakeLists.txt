@@ -21,11 +21,11 @@ add_executable(curvesmooth_tests
   corners_test.cpp
   labels_test.cpp
   polish_test.cpp
+  curve_flow_test.cpp
   model_test.cpp
   diagonal_contacts_test.cpp
   data_mask_test.cpp
   determinism_test.cpp
-  keep_ring_areas_test.cpp
   no_object_lost_test.cpp
   formats_test.cpp
   reliability_test.cpp

@@ -50,6 +50,8 @@ TEST_CASE("the data sigma applied: capped at a quarter radius, none for the pape
 // it: keeping the bridged bar costs lambda * (gaps' area) + its perimeter = 0.5 * 320 + 256 px, removing
 // it lambda * (fragments' area) = 0.5 * 640 = 320 px. Seen at sigma 1 the gaps close (period 3 px: the
 // blur keeps exp(-(2 pi / 3)^2 / 2) = 11 % of the ripple around the mean 2/3), so the default keeps a bar.
+// Thin parts are off here: each fragment is 8 px long and 2 px wide, a thin part by its own rule (length >= 4
+// widths, >= 2 R), whose data blur is a quarter of its local radius (0.25 px), which leaves the gaps open.
 TEST_CASE("a bar broken by one-pixel gaps is kept by the default and removed by the paper's model", "[data][model]") {
   cv::Mat mask(64, 160, CV_8UC1, cv::Scalar(0));
   mask(cv::Rect(20, 28, 120, 8)).setTo(255);
@@ -58,6 +60,7 @@ TEST_CASE("a bar broken by one-pixel gaps is kept by the default and removed by 
   paper.model = Model::Paper;
   Options defaults;
   defaults.radius_px = paper.radius_px = 4.0;  // the gaps are no specks to read a radius from
+  defaults.keep_thin = false;
   const Result tv = smooth(mask, paper), ours = smooth(mask, defaults);
   CHECK(ours.report.data_sigma_px == 1.0);
   CHECK(cv::countNonZero(tv.mask) < 50);

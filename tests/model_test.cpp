@@ -1,6 +1,7 @@
 // The two models (issue 8): Model::Paper is the paper's TV-L1 alone, Model::Polished (the default)
-// adds the heat-flow polish. Identities between the options, and what the polish does on noise whose
+// adds the curve-flow polish. Identities between the options, and what the polish does on noise whose
 // spectrum is known.
+#include "geometry/rings.hpp"
 #include "synthetic/corner_shapes.hpp"
 
 #include <curvesmooth/smooth.hpp>
@@ -99,4 +100,25 @@ TEST_CASE("a one-pixel line that is a thin part survives the data blur", "[model
   CHECK(cv::countNonZero(result.mask(cv::Rect(60, 38, 80, 5))) >= 70);  // the line, nearly to its end
   cv::Mat labels;
   CHECK(cv::connectedComponents(result.mask, labels, 8) == 2);
+}
+
+// The paper's model keeps a disk above the critical radius as it is (Chan and Esedoglu); curve-shortening
+// flow alone would take t / r = (4^2 / 2) / 30 = 0.27 px off its radius. The polish's flow keeps each ring's
+// area, so the default's contour has the paper model's area to within a few hundredths of a pixel (the data
+// blur's own sigma^2 / 2r = 0.017 px, and the mesh).
+TEST_CASE("the default keeps a clean disk's radius", "[polish][model]") {
+  cv::Mat mask(128, 128, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {64, 64}, 30, cv::Scalar(255), cv::FILLED);
+  Options paper;
+  paper.model = Model::Paper;
+  const Result tv = smooth(mask, paper), ours = smooth(mask);
+  REQUIRE(tv.contours.size() == 1);
+  REQUIRE(ours.contours.size() == 1);
+  auto radius = [](const Contour& c) {
+    Polyline ring;
+    for (const Point2& p : c.points) ring.push_back({p.x, p.y});
+    return std::sqrt(std::abs(0.5 * twice_signed_area(ring)) / 3.14159265358979323846);
+  };
+  INFO("paper " << radius(tv.contours[0]) << " px, default " << radius(ours.contours[0]) << " px");
+  CHECK(std::abs(radius(ours.contours[0]) - radius(tv.contours[0])) < 0.05);
 }

@@ -49,8 +49,9 @@ EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
       Vec2 a = ring[k], b = ring[(k + 1) % ring.size()];
       if (!std::isfinite(a.x) || !std::isfinite(a.y)) throw InvalidInput("curve has a non-finite point");
       if (a.y == b.y) continue;  // horizontal edges never cross a horizontal ray
+      const int rising = a.y < b.y ? 1 : -1;
       if (a.y > b.y) std::swap(a, b);
-      edge_.push_back({a, b});
+      edge_.push_back({a, b, rising});
       lo = std::min(lo, a.y);
       hi = std::max(hi, b.y);
     }
@@ -68,21 +69,23 @@ EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
   }
 }
 
-bool EvenOddRule::inside(Vec2 p) const {
-  if (slab_.empty()) return false;
+bool EvenOddRule::inside(Vec2 p) const { return winding(p) % 2 != 0; }
+
+int EvenOddRule::winding(Vec2 p) const {
+  if (slab_.empty()) return 0;
   const double position = (p.y - y0_) / slab_height_;
-  if (position < 0.0 || position >= static_cast<double>(slab_.size()) + 1.0) return false;
+  if (position < 0.0 || position >= static_cast<double>(slab_.size()) + 1.0) return 0;
   const int s = std::min(static_cast<int>(position), static_cast<int>(slab_.size()) - 1);
-  bool odd = false;
+  int winding = 0;
   for (int e : slab_[s]) {
     const Edge& edge = edge_[e];
     if (p.y < edge.a.y || p.y >= edge.b.y) continue;
     // x of the edge at height p.y; the crossing counts when it lies to the right of p.
     const double t = (p.y - edge.a.y) / (edge.b.y - edge.a.y);
     const double x = edge.a.x + t * (edge.b.x - edge.a.x);
-    if (x > p.x) odd = !odd;
+    if (x > p.x) winding += edge.rising;
   }
-  return odd;
+  return winding;
 }
 
 }  // namespace curvesmooth

@@ -31,10 +31,15 @@ class EvenOddRule {
   /// True when a ray from p towards +x crosses the rings an odd number of times
   /// (half-open rule y0 <= y < y1, so a ray through a vertex counts once).
   bool inside(Vec2 p) const;
+  /// The same crossings counted with their direction: +1 for an edge running towards +y, -1 back. Inside an
+  /// outer ring (positive shoelace area) it is 1 and inside its holes 0, so winding > 0 is the union of
+  /// rings that overlap, where the even-odd rule would cut their overlap out.
+  int winding(Vec2 p) const;
 
  private:
   struct Edge {
-    Vec2 a, b;  // a.y < b.y
+    Vec2 a, b;   // a.y < b.y
+    int rising;  // +1 when the ring runs from a to b, -1 when from b to a
   };
   std::vector<Edge> edge_;
   std::vector<std::vector<int>> slab_;  // edges overlapping each slab

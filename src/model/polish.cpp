@@ -1,81 +1,39 @@
 #include "model/polish.hpp"
 
 #include "geometry/point_grid.hpp"
-
 #include "level_set/flow.hpp"
-
-#include <curvesmooth/errors.hpp>
-
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
+#include "level_set/signed_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 namespace curvesmooth {
 
-void polish_level_set(const FlatMesh& mesh, std::vector<double>& phi, double sigma, double max_shift,
-                      const std::vector<double>& diffusivity, double truncate, int steps) {
-  if (!(sigma > 0.0) || phi.empty() || steps < 1) return;
-  const std::vector<double> d = distance_to_zero_set(mesh, phi);
-  if (std::isinf(d[0])) return;  // no interface: nothing to smooth
-  const int n = mesh.vertex_count();
-  const double step_time = 0.5 * sigma * sigma / steps;
-
-  // M + (t / steps) K_w, assembled per triangle straight into its lower triangle (all that CG and LDLT read, with
-  // Eigen::Lower). A list of triplets, 9 x 16 bytes per triangle, was the peak memory of the whole run
-  // (BENCHMARKS.md, "Memory"). Column j holds at most one entry per neighbour of vertex j, and its diagonal.
-  Eigen::VectorXi column_size = Eigen::VectorXi::Ones(n);
-  for (const TriangleVertices& v : mesh.triangle)
-    for (int k = 0; k < 3; ++k) column_size[v[k]] += 2;  // a bound: each triangle at j brings two neighbours
-  Eigen::SparseMatrix<double> matrix(n, n);
-  matrix.reserve(column_size);
-  for (int tri = 0; tri < mesh.triangle_count(); ++tri) {
-    const TriangleVertices& v = mesh.triangle[tri];
-    const HatGradients& g = mesh.grad_hat[tri];
-    const double w = diffusivity.empty()
-                         ? 1.0
-                         : (diffusivity[v[0]] + diffusivity[v[1]] + diffusivity[v[2]]) / 3.0;
-    const double scale = step_time * w * mesh.area[tri];
-    if (scale == 0.0) continue;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        if (v[a] >= v[b]) matrix.coeffRef(v[a], v[b]) += scale * dot(g[a], g[b]);
-  }
-  Eigen::VectorXd u(n), mass(n);
-  for (int i = 0; i < n; ++i) {
-    matrix.coeffRef(i, i) += mesh.dual_area[i];  // after the stiffness, in the order the triplets summed
-    mass[i] = mesh.dual_area[i];
-    u[i] = signed_distance_at(phi[i], d[i]);
-    u[i] = std::clamp(u[i], -truncate, truncate);
-  }
-  matrix.makeCompressed();
-
-  // CG with the previous step as the guess (Lower: reads one triangle, runs without OpenMP threads);
-  // a sparse Cholesky factorization when CG does not converge. A relative residual of 1e-7 leaves errors
-  // near 1e-7 of the image size, far below the clamp and a pixel (1e-10 cost 30 % more time on 0.5 M vertices).
-  const PolishSettings& settings = model_settings().polish;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> cg;
-  cg.setTolerance(settings.cg_tolerance);
-  cg.setMaxIterations(std::max(settings.cg_min_iterations, n));
-  cg.compute(matrix);
-  for (int j = 0; j < steps; ++j) {
-    const Eigen::VectorXd rhs = mass.cwiseProduct(u);
-    Eigen::VectorXd next = cg.solveWithGuess(rhs, u);
-    if (cg.info() != Eigen::Success) {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(matrix);
-      if (ldlt.info() != Eigen::Success)
-        throw SolverError("polish: heat step failed on " + std::to_string(n) + " vertices");
-      next = ldlt.solve(rhs);
+void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::vector<Polyline>& rings,
+                    double max_shift, double width, double height, double side_tolerance) {
+  auto near = [&](double v, double side) { return std::abs(v - side) <= side_tolerance; };
+  auto on_one_side = [&](Vec2 p, Vec2 q) {
+    return (near(p.x, 0.0) && near(q.x, 0.0)) || (near(p.x, width) && near(q.x, width)) ||
+           (near(p.y, 0.0) && near(q.y, 0.0)) || (near(p.y, height) && near(q.y, height));
+  };
+  std::vector<Vec2> a, b;
+  for (const Polyline& ring : rings)
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2 p = ring[i], q = ring[(i + 1) % ring.size()];
+      if (!on_one_side(p, q)) a.push_back(p), b.push_back(q);
     }
-    u = std::move(next);
-  }
-  // Where |d| > max_shift the sign of d is kept, so the zero set stays within max_shift of the old one.
-  for (int i = 0; i < n; ++i) {
-    const double signed_d = signed_distance_at(phi[i], d[i]);
-    phi[i] = std::clamp(u[i], signed_d - max_shift, signed_d + max_shift);
+  const SegmentDistance to_curve(a, b);
+  if (to_curve.empty()) return;
+  const EvenOddRule crossings(rings);
+  const std::vector<double> before = distance_to_zero_set(mesh, phi);
+  const double nudge = 2.0 * side_tolerance;
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    const Vec2 p = mesh.point[i];
+    const double d = to_curve(p), old = signed_distance_at(phi[i], before[i]);
+    // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say
+    // either: it is asked just inside the image instead.
+    const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
+    phi[i] = std::clamp(crossings.winding(inner) > 0 ? -d : d, old - max_shift, old + max_shift);
   }
 }
 

@@ -2,7 +2,7 @@
 
 #include "corners/corners.hpp"
 #include "model/clear_subcritical.hpp"
-#include "model/keep_ring_areas.hpp"
+#include "model/curve_flow.hpp"
 #include "model/model_settings.hpp"
 #include "model/polish.hpp"
 #include "level_set/zero_contour.hpp"
@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 
 namespace curvesmooth {
 
@@ -45,22 +44,23 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   else
     guarded = sharp_turn_points(rings, pixel, lambda, settings.corners);
   const double guard_radius = (options.corners ? polish.corner_guard_radius : polish.guard_radius) * sigma;
-  // The truncation keeps thin parts from thinning (polish.hpp); with corner keeping it is left out, since
-  // it also leaves the largest steps of a staircase side in place (measured: a triangle's sides go from
-  // 0.96 to 1.01 px off straight, over the issue-6 bar).
-  const double truncate = options.corners ? std::numeric_limits<double>::infinity() : polish.truncate * sigma;
-  std::vector<double> diffusivity = distance_guard(solution.mesh.point, guarded, guard_radius);
+  std::vector<Vec2> points;
+  for (const Polyline& ring : rings) points.insert(points.end(), ring.begin(), ring.end());
+  std::vector<double> weight = distance_guard(points, guarded, guard_radius);
   // On a kept thin part the polish's scale follows the local radius as it follows the base one elsewhere:
-  // the diffusivity (time) goes down by (lambda / floor)^2 (docs/SPEC.md, "Thin parts").
+  // the speed (time) goes down by (lambda / floor)^2 (docs/SPEC.md, "Thin parts").
   if (!solution.lambda_floor.empty())
-    for (std::size_t i = 0; i < diffusivity.size(); ++i) {
-      const double floor = solution.lambda_floor.at(solution.mesh.point[i].x, solution.mesh.point[i].y);
-      if (floor > lambda) diffusivity[i] *= (lambda / floor) * (lambda / floor);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double floor = solution.lambda_floor.at(points[i].x, points[i].y);
+      if (floor > lambda) weight[i] *= (lambda / floor) * (lambda / floor);
     }
-  polish_level_set(solution.mesh, solution.phi, sigma, polish.max_shift * sigma, diffusivity, truncate, polish.steps);
-  // The heat flow's k t shrinkage, undone ring by ring where the flow ran (BENCHMARKS.md, "Ring areas").
-  keep_ring_areas(solution.mesh, solution.phi, rings, width, height, sigma, polish.max_shift * sigma, guarded,
-                  guard_radius);
+  const double side_tolerance = polish.side_tolerance * std::max(width, height);
+  if (sigma > 0.0) {
+    const std::vector<Polyline> flowed = curve_shortening_flow(rings, weight, 0.5 * sigma * sigma, polish.steps, width,
+                                                               height, side_tolerance, polish.merge_length_px * pixel,
+                                                               polish.lifetime_share);
+    phi_from_rings(solution.mesh, solution.phi, flowed, polish.max_shift * sigma, width, height, side_tolerance);
+  }
   solution.report.polish_px = sigma / pixel;
   solution.report.polish_guard_points = static_cast<int>(guarded.size());
   solution.report.polish_seconds = seconds_since(clock);
