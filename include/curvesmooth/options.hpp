@@ -19,8 +19,9 @@ enum class MeshMode {
 
 /// Which model the smoother minimizes (docs/SPEC.md; section 2 for the paper's).
 enum class Model {
-  Polished,  // the paper's TV-L1 model, then a heat-flow polish of its signed distance (sigma polish_px), held
-             // off at sharp turns: removes the pixel-scale wiggle TV-L1 leaves; our default
+  Polished,  // the paper's TV-L1 model, then a polish of its curve by area-preserving curve-shortening flow
+             // (time polish_px^2 / 2), held off at sharp turns: removes the pixel-scale wiggle TV-L1 leaves,
+             // changes no topology; our default
   Paper,     // the paper's TV-L1 model alone (polish_px and data_sigma_px are ignored)
 };
 
@@ -39,9 +40,9 @@ struct Options {
 
   // --- model ---
   Model model = Model::Polished;
-  double polish_px = 4.0;  // Model::Polished: after the solve, phi's signed distance is smoothed by a heat flow of
-                           // Gaussian scale sigma = polish_px pixels on images up to 512 px, the same fraction
-                           // of the image above, at most 1.5 * radius; 0 = no polish
+  double polish_px = 4.0;  // Model::Polished: after the solve, its curve flows by curvature for t = sigma^2 / 2
+                           // (the smoothing of a Gaussian of sigma), sigma = polish_px pixels on images up to
+                           // 512 px, the same fraction of the image above, at most 1.5 * radius; 0 = no polish
   double data_sigma_px = 1.0;  // Model::Polished: the fidelity compares with the data mask seen at this Gaussian
                                // scale, {G_sigma * mask > 1/2}, at most radius / 4 and not with corners
                                // (docs/SPEC.md); 0 = the raw mask. Masks only: smooth_contours()

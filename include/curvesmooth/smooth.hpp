@@ -45,7 +45,7 @@ struct SmoothReport {
   double polish_px = 0.0;       // sigma of the polish applied, pixels (0: none, as with Model::Paper)
   int polish_guard_points = 0;  // where the polish was held off: curve samples (every 0.5 px) at sharp turns,
                                 // or with corners the detected corners
-  double polish_seconds = 0.0;  // time of the polish (corner detection and heat flow)
+  double polish_seconds = 0.0;  // time of the polish (sharp turns, curve flow, phi rebuilt)
   int thin_parts = 0;           // parts of the data narrower than the radius kept for being long (keep_thin)
   bool radius_auto = false;     // the radius was read from the mask (Options::radius_auto) ...
   double noise_boundary_px = 0.0;  // ... from the boundary's wiggle amplitude ...

@@ -139,7 +139,7 @@ CommandLine parse_command_line(int argc, char** argv) {
       ->capture_default_str();
   std::string model = "polished";
   app.add_option("--model", model,
-                 "polished (the paper's TV-L1 model, then a heat-flow polish that removes the pixel-scale wiggle "
+                 "polished (the paper's TV-L1 model, then a curve-flow polish that removes the pixel-scale wiggle "
                  "it leaves, held off at corners) or paper (the paper's model alone)")
       ->check(CLI::IsMember({"polished", "paper"}))
       ->capture_default_str();
