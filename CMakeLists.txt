@@ -51,6 +51,7 @@ add_library(curvesmooth
   src/front/noise_scale.cpp
   src/front/mask_boundary.cpp
   src/render/diagonal_contacts.cpp
+  src/render/raster_only_holes.cpp
   src/render/rasterize_mesh.cpp
   src/geometry/point_grid.cpp
   src/geometry/rings.cpp

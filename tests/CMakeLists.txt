@@ -24,6 +24,7 @@ add_executable(curvesmooth_tests
   curve_flow_test.cpp
   model_test.cpp
   diagonal_contacts_test.cpp
+  raster_only_holes_test.cpp
   data_mask_test.cpp
   determinism_test.cpp
   no_object_lost_test.cpp

@@ -9,6 +9,7 @@
 #include "model/model_settings.hpp"
 #include "render/diagonal_contacts.hpp"
 #include "render/rasterize_mesh.hpp"
+#include "render/raster_only_holes.hpp"
 #include "solve/lambda_field.hpp"
 
 #include <algorithm>
@@ -38,6 +39,12 @@ Result finished_result(const LevelSetSolution& solution, int width, int height, 
         return std::max(floor_px, radius_px - polish_shift_px);
       },
       settings.subcritical.rule);
+  // Holes of the raster that the contours do not have (a sub-pixel channel between pixel centres), by the same
+  // radius rule at their first pixel.
+  fill_raster_only_holes(result.mask, result.contours, [&](double x, double y) {
+    const double floor = solution.lambda_floor.empty() ? 0.0 : solution.lambda_floor.at(x * pixel, y * pixel);
+    return std::max(floor_px, critical_radius_px(std::max(lambda, floor), pixel) - polish_shift_px);
+  });
   // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.
   std::optional<TriangleLocator> locator;
   clear_diagonal_contacts(result.mask, [&](double x, double y) {
