@@ -37,7 +37,16 @@ TEST_CASE("a refined mesh conforms to its sizing and keeps its quality and its r
   set_band_sizes(triangulation, {0.5, 0.4}, 0.25, 0.005, 1.0 / 16.0, 1.4);
   const RefineStats stats = refine_to_sizes(triangulation, w, h);
   CHECK(stats.splits > 0);
+  CHECK(stats.passes < 16);  // settled: a contraction's hole may ask for one split back, never a cycle to the cap
   CHECK(conforming_edge_fraction(triangulation) >= 0.90);  // the issue's bar for a size-conforming mesh
+  // Only edges that changed are looked at again after the first pass; none too long may be missed anywhere.
+  double longest = 0.0;
+  for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
+    const auto a = e->first->vertex(Delaunay::cw(e->second)), b = e->first->vertex(Delaunay::ccw(e->second));
+    const double length = std::hypot(a->point().x() - b->point().x(), a->point().y() - b->point().y());
+    longest = std::max(longest, normalized_length(length, a->info().size, b->info().size));
+  }
+  CHECK(longest <= std::sqrt(2.0));
   const FlatMesh mesh = flatten(triangulation, w, h);
   CHECK(min_angle_degrees(mesh) > 20.0);  // Delaunay of well-spread points; the stated bound
   double total = 0.0;

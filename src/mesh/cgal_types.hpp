@@ -14,6 +14,11 @@ struct VertexInfo {
   int index = -1;     // position in the FlatMesh arrays after flatten()
   double size = 0.0;  // target edge length at this vertex (adaptive loop)
   double psi0 = std::numeric_limits<double>::quiet_NaN();  // exact signed distance; NaN = not yet computed
+  // refine_to_sizes' bookkeeping: put back after a contraction, so never contracted again in this refinement;
+  // and whether the vertex has edges the next split pass, or contraction pass, has not looked at yet.
+  bool kept = false;
+  bool unseen_by_split = false;
+  bool unseen_by_contraction = false;
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;

@@ -2,6 +2,10 @@
 
 #include "mesh/sizing.hpp"
 
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,6 +27,18 @@ double normalized(VertexHandle a, VertexHandle b) {
   return normalized_length(edge_length(a, b), a->info().size, b->info().size);
 }
 
+// Whether the edge's normalized length exceeds the threshold. The normalized length is the mean of length / size along the edge, so it lies between length / (larger size) and
+// length / (smaller size): the logarithm is taken only when those bounds straddle the threshold (with a margin
+// far above its rounding, so the answer is the logarithm's).
+bool exceeds(VertexHandle a, VertexHandle b, double threshold) {
+  const double length = edge_length(a, b), sa = a->info().size, sb = b->info().size;
+  const double margin = 1.0 + 1e-9;
+  if (length > threshold * std::max(sa, sb) * margin) return true;
+  if (length * margin < threshold * std::min(sa, sb)) return false;
+  return normalized_length(length, sa, sb) > threshold;
+}
+bool is_long(VertexHandle a, VertexHandle b) { return exceeds(a, b, std::sqrt(2.0)); }
+
 struct Side {
   double width, height;
   bool on_boundary(const CgalPoint& p) const {
@@ -33,29 +49,67 @@ struct Side {
   }
 };
 
-// One pass of midpoint splits of every too-long edge; returns how many were split.
-int split_long_edges(Delaunay& triangulation) {
+// The edges with an end flagged, each once, with the lexicographically smaller end first (CGAL's point order is
+// lexicographic in x, y); the flags are cleared. In CGAL's storage order: callers sort what they keep. Only edges that changed need looking at again: a
+// Delaunay insertion's new edges all meet the new vertex, a removal's all join the removed vertex's neighbours.
+std::vector<std::pair<VertexHandle, VertexHandle>> take_flagged_edges(Delaunay& triangulation, bool VertexInfo::*flag) {
+  std::vector<VertexHandle> flagged;
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+    if (v->info().*flag) flagged.push_back(v);
+  std::vector<std::pair<VertexHandle, VertexHandle>> edges;
+  for (VertexHandle v : flagged) {
+    v->info().*flag = false;  // an edge with both ends flagged is taken at its second end
+    auto neighbour = triangulation.incident_vertices(v), first = neighbour;
+    do {
+      if (triangulation.is_infinite(neighbour) || neighbour->info().*flag) continue;
+      if (neighbour->point() < v->point())
+        edges.push_back({neighbour, v});
+      else
+        edges.push_back({v, neighbour});
+    } while (++neighbour != first);
+  }
+  return edges;
+}
+
+void flag_new_edges(VertexHandle v) { v->info().unseen_by_split = v->info().unseen_by_contraction = true; }
+
+// One pass of midpoint splits of every too-long edge not yet looked at; returns how many were split. New
+// vertices are marked kept when `keep` is set.
+int split_long_edges(Delaunay& triangulation, bool keep) {
   struct Midpoint {
     CgalPoint point;
     double size;
     VertexHandle near;  // an end of the split edge: where point location starts
   };
   std::vector<Midpoint> midpoints;
-  for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
-    const VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
-    const VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
-    if (normalized(a, b) <= std::sqrt(2.0)) continue;
+  for (const auto& [a, b] : take_flagged_edges(triangulation, &VertexInfo::unseen_by_split)) {
+    if (!is_long(a, b)) continue;
     const CgalPoint mid(0.5 * (a->point().x() + b->point().x()), 0.5 * (a->point().y() + b->point().y()));
     midpoints.push_back({mid, 0.5 * (a->info().size + b->info().size), a});
   }
+  // Inserted along a Hilbert curve, each walk starting at the previous vertex, so that consecutive insertions
+  // touch neighbouring memory. CGAL's spatial sort splits at medians, where the order of ties depends on the
+  // input's: the midpoints are sorted first, so the order never depends on CGAL's storage.
+  std::sort(midpoints.begin(), midpoints.end(), [](const Midpoint& x, const Midpoint& y) { return x.point < y.point; });
+  std::vector<CgalPoint> points;
+  points.reserve(midpoints.size());
+  for (const Midpoint& m : midpoints) points.push_back(m.point);
+  std::vector<std::size_t> order(midpoints.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  using SortTraits = CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<CgalPoint>::type>;
+  CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(points)));
   int splits = 0;
-  for (const auto& [point, size, near] : midpoints) {
+  Delaunay::Face_handle hint = midpoints.empty() ? Delaunay::Face_handle() : midpoints[order[0]].near->face();
+  for (std::size_t k : order) {
+    const auto& [point, size, near] = midpoints[k];
     const std::size_t before = triangulation.number_of_vertices();
-    // Vertex handles survive insertions, so the edge's end is a valid start for the walk.
-    const VertexHandle v = triangulation.insert(point, near->face());
+    const VertexHandle v = triangulation.insert(point, hint);
+    hint = v->face();
     if (triangulation.number_of_vertices() == before) continue;  // coincided with an existing vertex
     v->info().size = size;
     v->info().psi0 = std::numeric_limits<double>::quiet_NaN();
+    v->info().kept = keep;
+    flag_new_edges(v);
     ++splits;
   }
   return splits;
@@ -67,16 +121,13 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
   int index = 0;
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
     v->info().index = index++;
-  // Which vertex goes must not depend on CGAL's storage order (which face holds an edge, which edge
-  // comes first), so each edge is written with its lexicographically smaller end first, and edges are
-  // taken shortest first with ties broken by those coordinates (CGAL's point order is lexicographic in x, y).
+  // Which vertex goes must not depend on CGAL's storage order: edges are taken shortest first, ties broken by
+  // their ends' coordinates.
   std::vector<std::pair<double, std::pair<VertexHandle, VertexHandle>>> short_edges;
-  for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
-    VertexHandle a = e->first->vertex(Delaunay::cw(e->second));
-    VertexHandle b = e->first->vertex(Delaunay::ccw(e->second));
-    if (b->point() < a->point()) std::swap(a, b);
-    const double length = normalized(a, b);
-    if (length < 1.0 / std::sqrt(2.0)) short_edges.push_back({length, {a, b}});
+  for (const auto& edge : take_flagged_edges(triangulation, &VertexInfo::unseen_by_contraction)) {
+    if (exceeds(edge.first, edge.second, 1.0 / std::sqrt(2.0))) continue;
+    const double length = normalized(edge.first, edge.second);
+    if (length < 1.0 / std::sqrt(2.0)) short_edges.push_back({length, edge});
   }
   auto key = [](const std::pair<double, std::pair<VertexHandle, VertexHandle>>& item) {
     const CgalPoint& a = item.second.first->point();
@@ -92,9 +143,9 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
     // Keep the finer vertex: remove the one asking for the coarser size, unless it is a corner or
     // it is on a side and the other is not (the sides must keep their vertices where they are).
     if (a->info().size < b->info().size) std::swap(a, b);  // a = candidate to remove
-    const bool a_fixed = side.is_corner(a->point()) ||
+    const bool a_fixed = a->info().kept || side.is_corner(a->point()) ||
                          (side.on_boundary(a->point()) && !side.on_boundary(b->point()));
-    const bool b_fixed = side.is_corner(b->point()) ||
+    const bool b_fixed = b->info().kept || side.is_corner(b->point()) ||
                          (side.on_boundary(b->point()) && !side.on_boundary(a->point()));
     if (a_fixed && b_fixed) continue;
     if (a_fixed) std::swap(a, b);
@@ -103,8 +154,7 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
     bool makes_long_edge = false;
     auto neighbour = triangulation.incident_vertices(a), first = neighbour;
     do {
-      if (!triangulation.is_infinite(neighbour) && neighbour != b &&
-          normalized(neighbour, b) > std::sqrt(2.0))
+      if (!triangulation.is_infinite(neighbour) && neighbour != b && is_long(neighbour, b))
         makes_long_edge = true;
     } while (!makes_long_edge && ++neighbour != first);
     if (makes_long_edge) continue;
@@ -112,7 +162,9 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
     touched[a->info().index] = touched[b->info().index] = 1;
     auto circulator = triangulation.incident_vertices(a), done = circulator;
     do {
-      if (!triangulation.is_infinite(circulator)) touched[circulator->info().index] = 1;
+      if (triangulation.is_infinite(circulator)) continue;
+      touched[circulator->info().index] = 1;
+      flag_new_edges(circulator);  // the hole's new edges join these
     } while (++circulator != done);
   }
   for (VertexHandle v : doomed) triangulation.remove(v);
@@ -125,13 +177,22 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
 RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height, int max_passes) {
   const Side side{width, height};
   RefineStats stats;
+  // A removal re-triangulates its hole by Delaunay, which can join two of its neighbours by an edge too long
+  // for their sizes; the next split puts a vertex back near the removed one. Those vertices are kept, or
+  // split and contraction would undo each other pass after pass (measured: 223 vertices a pass, to the cap).
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
+    v->info().kept = false;
+    flag_new_edges(v);  // the sizes may have changed anywhere
+  }
+  bool contracted = false;
   for (int pass = 0; pass < max_passes; ++pass) {
     ++stats.passes;
-    const int splits = split_long_edges(triangulation);
+    const int splits = split_long_edges(triangulation, contracted);
     stats.splits += splits;
     if (splits > 0) continue;  // split until nothing is too long, then contract
     const int removals = contract_short_edges(triangulation, side);
     stats.removals += removals;
+    contracted = true;
     if (removals == 0) break;
   }
   return stats;
