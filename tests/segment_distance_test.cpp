@@ -1,0 +1,67 @@
+#include "geometry/segment_distance.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace curvesmooth;
+
+namespace {
+// The distance to a segment by the projected point, written independently of the library's formula, in
+// long double.
+long double reference_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const long double ax = a.x, ay = a.y, sx = static_cast<long double>(b.x) - ax, sy = static_cast<long double>(b.y) - ay;
+  long double t = ((p.x - ax) * sx + (p.y - ay) * sy) / (sx * sx + sy * sy);
+  t = std::min<long double>(1.0L, std::max<long double>(0.0L, t));
+  return std::hypot(static_cast<long double>(p.x) - (ax + t * sx), static_cast<long double>(p.y) - (ay + t * sy));
+}
+}  // namespace
+
+TEST_CASE("the tree's distance is the minimum over all segments, to rounding", "[distance]") {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-0.2, 1.2), step(-0.02, 0.02);
+  for (int segments : {1, 3, 4, 5, 17, 1000}) {
+    // A random walk (as rings are) and a few long segments across it.
+    std::vector<Vec2> a, b;
+    Vec2 at{coordinate(random), coordinate(random)};
+    for (int k = 0; k < segments; ++k) {
+      const Vec2 next = k % 50 == 7 ? Vec2{coordinate(random), coordinate(random)} : at + Vec2{step(random), step(random)};
+      a.push_back(at);
+      b.push_back(next);
+      at = next;
+    }
+    const SegmentDistance tree(a, b);
+    for (int q = 0; q < 3000; ++q) {
+      const Vec2 p{coordinate(random), coordinate(random)};
+      double brute = std::numeric_limits<double>::infinity();
+      long double reference = std::numeric_limits<long double>::infinity();
+      for (int k = 0; k < segments; ++k) {
+        brute = std::min(brute, std::sqrt(squared_distance_to_segment(p, a[k], b[k])));
+        reference = std::min(reference, reference_distance(p, a[k], b[k]));
+      }
+      REQUIRE(tree(p) == brute);  // the same formula on the same segments: no tree may prune the nearest
+      // The formula's rounding: a few ulps of the coordinates' magnitude (1.2), relative to the squared distance.
+      CHECK(std::abs(static_cast<long double>(tree(p)) - reference) <= 1e-15L + 1e-12L * reference);
+    }
+  }
+}
+
+TEST_CASE("degenerate segments are skipped and an empty set is infinitely far", "[distance]") {
+  const SegmentDistance none({{0.5, 0.5}}, {{0.5, 0.5}});
+  CHECK(none.empty());
+  CHECK(std::isinf(none({0.0, 0.0})));
+  const SegmentDistance one({{0.5, 0.5}, {0.0, 0.0}}, {{0.5, 0.5}, {1.0, 0.0}});
+  CHECK_FALSE(one.empty());
+  CHECK(one({0.5, 0.25}) == 0.25);
+  CHECK(one({-3.0, 4.0}) == 5.0);  // beyond an end: the distance to the end
+}
+
+TEST_CASE("a point on a segment is at distance zero and exact on axis-aligned pieces", "[distance]") {
+  // Pixel-crack rings are axis-aligned: the distance there is exact.
+  const SegmentDistance cracks({{0.0, 0.0}, {1.0, 0.0}}, {{1.0, 0.0}, {1.0, 1.0}});
+  CHECK(cracks({0.25, 0.0}) == 0.0);
+  CHECK(cracks({0.25, 0.125}) == 0.125);
+  CHECK(cracks({1.5, 0.5}) == 0.5);
+}
