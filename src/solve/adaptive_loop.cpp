@@ -69,11 +69,12 @@ class AdaptiveMesh {
 
   enum class Refined { Changed, Unchanged, OverBudget };
 
-  // MODIFY and REFINE to the given sizes, then carry phi over by P1 interpolation and compute psi0 exactly at
-  // new vertices. Unchanged: the sizes are within sqrt(2) of the mesh. OverBudget: the sizes ask for more
-  // than max_vertices (estimated as the integral of the vertex density 2 / (sqrt(3) size^2) of an equilateral
-  // mesh), and nothing is done.
-  Refined refine_to(std::vector<double> size, double gradation, double max_vertices) {
+  // MODIFY and REFINE to the given sizes, then carry phi over by P1 interpolation (unless there is no solution
+  // yet to carry: the grading before the first solve) and compute psi0 exactly at new vertices. Unchanged: the
+  // sizes are within sqrt(2) of the mesh. OverBudget: the sizes ask for more than max_vertices (estimated as
+  // the integral of the vertex density 2 / (sqrt(3) size^2) of an equilateral mesh), and nothing is done.
+  enum class Carry { Phi, Nothing };
+  Refined refine_to(std::vector<double> size, double gradation, double max_vertices, Carry carry = Carry::Phi) {
     limit_gradation(solution_.mesh, size, gradation);
     double expected = 0.0;
     for (int i = 0; i < solution_.mesh.vertex_count(); ++i)
@@ -85,7 +86,7 @@ class AdaptiveMesh {
     if (refined.splits == 0 && refined.removals == 0) return Refined::Unchanged;
     FlatMesh previous = std::move(solution_.mesh);
     solution_.mesh = flatten(triangulation_, width_, height_);
-    solution_.phi = transfer_p1(previous, solution_.phi, solution_.mesh.point);
+    if (carry == Carry::Phi) solution_.phi = transfer_p1(previous, solution_.phi, solution_.mesh.point);
     if (!dual.empty()) dual = transfer_per_triangle(previous, dual, solution_.mesh);
     solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
     return Refined::Changed;
@@ -145,7 +146,8 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     for (std::size_t i = 0; i < data_distance.size(); ++i) data_distance[i] = std::abs(solution.psi0[i]);
     if (halve_sizes_in_band(size, data_distance, options.band_factor, min_size) <= settings.size_slack * min_size)
       break;
-    const AdaptiveMesh::Refined refined = mesh.refine_to(std::move(size), options.gradation, max_vertices);
+    const AdaptiveMesh::Refined refined =
+        mesh.refine_to(std::move(size), options.gradation, max_vertices, AdaptiveMesh::Carry::Nothing);
     over_budget = refined == AdaptiveMesh::Refined::OverBudget;
     if (refined != AdaptiveMesh::Refined::Changed) break;
   }
