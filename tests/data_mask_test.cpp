@@ -61,6 +61,11 @@ TEST_CASE("a bar broken by one-pixel gaps is kept by the default and removed by 
   Options defaults;
   defaults.radius_px = paper.radius_px = 4.0;  // the gaps are no specks to read a radius from
   defaults.keep_thin = false;
+  // The continuum TV-L1 answer is empty (a 2 x 8 px fragment pays a perimeter of 20 px for lambda |area| = 8; the
+  // whole bar, 416 against 320 for nothing), but a mesh of 1 px cannot tell 1 px gaps from foreground, and on it
+  // the minimizer keeps some 150 px (measured: 179 and 202 px at gaps 1e-9 and 1e-7; 0 at 1e-5 was a stop
+  // short of it). At 0.5 px the mesh resolves the gaps and the minimizer is empty at every gap tolerance.
+  paper.min_size_px = 0.5;
   const Result tv = smooth(mask, paper), ours = smooth(mask, defaults);
   CHECK(ours.report.data_sigma_px == 1.0);
   CHECK(cv::countNonZero(tv.mask) < 50);

@@ -108,6 +108,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   for (int i = 0; i < n; ++i) c[i] = primal_dual.step_scale / problem.lambda[i];
   for (int i = 0; i < n; ++i) phi[i] = std::clamp(phi[i], problem.psi0[i] - box, problem.psi0[i] + box);
   phi_bar = phi;
+  // Over-relaxed iterates (Condat 2013; Chambolle and Pock 2016): each half-step's prox output (xi for phi, the
+  // projected q for y) is taken rho of the way from the current iterate. phi holds the relaxed iterate, xi the
+  // prox output, which is the feasible one (inside the box).
+  std::vector<double> xi = phi;
   for (int t = 0; t < triangles; ++t) {
     const HatGradients& grad = mesh.grad_hat[t];
     DualStep& p = dual_step[t];
@@ -182,6 +186,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     bool steady = false;
     while (steps < settings.max_steps) {
       const bool check = steps % primal_dual.check_every == 0;
+      // A check steps with rho = 1, so that the pair it measures, (xi, y), is the prox outputs: inside the box and
+      // the unit balls, where the gap bounds the distance to the minimum (an over-relaxed y may leave the ball).
+      const double rho = check ? 1.0 : primal_dual.relaxation;
       // Dual ascent with projection onto the unit ball; on a check, the TV term of P(phi) too.
       for (int block = triangle_begin; block < triangle_end; ++block) {
         double variation = 0.0;
@@ -195,14 +202,14 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
             const double inverse = 1.0 / std::sqrt(length2);
             qx *= inverse, qy *= inverse;
           }
-          y[t] = {qx, qy};
+          y[t] = {y[t].x + rho * (qx - y[t].x), y[t].y + rho * (qy - y[t].y)};  // q: the projected ascent
           if (check) {
             const HatGradients& g = mesh.grad_hat[t];
             const double area = mesh.area[t];
             const double ax[3] = {area * g[0].x, area * g[1].x, area * g[2].x};  // |T| grad(hat_k)_T
             const double ay[3] = {area * g[0].y, area * g[1].y, area * g[2].y};
-            const double gx = phi[p.v[0]] * ax[0] + phi[p.v[1]] * ax[1] + phi[p.v[2]] * ax[2];
-            const double gy = phi[p.v[0]] * ay[0] + phi[p.v[1]] * ay[1] + phi[p.v[2]] * ay[2];
+            const double gx = xi[p.v[0]] * ax[0] + xi[p.v[1]] * ax[1] + xi[p.v[2]] * ax[2];
+            const double gy = xi[p.v[0]] * ay[0] + xi[p.v[1]] * ay[1] + xi[p.v[2]] * ay[2];
             variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
           }
         }
@@ -220,7 +227,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
             const Incidence& at = incidence[e];
             q += y[at.triangle].x * at.ax + y[at.triangle].y * at.ay;
           }
-          const double old = phi[i], psi0 = problem.psi0[i];
+          const double old = phi[i] + rho * (xi[i] - phi[i]), psi0 = problem.psi0[i];  // the relaxed iterate
           if (check) {
             const double w = mesh.dual_area[i] * problem.lambda[i];
             fidelity += w * std::abs(old - psi0);
@@ -233,8 +240,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
           const double moved = old - tau[i] * q - psi0;
           const double residual =
               moved > shrink[i] ? moved - shrink[i] : (moved < -shrink[i] ? moved + shrink[i] : 0.0);
-          phi[i] = psi0 + std::clamp(residual, -box, box);
-          phi_bar[i] = 2.0 * phi[i] - old;
+          xi[i] = psi0 + std::clamp(residual, -box, box);
+          phi[i] = old;
+          phi_bar[i] = 2.0 * xi[i] - old;
         }
         fidelity_sum[block] = fidelity, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
       }
@@ -262,7 +270,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     if (member == 0) result.steps = steps, result.gap = gap, result.steady = steady;
   }
   if (non_finite) throw SolverError("primal-dual solver produced non-finite values");
-  if (result.steady) phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
+  if (result.steady)
+    phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
+  else
+    phi.swap(xi);  // the last prox output, inside the box
   if (dual) *dual = std::move(y);
   result.energy = energy(mesh, phi, problem.psi0, problem.lambda).total();
   result.seconds = seconds_since(start);

@@ -13,6 +13,10 @@ struct PrimalDualSettings {
   // 0.25 / 0.5 / 1 / 2 on four samples (BENCHMARKS.md).
   double step_scale = 0.5;
   int check_every = 10;      // iterations between two evaluations of the duality gap
+  // Over-relaxation rho of both iterates (converges for 0 < rho < 2; 1 is the plain method). Measured on four
+  // inputs, steps to the same gap at 1 / 1.5 / 1.8 / 1.95: 191 / 151 / 141 / 161 (2048 px scene), 131 / 101 / 91 /
+  // 111 (horse), 191 / 171 / 191 / 231 (nuclei), 341 / 251 / 251 / 261 (noisy shape): 1.5 gains on all four.
+  double relaxation = 1.5;
   // Half-width of the box |phi - psi0| <= box_factor * 2 / lambda_min the iterate is kept in. The continuum
   // minimizer lies inside the box with factor 1 (docs/SPEC.md section 4, "Duality gap"); 2 leaves room for
   // the discretization, and the gap is a rigorous bound for the boxed problem.
