@@ -66,7 +66,8 @@ struct Options {
   MeshMode mesh = MeshMode::Adaptive;
   double h = 0.0;                // uniform mode: mesh size; 0 = one pixel
   double h0 = 1.0 / 32.0;        // adaptive mode: size of the initial coarse mesh
-  double band_factor = 3.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4)
+  double band_factor = 2.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4). 2 since issue
+                                 // 15: 3 gave the same accuracy tables (96 cases, within 0.01 px) with 20 % more vertices
   double gradation = 1.5;        // largest size ratio allowed along an edge (H-correction)
   double min_size_px = 1.0;      // adaptive mode: never refine below this size (pixels; at most a quarter of the
                                  // radius and of the shorter side). 1 px since issue 15: 0.5 was 1.8 to 4.0 times slower, as accurate
@@ -74,7 +75,7 @@ struct Options {
   int max_cycles = 10;           // adaptive mode: cycle cap
   long max_vertices = 0;         // adaptive mode: a refinement that would make more vertices is not done, and the
                                  // loop stops on the mesh it has (stop "vertex_budget"); 0 = automatic: the smaller
-                                 // of one per image pixel plus 100000 and 16 band_factor (48) per min_size of the
+                                 // of one per image pixel plus 100000 and 24 band_factor (48) per min_size of the
                                  // data's boundary plus 100000 (real shapes need 14 to 22; noise binds the first)
 
   // --- solver ---

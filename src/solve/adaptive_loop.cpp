@@ -27,8 +27,12 @@ std::vector<double> exact_psi0(Delaunay& triangulation, const FlatMesh& mesh, co
   for (int i = 0; i < mesh.vertex_count(); ++i)
     if (std::isnan(vertex[i]->info().psi0)) missing.push_back(i);
   const long count = static_cast<long>(missing.size());
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < count; ++k) vertex[missing[k]]->info().psi0 = psi(mesh.point[missing[k]]);
+#pragma omp parallel
+  {
+    int nearest = -1;  // vertices are in (x, y) order: the last answer bounds the next search
+#pragma omp for schedule(static)
+    for (long k = 0; k < count; ++k) vertex[missing[k]]->info().psi0 = psi(mesh.point[missing[k]], nearest);
+  }
   std::vector<double> psi0(mesh.vertex_count());
   for (int i = 0; i < mesh.vertex_count(); ++i) psi0[i] = vertex[i]->info().psi0;
   return psi0;
@@ -37,9 +41,9 @@ std::vector<double> exact_psi0(Delaunay& triangulation, const FlatMesh& mesh, co
 // Per vertex, the distance to the nearest curve the mesh must resolve: the data's boundary (|psi0|, exact
 // at every vertex, so no component of the data can hide between coarse vertices) and phi's zero level set.
 std::vector<double> band_distance(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0) {
-  std::vector<double> distance = distance_to_zero_set(mesh, phi);
-  for (std::size_t i = 0; i < distance.size(); ++i) distance[i] = std::min(distance[i], std::abs(psi0[i]));
-  return distance;
+  std::vector<double> data_distance(psi0.size());
+  for (std::size_t i = 0; i < psi0.size(); ++i) data_distance[i] = std::abs(psi0[i]);
+  return distance_to_zero_set_within(mesh, phi, data_distance);  // the minimum of the two
 }
 
 // The mesh of the adaptive loop: the CGAL triangulation that is changed, its flat copy that is solved on, and
@@ -104,8 +108,8 @@ class AdaptiveMesh {
 // mesh, and the memory, follow the boundary. At the finest size the band |psi0| < band_factor * min_size holds
 // 4 band_factor / sqrt(3) vertices per min_size of boundary; the graded layers around it and phi's own band
 // bring that to 14 to 18 at band_factor 3 on the samples (BENCHMARKS.md, "Vertex budget"). The boundary
-// term allows budget_per_band (16) band_factor per min_size, 2.7 times the most measured, plus the same
-// budget_base for the coarse mesh.
+// term allows budget_per_band (24) band_factor per min_size, 48 at the default band factor 2 (2.7 times the
+// most measured at 3), plus the same budget_base for the coarse mesh.
 double automatic_vertex_budget(double boundary_length, double width, double height, double pixel, double min_size,
                                double band_factor, const AdaptiveSettings& settings) {
   const double image = width * height / (pixel * pixel) + settings.budget_base;

@@ -14,8 +14,9 @@ struct AdaptiveSettings {
   double size_slack = 1.01;       // a band within this factor of a size counts as at it (dimensionless)
   int grading_passes = 64;        // most halving passes of the first mesh to the data, before any solve (a cap)
   double budget_base = 100000.0;  // vertices added to both terms of the automatic vertex budget (the coarse mesh)
-  double budget_per_band = 16.0;  // boundary term: this times band_factor vertices per min_size of boundary
-                                  // (2.7 times the most measured, BENCHMARKS.md "Vertex budget")
+  double budget_per_band = 24.0;  // boundary term: this times band_factor vertices per min_size of boundary
+                                  // (48 at band_factor 2: 2.7 times the most measured at 3, BENCHMARKS.md "Vertex
+                                  // budget"; the same budget as 16 at the band factor 3 it had before issue 15)
   int corner_cycles = 3;          // most cycles of the corner phase (its energy settles within 0.5 % by the 2nd)
 };
 

@@ -35,6 +35,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
   std::vector<NoiseLevel> levels;
   int size = 512;
   bool ours_sweep = true, with_paper = true, with_potrace = true;
-  std::vector<double> polish_sigmas, data_sigmas, min_sizes;  // extra rows of ours with one option changed
+  std::vector<double> polish_sigmas, data_sigmas, min_sizes, band_factors;  // extra rows of ours, one option changed
   std::string write_cases;  // folder: the noisy and clean masks are written there as PNG, then nothing is run
   std::vector<double> level_factors = {0.5, 1.0, 2.0};
   bool only_default = false, no_ours_sweep = false, no_potrace = false;
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
   app.add_option("--polish", polish_sigmas, "extra rows of ours at these polish sigmas, px")->delimiter(',');
   app.add_option("--data-sigma", data_sigmas, "extra rows of ours at these data sigmas, px")->delimiter(',');
   app.add_option("--min-size", min_sizes, "extra rows of ours at these smallest mesh sizes, px")->delimiter(',');
+  app.add_option("--band-factor", band_factors, "extra rows of ours at these mesh band factors (Options::band_factor)")
+      ->delimiter(',');
   app.add_option("--write-cases", write_cases, "write the noisy and clean masks as PNG to DIR, then stop");
   app.add_flag("--no-ours-sweep", no_ours_sweep, "drop ours' radius sweep");
   app.add_flag("--only-default", only_default, "ours at the default only (no sweep, no paper model)");
@@ -195,12 +198,17 @@ int main(int argc, char** argv) {
   const Options defaults;
   auto run_ours = [&](const std::string& family, const std::string& setting, const Options& options) {
     Run run{family, setting, "contour", false, {}, {}};
+    const auto start = std::chrono::steady_clock::now();
+    long vertices = 0;
     for (std::size_t k = 0; k < cases.size(); ++k) {
       const Result result = smooth(cases[k].mask, options);
+      vertices += result.report.vertices;
       run.mask.push_back(score_mask(result.mask, refs[k]));
       run.curve.push_back(score_curves(contour_polylines(result.contours), result.mask, refs[k]));
     }
-    std::fprintf(stderr, "%s, %s done\n", family.c_str(), setting.c_str());
+    // The cost of a setting next to its accuracy: wall seconds and mesh vertices summed over the cases.
+    std::fprintf(stderr, "%s, %s done: %.1f s, %ld vertices\n", family.c_str(), setting.c_str(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), vertices);
     return run;
   };
   const std::string default_text = (defaults.radius_px > 0.0 ? setting_text("radius %g px", defaults.radius_px)
@@ -230,6 +238,11 @@ int main(int argc, char** argv) {
     Options o = defaults;
     o.min_size_px = px;
     runs.push_back(run_ours(setting_text("ours, min size %g px", px), default_text + setting_text(", min size %g px", px), o));
+  }
+  for (double factor : band_factors) {
+    Options o = defaults;
+    o.band_factor = factor;
+    runs.push_back(run_ours(setting_text("ours, band factor %g", factor), default_text + setting_text(", band factor %g", factor), o));
   }
   if (radius_auto) {
     Options o = defaults;
