@@ -27,13 +27,19 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
   const EvenOddRule crossings(rings);
   const std::vector<double> before = distance_to_zero_set(mesh, phi);
   const double nudge = 2.0 * side_tolerance;
-  for (int i = 0; i < mesh.vertex_count(); ++i) {
-    const Vec2 p = mesh.point[i];
-    const double d = to_curve(p), old = signed_distance_at(phi[i], before[i]);
-    // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say
-    // either: it is asked just inside the image instead.
-    const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
-    phi[i] = std::clamp(crossings.winding(inner) > 0 ? -d : d, old - max_shift, old + max_shift);
+  const int n = mesh.vertex_count();
+#pragma omp parallel
+  {
+    int nearest = -1;  // vertices are in (x, y) order: the last answer bounds the next search
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p = mesh.point[i];
+      const double d = to_curve(p, nearest), old = signed_distance_at(phi[i], before[i]);
+      // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say
+      // either: it is asked just inside the image instead.
+      const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
+      phi[i] = std::clamp(crossings.winding(inner) > 0 ? -d : d, old - max_shift, old + max_shift);
+    }
   }
 }
 
