@@ -28,6 +28,7 @@
 #include "baselines/curve_distance.hpp"
 #include "baselines/grid_tv_l1.hpp"
 #include "baselines/mask_filters.hpp"
+#include "cli/keep_freed_memory.hpp"
 #include "front/mask_boundary.hpp"
 #include "io/json_enums.hpp"
 #include "seconds_since.hpp"
@@ -378,6 +379,7 @@ Figures in_child(const std::function<Figures()>& work) {
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     close(fds[0]);
+    curvesmooth::cli::keep_freed_memory();  // as the command line does: its work is what is timed
     Figures figures;
     try {
       figures = work();

@@ -3,17 +3,16 @@
 // written to temporary files and renamed, so no half-written file is ever left behind.
 #include "coco_dataset.hpp"
 #include "command_line.hpp"
+#include "keep_freed_memory.hpp"
 #include "messages.hpp"
 #include "run_job.hpp"
 
-#include <malloc.h>
 #include <omp.h>
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <limits>
 #include <new>
 #include <sstream>
 #include <thread>
@@ -102,12 +101,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace curvesmooth::cli;
-  // Each adaptive pass frees and reallocates arrays of tens of megabytes. glibc serves those with mmap and
-  // gives them back on free, so every pass paid the kernel to zero them again (page faults: 10 % of a 2048 px
-  // job). From the heap, kept after free, they are reused: BENCHMARKS.md, "Allocation". A process-wide
-  // choice, so the command line makes it and the library does not.
-  mallopt(M_MMAP_MAX, 0);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  keep_freed_memory();
   try {
     return run(argc, argv);
   } catch (const Failure& failure) {
