@@ -33,6 +33,7 @@ TEST_CASE("the tree's distance is the minimum over all segments, to rounding", "
       at = next;
     }
     const SegmentDistance tree(a, b);
+    int previous_nearest = -1;
     for (int q = 0; q < 3000; ++q) {
       const Vec2 p{coordinate(random), coordinate(random)};
       double brute = std::numeric_limits<double>::infinity();
@@ -42,6 +43,15 @@ TEST_CASE("the tree's distance is the minimum over all segments, to rounding", "
         reference = std::min(reference, reference_distance(p, a[k], b[k]));
       }
       REQUIRE(tree(p) == brute);  // the same formula on the same segments: no tree may prune the nearest
+      // Started from any segment (the previous query's nearest, or one at random), the same distance.
+      int hint = q % 2 == 0 ? static_cast<int>(random() % segments) : previous_nearest;
+      REQUIRE(tree(p, hint) == brute);
+      previous_nearest = hint;
+      // Capped: the minimum with the cap, whatever the cap.
+      for (double cap : {0.0, 0.5 * brute, brute, 2.0 * brute + 1e-3}) {
+        int start = -1;
+        REQUIRE(tree.within(p, cap, start) == std::min(brute, cap));
+      }
       // The formula's rounding: a few ulps of the coordinates' magnitude (1.2), relative to the squared distance.
       CHECK(std::abs(static_cast<long double>(tree(p)) - reference) <= 1e-15L + 1e-12L * reference);
     }

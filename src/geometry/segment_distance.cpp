@@ -92,9 +92,11 @@ void SegmentDistance::build(std::vector<Vec2>& centre) {
   }
 }
 
-double SegmentDistance::operator()(Vec2 p) const {
-  if (a_.empty()) return std::numeric_limits<double>::infinity();
-  double best = std::numeric_limits<double>::infinity();  // squared
+double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {
+  if (a_.empty()) return cap;
+  const int segments = static_cast<int>(a_.size());
+  double best = cap * cap;  // squared
+  if (nearest >= 0 && nearest < segments) best = std::min(best, squared_distance_to_segment(p, a_[nearest], b_[nearest]));
   struct Entry {
     int node;
     double bound;  // squared distance to the node's box
@@ -107,8 +109,10 @@ double SegmentDistance::operator()(Vec2 p) const {
     if (entry.bound >= best) continue;
     const Node& node = nodes_[entry.node];
     if (node.count > 0) {
-      for (int k = node.first; k < node.first + node.count; ++k)
-        best = std::min(best, squared_distance_to_segment(p, a_[k], b_[k]));
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const double d = squared_distance_to_segment(p, a_[k], b_[k]);
+        if (d < best) best = d, nearest = k;
+      }
       continue;
     }
     // Nearer child on top of the stack, so it is searched first and tightens `best` for the other.
@@ -124,7 +128,7 @@ double SegmentDistance::operator()(Vec2 p) const {
       if (to_right < best) stack[top++] = {node.first + 1, to_right};
     }
   }
-  return std::sqrt(best);
+  return best < cap * cap ? std::sqrt(best) : cap;
 }
 
 }  // namespace curvesmooth

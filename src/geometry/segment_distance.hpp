@@ -1,6 +1,7 @@
 #pragma once
 #include "mesh/vec2.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace curvesmooth {
@@ -15,7 +16,17 @@ class SegmentDistance {
 
   bool empty() const { return a_.empty(); }
   /// Distance from p to the nearest segment; +infinity when there are no segments. Safe from many threads.
-  double operator()(Vec2 p) const;
+  double operator()(Vec2 p) const {
+    int nearest = -1;
+    return (*this)(p, nearest);
+  }
+  /// The same, given in `nearest` a segment to start from (what this call left there for a point close by, or
+  /// -1), which bounds the search from the start; `nearest` is then the nearest segment, numbered in the tree's
+  /// own order. The distance does not depend on it.
+  double operator()(Vec2 p, int& nearest) const { return within(p, std::numeric_limits<double>::infinity(), nearest); }
+  /// min(distance, cap): the search looks no farther than cap, for callers that take the minimum with a
+  /// distance they know (`nearest` as above, left as it was when nothing lies within cap).
+  double within(Vec2 p, double cap, int& nearest) const;
 
  private:
   struct Node {

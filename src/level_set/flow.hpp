@@ -57,6 +57,11 @@ void reinitialize(const FlatMesh& mesh, std::vector<double>& phi);
 /// Per vertex, the exact distance to the zero level set of phi (+infinity when there is none).
 std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector<double>& phi);
 
+/// Per vertex, min(exact distance to the zero level set of phi, cap[i]); the search looks no farther than
+/// cap[i]. \pre cap is per vertex.
+std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
+                                                const std::vector<double>& cap);
+
 /// The signed distance at a vertex from its phi and its distance d to the zero level set. A vertex
 /// with phi exactly 0 lies on the zero set: 0, whatever d says (an isolated zero vertex bounds a
 /// ring of zero area, which the distance ignores, and +d there would plant a spike of the far distance).

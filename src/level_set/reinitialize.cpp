@@ -3,19 +3,37 @@
 #include "level_set/zero_contour.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace curvesmooth {
 
-std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector<double>& phi) {
-  // Exact distance to the piecewise-linear zero level set, the same AABB query as psi0 (SPEC.md
-  // section 4).
+namespace {
+// Without a cap, +infinity: the exact distance everywhere.
+std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<double>& phi,
+                                      const std::vector<double>* cap) {
+  // Exact distance to the piecewise-linear zero level set, the same segment tree as psi0 (SPEC.md section 4).
   const ZeroSegments segments = zero_segments(mesh, phi);
   const SegmentDistance distance(segments.a, segments.b);  // +infinity everywhere when empty
   std::vector<double> d(phi.size());
   const long n = static_cast<long>(phi.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) d[i] = distance(mesh.point[i]);
+#pragma omp parallel
+  {
+    int nearest = -1;  // vertices are in (x, y) order: the last answer bounds the next search
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i)
+      d[i] = distance.within(mesh.point[i], cap ? (*cap)[i] : std::numeric_limits<double>::infinity(), nearest);
+  }
   return d;
+}
+}  // namespace
+
+std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector<double>& phi) {
+  return zero_set_distance(mesh, phi, nullptr);
+}
+
+std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
+                                                const std::vector<double>& cap) {
+  return zero_set_distance(mesh, phi, &cap);
 }
 
 void reinitialize(const FlatMesh& mesh, std::vector<double>& phi) {

@@ -25,8 +25,8 @@ SegmentDistance ring_segments(const std::vector<Polyline>& rings) {
 SignedDistance::SignedDistance(const std::vector<Polyline>& rings, double cap)
     : distance_(ring_segments(rings)), rule_(rings), length_(total_length(rings)), cap_(cap) {}
 
-double SignedDistance::operator()(Vec2 p) const {
-  const double exact = distance_(p);
+double SignedDistance::operator()(Vec2 p, int& nearest) const {
+  const double exact = distance_(p, nearest);
   const double d = exact < cap_ ? exact : cap_;  // also a NaN or infinite distance from overflowing coordinates
   return rule_.inside(p) ? -d : d;
 }
@@ -34,8 +34,12 @@ double SignedDistance::operator()(Vec2 p) const {
 std::vector<double> SignedDistance::evaluate(const std::vector<Vec2>& points) const {
   std::vector<double> value(points.size());
   const long n = static_cast<long>(points.size());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) value[i] = (*this)(points[i]);
+#pragma omp parallel
+  {
+    int nearest = -1;  // each thread walks a contiguous range: the last answer bounds the next search
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) value[i] = (*this)(points[i], nearest);
+  }
   return value;
 }
 

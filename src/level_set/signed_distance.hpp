@@ -17,7 +17,12 @@ class SignedDistance {
  public:
   explicit SignedDistance(const std::vector<Polyline>& rings,
                           double cap = std::numeric_limits<double>::infinity());
-  double operator()(Vec2 p) const;
+  double operator()(Vec2 p) const {
+    int nearest = -1;
+    return (*this)(p, nearest);
+  }
+  /// The same, starting the search from a segment near p (SegmentDistance's `nearest`).
+  double operator()(Vec2 p, int& nearest) const;
   /// Evaluates at every point (runs in parallel).
   std::vector<double> evaluate(const std::vector<Vec2>& points) const;
   /// Length of the zero set (the rings' total length).
