@@ -57,6 +57,16 @@ std::vector<std::pair<VertexHandle, VertexHandle>> take_flagged_edges(Delaunay& 
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
     if (v->info().*flag) flagged.push_back(v);
   std::vector<std::pair<VertexHandle, VertexHandle>> edges;
+  if (flagged.size() == triangulation.number_of_vertices()) {  // all of them: CGAL's edge list is the quicker walk
+    edges.reserve(3 * flagged.size());
+    for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e) {
+      VertexHandle a = e->first->vertex(Delaunay::cw(e->second)), b = e->first->vertex(Delaunay::ccw(e->second));
+      if (b->point() < a->point()) std::swap(a, b);
+      edges.push_back({a, b});
+    }
+    for (VertexHandle v : flagged) v->info().*flag = false;
+    return edges;
+  }
   for (VertexHandle v : flagged) {
     v->info().*flag = false;  // an edge with both ends flagged is taken at its second end
     auto neighbour = triangulation.incident_vertices(v), first = neighbour;
