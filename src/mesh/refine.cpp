@@ -50,8 +50,9 @@ struct Side {
 };
 
 // The edges with an end flagged, each once, with the lexicographically smaller end first (CGAL's point order is
-// lexicographic in x, y); the flags are cleared. In CGAL's storage order: callers sort what they keep. Only edges that changed need looking at again: a
-// Delaunay insertion's new edges all meet the new vertex, a removal's all join the removed vertex's neighbours.
+// lexicographic in x, y); the flags are cleared. In CGAL's storage order: callers sort what they keep. Only edges
+// that changed need looking at again: a Delaunay insertion's new edges all meet the new vertex, a removal's all
+// join the removed vertex's neighbours.
 std::vector<std::pair<VertexHandle, VertexHandle>> take_flagged_edges(Delaunay& triangulation, bool VertexInfo::*flag) {
   std::vector<VertexHandle> flagged;
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
