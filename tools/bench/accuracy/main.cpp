@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
   app.add_option("--data-sigma", data_sigmas, "extra rows of ours at these data sigmas, px")->delimiter(',');
   app.add_option("--min-size", min_sizes, "extra rows of ours at these smallest mesh sizes, px")->delimiter(',');
   app.add_option("--band-factor", band_factors, "extra rows of ours at these mesh band factors (Options::band_factor)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(CLI::Range(2.0, 4.0));  // what Options accepts
   app.add_option("--write-cases", write_cases, "write the noisy and clean masks as PNG to DIR, then stop");
   app.add_flag("--no-ours-sweep", no_ours_sweep, "drop ours' radius sweep");
   app.add_flag("--only-default", only_default, "ours at the default only (no sweep, no paper model)");
