@@ -19,6 +19,7 @@ struct VertexInfo {
   bool kept = false;
   bool unseen_by_split = false;
   bool unseen_by_contraction = false;
+  double refined_size = std::numeric_limits<double>::quiet_NaN();  // the size the last refinement met (NaN: none)
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;

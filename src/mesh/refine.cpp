@@ -84,6 +84,15 @@ std::vector<std::pair<VertexHandle, VertexHandle>> take_flagged_edges(Delaunay& 
 
 void flag_new_edges(VertexHandle v) { v->info().unseen_by_split = v->info().unseen_by_contraction = true; }
 
+// A contraction's test looks at the candidate's neighbours (makes_long_edge): a vertex whose set of neighbours, or
+// a neighbour's size, changed has its edges looked at again by the next contraction pass.
+void flag_for_contraction_around(Delaunay& triangulation, VertexHandle v) {
+  auto neighbour = triangulation.incident_vertices(v), first = neighbour;
+  do {
+    if (!triangulation.is_infinite(neighbour)) neighbour->info().unseen_by_contraction = true;
+  } while (++neighbour != first);
+}
+
 // One pass of midpoint splits of every too-long edge not yet looked at; returns how many were split. New
 // vertices are marked kept when `keep` is set.
 int split_long_edges(Delaunay& triangulation, bool keep) {
@@ -121,6 +130,7 @@ int split_long_edges(Delaunay& triangulation, bool keep) {
     v->info().psi0 = std::numeric_limits<double>::quiet_NaN();
     v->info().kept = keep;
     flag_new_edges(v);
+    flag_for_contraction_around(triangulation, v);  // every vertex that gained or lost an edge is a neighbour of v
     ++splits;
   }
   return splits;
@@ -191,11 +201,16 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   // A removal re-triangulates its hole by Delaunay, which can join two of its neighbours by an edge too long
   // for their sizes; the next split puts a vertex back near the removed one. Those vertices are kept, or
   // split and contraction would undo each other pass after pass (measured: 223 vertices a pass, to the cap).
+  // Only what changed since the last refinement is looked at: vertices whose size changed, with their neighbours,
+  // and the vertices kept last time (their short edges may go now). Everything, the first time (NaN sizes).
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
-    v->info().kept = false;
-    flag_new_edges(v);  // the sizes may have changed anywhere
+    VertexInfo& info = v->info();
+    if (info.kept || !(info.size == info.refined_size)) flag_new_edges(v);
+    if (!(info.size == info.refined_size)) flag_for_contraction_around(triangulation, v);
+    info.kept = false;
   }
   bool contracted = false;
+  bool settled = false;
   for (int pass = 0; pass < max_passes; ++pass) {
     ++stats.passes;
     const int splits = split_long_edges(triangulation, contracted);
@@ -204,8 +219,15 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
     const int removals = contract_short_edges(triangulation, side);
     stats.removals += removals;
     contracted = true;
-    if (removals == 0) break;
+    if (removals == 0) {
+      settled = true;
+      break;
+    }
   }
+  // Settled, no edge is too long and every short one was looked at; stopped at the pass cap, the next refinement
+  // must look at everything again.
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+    v->info().refined_size = settled ? v->info().size : std::numeric_limits<double>::quiet_NaN();
   return stats;
 }
 
