@@ -27,9 +27,10 @@ double normalized(VertexHandle a, VertexHandle b) {
   return normalized_length(edge_length(a, b), a->info().size, b->info().size);
 }
 
-// Whether the edge's normalized length exceeds the threshold. The normalized length is the mean of length / size along the edge, so it lies between length / (larger size) and
-// length / (smaller size): the logarithm is taken only when those bounds straddle the threshold (with a margin
-// far above its rounding, so the answer is the logarithm's).
+// Whether the edge's normalized length exceeds the threshold. The normalized length is the mean of length / size
+// along the edge, so it lies between length / (larger size) and length / (smaller size): the logarithm is taken
+// only when those bounds straddle the threshold (with a margin far above its rounding, so the answer is the
+// logarithm's).
 bool exceeds(VertexHandle a, VertexHandle b, double threshold) {
   const double length = edge_length(a, b), sa = a->info().size, sb = b->info().size;
   const double margin = 1.0 + 1e-9;
@@ -205,8 +206,9 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   // and the vertices kept last time (their short edges may go now). Everything, the first time (NaN sizes).
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
     VertexInfo& info = v->info();
-    if (info.kept || !(info.size == info.refined_size)) flag_new_edges(v);
-    if (!(info.size == info.refined_size)) flag_for_contraction_around(triangulation, v);
+    const bool resized = !(info.size == info.refined_size);  // NaN compares unequal
+    if (info.kept || resized) flag_new_edges(v);
+    if (resized) flag_for_contraction_around(triangulation, v);
     info.kept = false;
   }
   bool contracted = false;

@@ -29,21 +29,22 @@ Result finished_result(const LevelSetSolution& solution, int width, int height, 
   const ModelSettings& settings = model_settings();
   const double polish_shift_px = settings.polish.max_shift * solution.report.polish_px;
   const double floor_px = std::min(settings.subcritical.floor_px, critical_radius_px(lambda, pixel));
+  // The one radius rule, for the lambda that holds at a ring or a pixel.
+  auto dropped_below_px = [&](double local_lambda) {
+    return std::max(floor_px, critical_radius_px(local_lambda, pixel) - polish_shift_px);
+  };
   drop_subcritical_rings(
       result.contours, result.mask,
       [&](const Ring& ring_px) {
-        const double radius_px = critical_radius_px(largest_ring_lambda(to_polyline(ring_px, pixel), solution.corners,
-                                                                        lambda, pixel, solution.lambda_floor,
-                                                                        settings.corners),
-                                                    pixel);
-        return std::max(floor_px, radius_px - polish_shift_px);
+        return dropped_below_px(largest_ring_lambda(to_polyline(ring_px, pixel), solution.corners, lambda, pixel,
+                                                    solution.lambda_floor, settings.corners));
       },
       settings.subcritical.rule);
   // Holes of the raster that the contours do not have (a sub-pixel channel between pixel centres), by the same
   // radius rule at their first pixel.
   fill_raster_only_holes(result.mask, result.contours, [&](double x, double y) {
     const double floor = solution.lambda_floor.empty() ? 0.0 : solution.lambda_floor.at(x * pixel, y * pixel);
-    return std::max(floor_px, critical_radius_px(std::max(lambda, floor), pixel) - polish_shift_px);
+    return dropped_below_px(std::max(lambda, floor));
   });
   // After the drop, which may leave or make new corner contacts. The locator is built only if one is found.
   std::optional<TriangleLocator> locator;

@@ -24,15 +24,11 @@ std::vector<double> exact_psi0(Delaunay& triangulation, const FlatMesh& mesh, co
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
     vertex[v->info().index] = v;
   std::vector<int> missing;
+  std::vector<Vec2> missing_point;
   for (int i = 0; i < mesh.vertex_count(); ++i)
-    if (std::isnan(vertex[i]->info().psi0)) missing.push_back(i);
-  const long count = static_cast<long>(missing.size());
-#pragma omp parallel
-  {
-    int nearest = -1;  // vertices are in (x, y) order: the last answer bounds the next search
-#pragma omp for schedule(static)
-    for (long k = 0; k < count; ++k) vertex[missing[k]]->info().psi0 = psi(mesh.point[missing[k]], nearest);
-  }
+    if (std::isnan(vertex[i]->info().psi0)) missing.push_back(i), missing_point.push_back(mesh.point[i]);
+  const std::vector<double> computed = psi.evaluate(missing_point);
+  for (std::size_t k = 0; k < missing.size(); ++k) vertex[missing[k]]->info().psi0 = computed[k];
   std::vector<double> psi0(mesh.vertex_count());
   for (int i = 0; i < mesh.vertex_count(); ++i) psi0[i] = vertex[i]->info().psi0;
   return psi0;
