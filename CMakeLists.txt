@@ -37,6 +37,7 @@ add_library(curvesmooth
   src/smooth.cpp
   src/output/finished_result.cpp
   src/solve/adaptive_loop.cpp
+  src/solve/first_mesh.cpp
   src/solve/uniform_solve.cpp
   src/solve/solve_level_set.cpp
   src/solve/lambda_field.cpp

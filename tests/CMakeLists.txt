@@ -8,6 +8,7 @@ add_executable(curvesmooth_tests
   segment_distance_test.cpp
   mask_boundary_test.cpp
   adaptive_test.cpp
+  first_mesh_test.cpp
   energy_test.cpp
   zero_contour_test.cpp
   flow_test.cpp

@@ -95,8 +95,8 @@ void flag_for_contraction_around(Delaunay& triangulation, VertexHandle v) {
 }
 
 // One pass of midpoint splits of every too-long edge not yet looked at; returns how many were split. New
-// vertices are marked kept when `keep` is set.
-int split_long_edges(Delaunay& triangulation, bool keep) {
+// vertices are marked kept when `keep` is set, and get their size and psi0 from `field` when it is given.
+int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field) {
   struct Midpoint {
     CgalPoint point;
     double size;
@@ -119,6 +119,15 @@ int split_long_edges(Delaunay& triangulation, bool keep) {
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   using SortTraits = CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<CgalPoint>::type>;
   CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(points)));
+  std::vector<double> psi0(midpoints.size(), std::numeric_limits<double>::quiet_NaN());
+  if (field) {  // evaluated in the Hilbert order, where each query starts near the previous one's answer
+    std::vector<Vec2> ordered;
+    ordered.reserve(order.size());
+    for (std::size_t k : order) ordered.push_back({points[k].x(), points[k].y()});
+    std::vector<double> ordered_psi0, ordered_size;
+    field(ordered, ordered_psi0, ordered_size);
+    for (std::size_t j = 0; j < order.size(); ++j) psi0[order[j]] = ordered_psi0[j], midpoints[order[j]].size = ordered_size[j];
+  }
   int splits = 0;
   Delaunay::Face_handle hint = midpoints.empty() ? Delaunay::Face_handle() : midpoints[order[0]].near->face();
   for (std::size_t k : order) {
@@ -128,7 +137,7 @@ int split_long_edges(Delaunay& triangulation, bool keep) {
     hint = v->face();
     if (triangulation.number_of_vertices() == before) continue;  // coincided with an existing vertex
     v->info().size = size;
-    v->info().psi0 = std::numeric_limits<double>::quiet_NaN();
+    v->info().psi0 = psi0[k];
     v->info().kept = keep;
     flag_new_edges(v);
     flag_for_contraction_around(triangulation, v);  // every vertex that gained or lost an edge is a neighbour of v
@@ -196,7 +205,8 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
 
 }  // namespace
 
-RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height, int max_passes) {
+RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height, const SizeField& field,
+                            double vertex_cap, int max_passes) {
   const Side side{width, height};
   RefineStats stats;
   // A removal re-triangulates its hole by Delaunay, which can join two of its neighbours by an edge too long
@@ -215,8 +225,12 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   bool settled = false;
   for (int pass = 0; pass < max_passes; ++pass) {
     ++stats.passes;
-    const int splits = split_long_edges(triangulation, contracted);
+    const int splits = split_long_edges(triangulation, contracted, field);
     stats.splits += splits;
+    if (static_cast<double>(triangulation.number_of_vertices()) > vertex_cap) {
+      stats.over_budget = true;
+      break;
+    }
     if (splits > 0) continue;  // split until nothing is too long, then contract
     const int removals = contract_short_edges(triangulation, side);
     stats.removals += removals;

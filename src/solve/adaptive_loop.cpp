@@ -5,6 +5,7 @@
 #include "mesh/refine.hpp"
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
+#include "solve/first_mesh.hpp"
 #include "solve/lambda_field.hpp"
 #include "solve/solve_cycle.hpp"
 #include "seconds_since.hpp"
@@ -46,14 +47,9 @@ std::vector<double> band_distance(const FlatMesh& mesh, const std::vector<double
 // phi and psi0 on the flat copy.
 class AdaptiveMesh {
  public:
-  AdaptiveMesh(const SignedDistance& psi, double width, double height, double h0, LevelSetSolution& solution)
-      : psi_(psi), width_(width), height_(height), triangulation_(uniform_triangulation(width, height, h0)),
-        solution_(solution) {
+  AdaptiveMesh(const SignedDistance& psi, double width, double height, Delaunay first, LevelSetSolution& solution)
+      : psi_(psi), width_(width), height_(height), triangulation_(std::move(first)), solution_(solution) {
     solution_.mesh = flatten(triangulation_, width_, height_);
-    // Each vertex carries a size: initially the mean length of its edges (SPEC.md section 5).
-    const std::vector<double> size = mean_edge_length(solution_.mesh);
-    for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
-      v->info().size = size[v->info().index];
     solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
     solution_.phi = solution_.psi0;
   }
@@ -69,12 +65,11 @@ class AdaptiveMesh {
 
   enum class Refined { Changed, Unchanged, OverBudget };
 
-  // MODIFY and REFINE to the given sizes, then carry phi over by P1 interpolation (unless there is no solution
-  // yet to carry: the grading before the first solve) and compute psi0 exactly at new vertices. Unchanged: the
-  // sizes are within sqrt(2) of the mesh. OverBudget: the sizes ask for more than max_vertices (estimated as
-  // the integral of the vertex density 2 / (sqrt(3) size^2) of an equilateral mesh), and nothing is done.
-  enum class Carry { Phi, Nothing };
-  Refined refine_to(std::vector<double> size, double gradation, double max_vertices, Carry carry = Carry::Phi) {
+  // MODIFY and REFINE to the given sizes, then carry phi over by P1 interpolation and compute psi0 exactly at
+  // new vertices. Unchanged: the sizes are within sqrt(2) of the mesh. OverBudget: the sizes ask for more than
+  // max_vertices (estimated as the integral of the vertex density 2 / (sqrt(3) size^2) of an equilateral mesh),
+  // and nothing is done.
+  Refined refine_to(std::vector<double> size, double gradation, double max_vertices) {
     limit_gradation(solution_.mesh, size, gradation);
     double expected = 0.0;
     for (int i = 0; i < solution_.mesh.vertex_count(); ++i)
@@ -86,7 +81,7 @@ class AdaptiveMesh {
     if (refined.splits == 0 && refined.removals == 0) return Refined::Unchanged;
     FlatMesh previous = std::move(solution_.mesh);
     solution_.mesh = flatten(triangulation_, width_, height_);
-    if (carry == Carry::Phi) solution_.phi = transfer_p1(previous, solution_.phi, solution_.mesh.point);
+    solution_.phi = transfer_p1(previous, solution_.phi, solution_.mesh.point);
     if (!dual.empty()) dual = transfer_per_triangle(previous, dual, solution_.mesh);
     solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
     return Refined::Changed;
@@ -135,23 +130,15 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   LevelSetSolution solution;
   solution.lambda_floor = floor;
   solution.report.vertex_budget = static_cast<long>(max_vertices);
-  AdaptiveMesh mesh(psi, width, height, h0, solution);
-  bool over_budget = false;
-  // The first mesh is graded to the data before any solve: halve in the band of psi0's zero set until all of it
-  // is at min_size (no solve needed: psi0 is exact at every vertex). Every component of the data is then seen
-  // by the first solve, wherever it sits and however small (issue 13), and the loop skips the coarse cycles.
-  for (int pass = 0; pass < settings.grading_passes; ++pass) {
-    std::vector<double> size = mesh.sizes();
-    std::vector<double> data_distance(solution.psi0.size());
-    for (std::size_t i = 0; i < data_distance.size(); ++i) data_distance[i] = std::abs(solution.psi0[i]);
-    if (halve_sizes_in_band(size, data_distance, options.band_factor, min_size) <= settings.size_slack * min_size)
-      break;
-    const AdaptiveMesh::Refined refined =
-        mesh.refine_to(std::move(size), options.gradation, max_vertices, AdaptiveMesh::Carry::Nothing);
-    over_budget = refined == AdaptiveMesh::Refined::OverBudget;
-    if (refined != AdaptiveMesh::Refined::Changed) break;
-  }
-  solution.phi = solution.psi0;
+  // The first mesh is graded to the data before any solve (psi0 is exact at every vertex): every component of
+  // the data is then seen by the first solve, wherever it sits and however small (issue 13), and the loop skips
+  // the coarse cycles. The slope is a hair under 1 / band_factor, so that band_factor h <= |psi0| holds in
+  // floating point too.
+  const GradingRule rule{min_size, std::min(1.0 / options.band_factor, options.gradation - 1.0) * (1.0 - 1e-12),
+                         settings.grading_margin};
+  FirstMesh first = graded_first_mesh(psi, width, height, h0, rule, max_vertices);
+  const bool over_budget = first.floor > min_size;
+  AdaptiveMesh mesh(psi, width, height, std::move(first.triangulation), solution);
   double remesh_seconds = seconds_since(clock);
 
   SmoothReport& report = solution.report;

@@ -12,7 +12,9 @@ struct AdaptiveSettings {
                                   // centres; R 0.5 px made 1/8 px meshes, 73000 vertices on 32 x 32 px), ...
   double min_size_side = 0.25;    // ... and this fraction of the shorter side (a band 1 px high needs < 1 px)
   double size_slack = 1.01;       // a band within this factor of a size counts as at it (dimensionless)
-  int grading_passes = 64;        // most halving passes of the first mesh to the data, before any solve (a cap)
+  double grading_margin = 0.5;    // the first mesh's finest band reaches this many min_size beyond band_factor
+                                  // min_size, where the first solve's boundary lies (0: 5 cycles instead of 1 at
+                                  // 2048 px; 0.5 and 1 the same tables, 0.5 with 8 % fewer vertices; BENCHMARKS.md)
   double budget_base = 100000.0;  // vertices added to both terms of the automatic vertex budget (the coarse mesh)
   double budget_per_band = 24.0;  // boundary term: this times band_factor vertices per min_size of boundary
                                   // (48 at band_factor 2: 2.7 times the most measured at 3, BENCHMARKS.md "Vertex
