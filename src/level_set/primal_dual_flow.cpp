@@ -94,14 +94,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const double box = box_half_width(problem.lambda, primal_dual.box_factor);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 
-  // Per triangle, for the dual step: vertices and the hat gradients pre-scaled by sigma_T |T| (64 bytes, what
-  // every step reads). |T| grad(hat_k)_T, read only on a check (the TV term of the gap), is formed from the mesh
-  // when needed: the same products, so the same bits, and no 48 bytes a triangle held through the solve.
-  struct DualStep {
-    int v[3];
-    double sx[3], sy[3];  // sigma_T |T| grad(hat_k)_T
-  };
-  std::vector<DualStep> dual_step(triangles);
+  // Per triangle, the dual step's sigma_T |T|; the step reads the vertices and the hat gradients from the mesh and
+  // forms sigma_T |T| grad(hat_k)_T as it goes (the same products, so the same bits, as a copy of them would hold:
+  // 64 bytes a triangle less).
+  std::vector<double> sigma_area(triangles);
   std::vector<Vec2> y(triangles);
   // Per vertex: the step scale c_i, tau_i, the shrink tau_i w_i, and the over-relaxed phi_bar = 2 phi_new - phi_old.
   std::vector<double> c(n), tau(n, 0.0), shrink(n), phi_bar(n), phi_checked(n);
@@ -114,14 +110,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   std::vector<double> xi = phi;
   for (int t = 0; t < triangles; ++t) {
     const HatGradients& grad = mesh.grad_hat[t];
-    DualStep& p = dual_step[t];
-    for (int k = 0; k < 3; ++k) p.v[k] = mesh.triangle[t][k];
-    const double sigma_area =
-        1.0 / (c[p.v[0]] * norm(grad[0]) + c[p.v[1]] * norm(grad[1]) + c[p.v[2]] * norm(grad[2]));
-    for (int k = 0; k < 3; ++k) {
-      p.sx[k] = sigma_area * grad[k].x, p.sy[k] = sigma_area * grad[k].y;
-      tau[p.v[k]] += mesh.area[t] * norm(grad[k]);
-    }
+    const TriangleVertices& v = mesh.triangle[t];
+    sigma_area[t] = 1.0 / (c[v[0]] * norm(grad[0]) + c[v[1]] * norm(grad[1]) + c[v[2]] * norm(grad[2]));
+    for (int k = 0; k < 3; ++k) tau[v[k]] += mesh.area[t] * norm(grad[k]);
     // Warm start: the given dual, else the regularized normal of the initial phi, whose divergence is the
     // flow's curvature.
     if (dual && static_cast<int>(dual->size()) == triangles) {
@@ -139,24 +130,22 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     tau[i] = c[i] / tau[i];
     shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
   }
-  // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, in triangle order), so that
-  // the per-vertex loop runs in parallel with no races and sums in the same order for every thread count.
-  struct Incidence {
-    int triangle;
-    double ax, ay;  // |T| grad(hat_i)_T
-  };
+  // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, as 3 t + k, in triangle order),
+  // so that the per-vertex loop runs in parallel with no races and sums in the same order for every thread count;
+  // each pair's |T| grad(hat_k)_T is read from one array by 3 t + k (an index of 4 bytes a pair, not a copy of 24).
   std::vector<int> first(n + 1, 0);
-  for (const DualStep& p : dual_step)
-    for (int k = 0; k < 3; ++k) ++first[p.v[k] + 1];
+  for (const TriangleVertices& v : mesh.triangle)
+    for (int k = 0; k < 3; ++k) ++first[v[k] + 1];
   for (int i = 0; i < n; ++i) first[i + 1] += first[i];
-  std::vector<Incidence> incidence(first[n]);
+  std::vector<int> corner(first[n]);
+  std::vector<Vec2> weighted_gradient(3 * static_cast<std::size_t>(triangles));  // |T| grad(hat_k)_T at 3 t + k
+  for (int t = 0; t < triangles; ++t)
+    for (int k = 0; k < 3; ++k)
+      weighted_gradient[3 * t + k] = {mesh.area[t] * mesh.grad_hat[t][k].x, mesh.area[t] * mesh.grad_hat[t][k].y};
   {
     std::vector<int> next(first.begin(), first.end() - 1);
     for (int t = 0; t < triangles; ++t)
-      for (int k = 0; k < 3; ++k) {
-        const Vec2 g = mesh.grad_hat[t][k];
-        incidence[next[dual_step[t].v[k]]++] = {t, mesh.area[t] * g.x, mesh.area[t] * g.y};
-      }
+      for (int k = 0; k < 3; ++k) corner[next[mesh.triangle[t][k]]++] = 3 * t + k;
   }
   // The gap's sums, by fixed blocks summed in block order: the same bits for every thread count.
   const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
@@ -193,10 +182,12 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       for (int block = triangle_begin; block < triangle_end; ++block) {
         double variation = 0.0;
         for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t) {
-          const DualStep& p = dual_step[t];
-          const double f0 = phi_bar[p.v[0]], f1 = phi_bar[p.v[1]], f2 = phi_bar[p.v[2]];
-          double qx = y[t].x + f0 * p.sx[0] + f1 * p.sx[1] + f2 * p.sx[2];
-          double qy = y[t].y + f0 * p.sy[0] + f1 * p.sy[1] + f2 * p.sy[2];
+          const TriangleVertices& v = mesh.triangle[t];
+          const HatGradients& g = mesh.grad_hat[t];
+          const double s = sigma_area[t];
+          const double f0 = phi_bar[v[0]], f1 = phi_bar[v[1]], f2 = phi_bar[v[2]];
+          double qx = y[t].x + f0 * (s * g[0].x) + f1 * (s * g[1].x) + f2 * (s * g[2].x);
+          double qy = y[t].y + f0 * (s * g[0].y) + f1 * (s * g[1].y) + f2 * (s * g[2].y);
           const double length2 = qx * qx + qy * qy;
           if (length2 > 1.0) {
             const double inverse = 1.0 / std::sqrt(length2);
@@ -204,12 +195,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
           }
           y[t] = {y[t].x + rho * (qx - y[t].x), y[t].y + rho * (qy - y[t].y)};  // q: the projected ascent
           if (check) {
-            const HatGradients& g = mesh.grad_hat[t];
-            const double area = mesh.area[t];
-            const double ax[3] = {area * g[0].x, area * g[1].x, area * g[2].x};  // |T| grad(hat_k)_T
-            const double ay[3] = {area * g[0].y, area * g[1].y, area * g[2].y};
-            const double gx = xi[p.v[0]] * ax[0] + xi[p.v[1]] * ax[1] + xi[p.v[2]] * ax[2];
-            const double gy = xi[p.v[0]] * ay[0] + xi[p.v[1]] * ay[1] + xi[p.v[2]] * ay[2];
+            const Vec2* a = &weighted_gradient[3 * static_cast<std::size_t>(t)];
+            const double gx = xi[v[0]] * a[0].x + xi[v[1]] * a[1].x + xi[v[2]] * a[2].x;
+            const double gy = xi[v[0]] * a[0].y + xi[v[1]] * a[1].y + xi[v[2]] * a[2].y;
             variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
           }
         }
@@ -224,8 +212,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) {
           double q = 0.0;
           for (int e = first[i]; e < first[i + 1]; ++e) {
-            const Incidence& at = incidence[e];
-            q += y[at.triangle].x * at.ax + y[at.triangle].y * at.ay;
+            const int t = corner[e] / 3;
+            const Vec2 a = weighted_gradient[corner[e]];
+            q += y[t].x * a.x + y[t].y * a.y;
           }
           const double old = phi[i] + rho * (xi[i] - phi[i]), psi0 = problem.psi0[i];  // the relaxed iterate
           if (check) {
