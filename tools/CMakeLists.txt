@@ -105,6 +105,7 @@ target_compile_options(bench_convergence PRIVATE -Wall -Wextra -Wpedantic)
 # Issue 15: speed and peak memory of the default pipeline (read, smooth, write) from 512 to 4096 px, on a real
 # mask and on a label image, beside blur + threshold, median and a pixel-grid TV-L1; each row in its own child.
 add_executable(bench_speed bench_speed.cpp)
-target_link_libraries(bench_speed PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs CLI11::CLI11)
+target_link_libraries(bench_speed PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs CLI11::CLI11
+                                          OpenMP::OpenMP_CXX)
 target_compile_definitions(bench_speed PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_speed PRIVATE -Wall -Wextra -Wpedantic)

@@ -10,8 +10,10 @@
 //   labels      a 1000 x 1000 16-bit label image of 2500 touching, Voronoi-ish cells; no truth.
 // Methods (ours at its defaults, the radius read from each image; the yardsticks at R = 4 px, the radius ours
 // used by default before it read it from the data):
-//   ours             smooth() (smooth_labels() for labels) with default options (one solver thread)
-//   ours, all cores  the same with Options::threads = 0; its note says whether it wrote the same bytes
+//   ours             smooth() (smooth_labels() for labels) with default options, on one core: one solver thread,
+//                    OpenMP's other loops (and the labels' tasks) and OpenCV's pool on one thread too
+//   ours, all cores  the same with Options::threads = 0 and every pool at all cores; its note says whether it
+//                    wrote the same bytes
 //   blur+threshold   Gaussian blur, sigma = R, threshold at 1/2 (baselines::blur_threshold)
 //   median           median filter, window 2 R + 1 (baselines::median_filter)
 //   grid TV-L1       the same TV-L1 model, lambda_px = 2 / R, on the pixel grid by Chambolle-Pock to the
@@ -39,6 +41,8 @@
 #include <curvesmooth/smooth.hpp>
 
 #include <CLI/CLI.hpp>
+#include <omp.h>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -296,10 +300,12 @@ Figures run_row(const Case& c, Method method, const std::string& folder, long gr
   auto blur = [](const cv::Mat& mask) { return baselines::blur_threshold(mask, kRadiusPx); };
   auto median_of = [window](const cv::Mat& mask) { return baselines::median_filter(mask, window); };
 
-  // Ours with one solver thread (Options' default) and with all cores; the second must write the same bytes.
+  // Every row on one core (the solver, OpenMP's other loops, the labels' tasks and OpenCV's own pool), but ours with
+  // all cores, which must write the same bytes.
   const bool ours = method == Method::Ours || method == Method::OursAllCores;
   Options options;
   options.threads = method == Method::OursAllCores ? 0 : 1;
+  if (method != Method::OursAllCores) omp_set_num_threads(1), cv::setNumThreads(1);
   std::vector<double> seconds;
   cv::Mat result_mask;
   for (int run = 0; run < max_runs; ++run) {

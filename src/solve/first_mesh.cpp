@@ -9,6 +9,25 @@
 
 namespace curvesmooth {
 
+namespace {
+
+// The vertex count the sizes ask for, as the loop's budget reads it (SPEC.md section 5, "Vertex budget"): the
+// integral of an equilateral mesh's density 2 / (sqrt(3) h^2), with each vertex's density over a third of each of
+// its triangles.
+double vertices_asked_for(const Delaunay& triangulation) {
+  double total = 0.0;
+  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f) {
+    const double area = std::abs(triangulation.triangle(f).area());
+    for (int k = 0; k < 3; ++k) {
+      const double h = f->vertex(k)->info().size;
+      total += area / 3.0 * 2.0 / (std::sqrt(3.0) * h * h);
+    }
+  }
+  return total;
+}
+
+}  // namespace
+
 FirstMesh graded_first_mesh(const SignedDistance& psi, double width, double height, double h0, const GradingRule& rule,
                             double max_vertices) {
   Delaunay coarse = uniform_triangulation(width, height, h0);
@@ -36,8 +55,7 @@ FirstMesh graded_first_mesh(const SignedDistance& psi, double width, double heig
     // The splits make more vertices than the contractions leave: they stop at twice the budget. The pass cap is
     // far above what a grading takes (measured 10 to 25 passes from 64 px to 0.75 px).
     const RefineStats refined = refine_to_sizes(first.triangulation, width, height, field, 2.0 * max_vertices, 64);
-    if (!refined.over_budget && static_cast<double>(first.triangulation.number_of_vertices()) <= max_vertices)
-      return first;
+    if (!refined.over_budget && vertices_asked_for(first.triangulation) <= max_vertices) return first;
     first.triangulation = coarse;
   }
   return first;  // nothing finer fits the budget: the coarse mesh

@@ -20,8 +20,9 @@ struct FirstMesh {
 /// The near-uniform mesh of size h0 refined in one refinement to the sizes h = max(floor, slope (|psi0| -
 /// margin floor)), never above the coarse mesh's own, each new vertex's taken at its exact psi0. With floor =
 /// min_size that is a fixed point of the halving rule (no vertex with |psi0| < c h is above min_size) and, as
-/// |psi0| is 1-Lipschitz, graded already (|h_i - h_j| <= slope L_ij). Over max_vertices the floor doubles and
-/// the refinement starts again from the coarse mesh; at h0, the coarse mesh is returned as it is.
+/// |psi0| is 1-Lipschitz, graded already (|h_i - h_j| <= slope L_ij). When the sizes ask for more than max_vertices
+/// (the loop's estimate, SPEC.md section 5) the floor doubles and the refinement starts again from the coarse
+/// mesh; at h0, the coarse mesh is returned as it is.
 FirstMesh graded_first_mesh(const SignedDistance& psi, double width, double height, double h0, const GradingRule& rule,
                             double max_vertices);
 
