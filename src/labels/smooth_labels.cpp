@@ -101,23 +101,19 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   const int count = static_cast<int>(ids.size());
 
   // Smooth each label on its own crop, in parallel: the cost is the sum over labels of their meshes,
-  // which the adaptive loop keeps proportional to their boundary lengths. Task `count` is the
-  // background's own level set (BackgroundRule::OwnLevelSet), the largest task, so it is taken first.
+  // which the adaptive loop keeps proportional to their boundary lengths. The background's own level set
+  // (BackgroundRule::OwnLevelSet) is one task as large as all the labels together (its boundary is theirs), so it
+  // runs first, on its own, with the solver's threads: inside the loop over labels it would run on one thread
+  // while the others finished the labels and waited (measured: 28 of 42 s on 2500 labels, 1000 x 1000 px).
   const bool own_background = options.background_rule == BackgroundRule::OwnLevelSet;
   result.per_label.resize(count);
   std::vector<cv::Mat> phi(count);
   cv::Mat phi_background;
+  if (own_background) phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
   std::exception_ptr failure;
-  const int tasks = count + (own_background ? 1 : 0);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int task = 0; task < tasks; ++task) {
-    const int n = own_background ? task - 1 : task;  // -1 = the background
+  for (int n = 0; n < count; ++n) {
     try {
-      if (n < 0) {
-        const cv::Mat binary = input == background;
-        phi_background = smooth_crop(binary, pixel, result.lambda, options.smoothing).phi;
-        continue;
-      }
       const LabelBox& box = boxes.at(ids[n]);
       const cv::Rect crop = cv::Rect(box.x0 - margin, box.y0 - margin, box.x1 - box.x0 + 1 + 2 * margin,
                                      box.y1 - box.y0 + 1 + 2 * margin) &
