@@ -81,13 +81,21 @@ TEST_CASE("H-correction bounds the growth of sizes along every edge", "[adaptive
   const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, 0.05);
   std::vector<double> size(mesh.vertex_count(), 0.05);
   size[mesh.corner[0]] = 0.001;
+  const std::vector<double> asked = size;
   limit_gradation(mesh, size, 1.3);
+  // The bound along every edge, both ways (boundary edges included: the small size sits at a corner); and the
+  // largest such sizes: each is what was asked, or its bound from a neighbour, met exactly.
+  std::vector<char> tight(mesh.vertex_count(), 0);
   for (const TriangleVertices& v : mesh.triangle)
     for (int k = 0; k < 3; ++k) {
       const int a = v[k], b = v[(k + 1) % 3];
       const double length = distance(mesh.point[a], mesh.point[b]);
       CHECK(size[b] <= size[a] + 0.3 * length + 1e-12);
+      CHECK(size[a] <= size[b] + 0.3 * length + 1e-12);
+      if (std::abs(size[b] - (size[a] + 0.3 * length)) <= 1e-12) tight[b] = 1;
+      if (std::abs(size[a] - (size[b] + 0.3 * length)) <= 1e-12) tight[a] = 1;
     }
+  for (int i = 0; i < mesh.vertex_count(); ++i) CHECK((size[i] == asked[i] || tight[i]));
 }
 
 TEST_CASE("the adaptive loop resolves the curve at the finest size and keeps psi0 exact", "[adaptive][loop]") {

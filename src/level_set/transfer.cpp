@@ -11,7 +11,11 @@ namespace curvesmooth {
 
 std::vector<double> transfer_p1(const FlatMesh& old_mesh, const std::vector<double>& old_values,
                                 const std::vector<Vec2>& points) {
-  const TriangleLocator locator(old_mesh);
+  return transfer_p1(TriangleLocator(old_mesh), old_values, points);
+}
+
+std::vector<double> transfer_p1(const TriangleLocator& locator, const std::vector<double>& old_values,
+                                const std::vector<Vec2>& points) {
   std::vector<double> values(points.size());
   const long count = static_cast<long>(points.size());
 #pragma omp parallel for schedule(static)
@@ -23,7 +27,11 @@ std::vector<double> transfer_p1(const FlatMesh& old_mesh, const std::vector<doub
 
 std::vector<Vec2> transfer_per_triangle(const FlatMesh& old_mesh, const std::vector<Vec2>& old_values,
                                         const FlatMesh& new_mesh) {
-  const TriangleLocator locator(old_mesh);
+  return transfer_per_triangle(TriangleLocator(old_mesh), old_values, new_mesh);
+}
+
+std::vector<Vec2> transfer_per_triangle(const TriangleLocator& locator, const std::vector<Vec2>& old_values,
+                                        const FlatMesh& new_mesh) {
   std::vector<Vec2> values(new_mesh.triangle_count());
   const long count = new_mesh.triangle_count();
 #pragma omp parallel for schedule(static)

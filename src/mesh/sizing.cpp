@@ -18,13 +18,23 @@ double halve_sizes_in_band(std::vector<double>& size, const std::vector<double>&
 
 void limit_gradation(const FlatMesh& mesh, std::vector<double>& size, double gradation) {
   const double slope = gradation - 1.0;
-  // Unique edges (i < j) with their lengths, once.
+  // Every edge once, with its length: an interior edge is in two triangles, counter-clockwise in both, so it runs
+  // from its smaller end in exactly one; a boundary edge is in one triangle, and lies on a side of the rectangle
+  // (both ends on it; no other edge has both ends on one side). In triangle order, with no sort.
+  auto on_one_side = [&](Vec2 a, Vec2 b) {
+    return (a.x == 0.0 && b.x == 0.0) || (a.y == 0.0 && b.y == 0.0) || (a.x == mesh.width && b.x == mesh.width) ||
+           (a.y == mesh.height && b.y == mesh.height);
+  };
   std::vector<std::pair<int, int>> edge;
-  edge.reserve(3 * mesh.triangle.size());
+  edge.reserve(3 * mesh.triangle.size() / 2 + mesh.point.size());
   for (const TriangleVertices& v : mesh.triangle)
-    for (int k = 0; k < 3; ++k) edge.push_back({std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3])});
-  std::sort(edge.begin(), edge.end());
-  edge.erase(std::unique(edge.begin(), edge.end()), edge.end());
+    for (int k = 0; k < 3; ++k) {
+      const int a = v[k], b = v[(k + 1) % 3];
+      if (a < b)
+        edge.push_back({a, b});
+      else if (on_one_side(mesh.point[a], mesh.point[b]))
+        edge.push_back({b, a});
+    }
   std::vector<double> length(edge.size());
   for (std::size_t e = 0; e < edge.size(); ++e) length[e] = distance(mesh.point[edge[e].first], mesh.point[edge[e].second]);
 

@@ -81,8 +81,9 @@ class AdaptiveMesh {
     if (refined.splits == 0 && refined.removals == 0) return Refined::Unchanged;
     FlatMesh previous = std::move(solution_.mesh);
     solution_.mesh = flatten(triangulation_, width_, height_);
-    solution_.phi = transfer_p1(previous, solution_.phi, solution_.mesh.point);
-    if (!dual.empty()) dual = transfer_per_triangle(previous, dual, solution_.mesh);
+    const TriangleLocator locator(previous);
+    solution_.phi = transfer_p1(locator, solution_.phi, solution_.mesh.point);
+    if (!dual.empty()) dual = transfer_per_triangle(locator, dual, solution_.mesh);
     solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
     return Refined::Changed;
   }
