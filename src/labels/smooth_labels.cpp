@@ -17,6 +17,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
@@ -102,18 +104,27 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
 
   // Smooth each label on its own crop, in parallel: the cost is the sum over labels of their meshes,
   // which the adaptive loop keeps proportional to their boundary lengths. The background's own level set
-  // (BackgroundRule::OwnLevelSet) is one task as large as all the labels together (its boundary is theirs), so it
-  // runs first, on its own, with the solver's threads: inside the loop over labels it would run on one thread
-  // while the others finished the labels and waited (measured: 28 of 42 s on 2500 labels, 1000 x 1000 px).
+  // (BackgroundRule::OwnLevelSet) is one task as large as all the labels together (its boundary is theirs). With
+  // solver threads to spare it runs first, on all of them; with one solver thread it is the loop's first task, on one
+  // thread while the others take the labels (measured: 28 of 42 s on 2500 labels, 1000 x 1000 px).
   const bool own_background = options.background_rule == BackgroundRule::OwnLevelSet;
+  const int solver_threads = options.smoothing.threads > 0 ? options.smoothing.threads : omp_get_max_threads();
+  const bool background_first = own_background && solver_threads > 1;
+  const bool background_task = own_background && !background_first;
   result.per_label.resize(count);
   std::vector<cv::Mat> phi(count);
   cv::Mat phi_background;
-  if (own_background) phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
+  if (background_first) phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
   std::exception_ptr failure;
+  const int tasks = count + (background_task ? 1 : 0);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int n = 0; n < count; ++n) {
+  for (int task = 0; task < tasks; ++task) {
+    const int n = background_task ? task - 1 : task;  // -1 = the background
     try {
+      if (n < 0) {
+        phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
+        continue;
+      }
       const LabelBox& box = boxes.at(ids[n]);
       const cv::Rect crop = cv::Rect(box.x0 - margin, box.y0 - margin, box.x1 - box.x0 + 1 + 2 * margin,
                                      box.y1 - box.y0 + 1 + 2 * margin) &

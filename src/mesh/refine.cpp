@@ -95,8 +95,9 @@ void flag_for_contraction_around(Delaunay& triangulation, VertexHandle v) {
 }
 
 // One pass of midpoint splits of every too-long edge not yet looked at; returns how many were split. New
-// vertices are marked kept when `keep` is set, and get their size and psi0 from `field` when it is given.
-int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field) {
+// vertices are marked kept when `keep` is set, and get their size and psi0 from `field` when it is given. The pass
+// stops once the triangulation has more than vertex_cap vertices.
+int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field, double vertex_cap) {
   struct Midpoint {
     CgalPoint point;
     double size;
@@ -131,6 +132,7 @@ int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field)
   int splits = 0;
   Delaunay::Face_handle hint = midpoints.empty() ? Delaunay::Face_handle() : midpoints[order[0]].near->face();
   for (std::size_t k : order) {
+    if (static_cast<double>(triangulation.number_of_vertices()) > vertex_cap) break;
     const auto& [point, size, near] = midpoints[k];
     const std::size_t before = triangulation.number_of_vertices();
     const VertexHandle v = triangulation.insert(point, hint);
@@ -225,7 +227,7 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   bool settled = false;
   for (int pass = 0; pass < max_passes; ++pass) {
     ++stats.passes;
-    const int splits = split_long_edges(triangulation, contracted, field);
+    const int splits = split_long_edges(triangulation, contracted, field, vertex_cap);
     stats.splits += splits;
     if (static_cast<double>(triangulation.number_of_vertices()) > vertex_cap) {
       stats.over_budget = true;

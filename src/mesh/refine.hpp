@@ -18,7 +18,7 @@ struct RefineStats {
 
 /// Where a new vertex's size comes from. Without a field: the mean size of its edge's ends, psi0 unknown (NaN).
 /// With one: it is called once per split pass with that pass's new points and gives each one's exact psi0 and
-/// its size (the first mesh's grading, solve/adaptive_loop.cpp).
+/// its size (the first mesh's grading, solve/first_mesh.cpp).
 using SizeField = std::function<void(const std::vector<Vec2>& point, std::vector<double>& psi0, std::vector<double>& size)>;
 
 /// REFINE (SPEC.md section 5) of a Delaunay triangulation of [0, width] x [0, height] to the sizes
@@ -29,8 +29,8 @@ using SizeField = std::function<void(const std::vector<Vec2>& point, std::vector
 /// remeshing time (BENCHMARKS.md). Delaunay insertion and removal do the edge swaps, so the
 /// triangulation stays Delaunay (the best minimum angle for its points). Corners never move or go;
 /// midpoints of side edges lie on the side exactly, and side vertices are never moved off it.
-/// New vertices get their size and psi0 from `field` (see SizeField). The splits stop once the triangulation has
-/// more than `vertex_cap` vertices (over_budget: the caller throws the triangulation away).
+/// New vertices get their size and psi0 from `field` (see SizeField). The splits stop as soon as the triangulation
+/// has more than `vertex_cap` vertices (over_budget: the caller throws the triangulation away).
 RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height, const SizeField& field = {},
                             double vertex_cap = std::numeric_limits<double>::infinity(), int max_passes = 16);
 

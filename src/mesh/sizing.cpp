@@ -35,6 +35,15 @@ void limit_gradation(const FlatMesh& mesh, std::vector<double>& size, double gra
       else if (on_one_side(mesh.point[a], mesh.point[b]))
         edge.push_back({b, a});
     }
+  // A triangulated rectangle has V + T - 1 edges (Euler). A mesh that is not one (a triangle oriented against the
+  // rest) gets its edges the general way.
+  if (edge.size() != mesh.point.size() + mesh.triangle.size() - 1) {
+    edge.clear();
+    for (const TriangleVertices& v : mesh.triangle)
+      for (int k = 0; k < 3; ++k) edge.push_back({std::min(v[k], v[(k + 1) % 3]), std::max(v[k], v[(k + 1) % 3])});
+    std::sort(edge.begin(), edge.end());
+    edge.erase(std::unique(edge.begin(), edge.end()), edge.end());
+  }
   std::vector<double> length(edge.size());
   for (std::size_t e = 0; e < edge.size(); ++e) length[e] = distance(mesh.point[edge[e].first], mesh.point[edge[e].second]);
 
