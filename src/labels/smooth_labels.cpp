@@ -114,7 +114,10 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   result.per_label.resize(count);
   std::vector<cv::Mat> phi(count);
   cv::Mat phi_background;
-  if (background_first) phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
+  auto smooth_background = [&] {
+    phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
+  };
+  if (background_first) smooth_background();
   std::exception_ptr failure;
   const int tasks = count + (background_task ? 1 : 0);
 #pragma omp parallel for schedule(dynamic, 1)
@@ -122,7 +125,7 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
     const int n = background_task ? task - 1 : task;  // -1 = the background
     try {
       if (n < 0) {
-        phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
+        smooth_background();
         continue;
       }
       const LabelBox& box = boxes.at(ids[n]);

@@ -1,6 +1,7 @@
 #pragma once
 #include "mesh/flat_mesh.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace curvesmooth {
@@ -22,5 +23,9 @@ void limit_gradation(const FlatMesh& mesh, std::vector<double>& size, double gra
 /// Edge length measured in units of a size that varies linearly from size_a to size_b along it:
 /// L * ln(size_b / size_a) / (size_b - size_a), and L / size_a when the sizes are equal.
 double normalized_length(double length, double size_a, double size_b);
+
+/// The vertices an equilateral mesh of size h puts on an area: area * 2 / (sqrt(3) h^2). The vertex budget's
+/// estimate (SPEC.md section 5) sums it over the vertices' dual areas.
+inline double equilateral_vertices(double area, double h) { return area * 2.0 / (std::sqrt(3.0) * h * h); }
 
 }  // namespace curvesmooth

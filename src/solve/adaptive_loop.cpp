@@ -73,7 +73,7 @@ class AdaptiveMesh {
     limit_gradation(solution_.mesh, size, gradation);
     double expected = 0.0;
     for (int i = 0; i < solution_.mesh.vertex_count(); ++i)
-      expected += solution_.mesh.dual_area[i] * 2.0 / (std::sqrt(3.0) * size[i] * size[i]);
+      expected += equilateral_vertices(solution_.mesh.dual_area[i], size[i]);
     if (expected > max_vertices) return Refined::OverBudget;
     for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
       v->info().size = size[v->info().index];

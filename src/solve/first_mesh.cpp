@@ -2,6 +2,7 @@
 
 #include "mesh/flat_mesh.hpp"
 #include "mesh/refine.hpp"
+#include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
 
 #include <algorithm>
@@ -11,17 +12,13 @@ namespace curvesmooth {
 
 namespace {
 
-// The vertex count the sizes ask for, as the loop's budget reads it (SPEC.md section 5, "Vertex budget"): the
-// integral of an equilateral mesh's density 2 / (sqrt(3) h^2), with each vertex's density over a third of each of
-// its triangles.
+// The vertex count the sizes ask for, as the loop's budget reads it (SPEC.md section 5, "Vertex budget"), with each
+// vertex's density over a third of each of its triangles.
 double vertices_asked_for(const Delaunay& triangulation) {
   double total = 0.0;
   for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f) {
     const double area = std::abs(triangulation.triangle(f).area());
-    for (int k = 0; k < 3; ++k) {
-      const double h = f->vertex(k)->info().size;
-      total += area / 3.0 * 2.0 / (std::sqrt(3.0) * h * h);
-    }
+    for (int k = 0; k < 3; ++k) total += equilateral_vertices(area / 3.0, f->vertex(k)->info().size);
   }
   return total;
 }
