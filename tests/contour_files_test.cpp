@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -31,6 +32,30 @@ TEST_CASE("contours JSON has exactly the documented layout", "[io][json]") {
   CHECK(document["contours"][1]["parent"] == 0);
   CHECK(document["contours"][1]["points"][1][1].get<double>() == 3.25);
   CHECK(document["contours"][0]["points"].size() == 4);  // the closing point is not repeated
+}
+
+TEST_CASE("rounded contours have no repeated points and stay valid", "[io][json]") {
+  // The marching triangles put points within 1e-5 px of each other where the curve passes by a mesh vertex
+  // (samples/cellmigration_voronoi_otsu_t00.png had three within 3e-5 px). Rounded to 3 decimals they were one
+  // point written three times: zero-length edges, which validity_problem reads as a ring touching itself.
+  const Ring ring{{1, 1}, {5, 1}, {5, 5}, {3.2812662, 5.0000001}, {3.2812421, 5.0000002}, {1, 5}, {1.0000001, 1.0000003}};
+  const std::vector<Contour> contours{{ring, false, -1}};
+  REQUIRE(validity_problem(contours).empty());
+  const nlohmann::json document = nlohmann::json::parse(contours_to_json(contours, 7, 6, 3));
+  const nlohmann::json& points = document["contours"][0]["points"];
+  REQUIRE(points.size() == 5);  // one of the two near points; the last, equal to the first once rounded, goes
+  CHECK(points[3][0].get<double>() == 3.281);
+  CHECK(points[4][0].get<double>() == 1.0);
+  Ring written;
+  for (const auto& p : points) written.push_back({p[0], p[1]});
+  CHECK(validity_problem({{written, false, -1}}).empty());
+  // Unrounded, every point is written.
+  CHECK(nlohmann::json::parse(contours_to_json(contours, 7, 6))["contours"][0]["points"].size() == ring.size());
+  // The other writers round the same way: GeoJSON repeats only its closing point; SVG has one L per point left.
+  const nlohmann::json geo = nlohmann::json::parse(contours_to_geojson(contours, 3));
+  CHECK(geo["features"][0]["geometry"]["coordinates"][0].size() == 6);
+  const std::string svg = contours_to_svg(contours, 7, 6, 3);
+  CHECK(std::count(svg.begin(), svg.end(), 'L') == 4);
 }
 
 TEST_CASE("GeoJSON polygons have counter-clockwise closed exteriors and clockwise holes", "[io][geojson]") {

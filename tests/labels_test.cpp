@@ -294,12 +294,22 @@ TEST_CASE("label GeoJSON: one MultiPolygon per label, and shared edges with the 
     const auto rounded = [&](double v) { return std::round(v * scale) / scale; };
     const nlohmann::json json = nlohmann::json::parse(label_contours_to_json(result, precision));
     REQUIRE(json["contours"].size() == result.contours.size());
-    for (std::size_t k = 0; k < result.contours.size(); ++k)
-      for (std::size_t i = 0; i < result.contours[k].contour.points.size(); ++i) {
-        const Point2& p = result.contours[k].contour.points[i];
-        CHECK(json["contours"][k]["points"][i][0].get<double>() == rounded(p.x));
-        CHECK(json["contours"][k]["points"][i][1].get<double>() == rounded(p.y));
+    // Each ring's points rounded, less those that rounding made equal to the one before (cyclically: a repeated
+    // point is a zero-length edge).
+    for (std::size_t k = 0; k < result.contours.size(); ++k) {
+      std::vector<std::pair<double, double>> expected;
+      for (const Point2& p : result.contours[k].contour.points) {
+        const std::pair<double, double> q{rounded(p.x), rounded(p.y)};
+        if (expected.empty() || q != expected.back()) expected.push_back(q);
       }
+      while (expected.size() > 1 && expected.back() == expected.front()) expected.pop_back();
+      const nlohmann::json& points = json["contours"][k]["points"];
+      REQUIRE(points.size() == expected.size());
+      for (std::size_t i = 0; i < expected.size(); ++i) {
+        CHECK(points[i][0].get<double>() == expected[i].first);
+        CHECK(points[i][1].get<double>() == expected[i].second);
+      }
+    }
     std::set<std::pair<double, double>> written;
     const nlohmann::json written_geojson = nlohmann::json::parse(label_contours_to_geojson(result, precision));
     for (const auto& feature : written_geojson["features"])

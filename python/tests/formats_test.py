@@ -102,7 +102,15 @@ def test_labelme_has_one_shape_per_ring(tmp_path):
     assert len(labelme["shapes"]) == len(result.contours)
     for shape, contour in zip(labelme["shapes"], result.contours):
         assert shape["flags"]["hole"] == contour.hole
-        assert np.allclose(shape["points"], contour.points, atol=0.005)  # rounded to 2 decimals
+        # Rounded to 2 decimals, less the points that rounding made equal to the one before (cyclically).
+        rounded = np.round(np.asarray(contour.points, dtype=float), 2)
+        kept = [rounded[0]]
+        for p in rounded[1:]:
+            if np.any(p != kept[-1]):
+                kept.append(p)
+        while len(kept) > 1 and np.all(kept[-1] == kept[0]):
+            kept.pop()
+        assert np.allclose(shape["points"], kept, atol=1e-9)
 
 
 def test_smooth_file_writes_coco_and_labelme_next_to_the_mask(samples, tmp_path):

@@ -60,9 +60,9 @@ Json column_major_rle(const ObjectPixels& object, int width, int height) {
 
 Json flat_polygon(const Ring& ring, int precision) {
   Json coordinates = Json::array();
-  for (const Point2& p : ring) {
-    coordinates.push_back(rounded_coordinate(p.x, precision));
-    coordinates.push_back(rounded_coordinate(p.y, precision));
+  for (const Point2& p : rounded_ring(ring, precision)) {
+    coordinates.push_back(p.x);
+    coordinates.push_back(p.y);
   }
   return coordinates;
 }

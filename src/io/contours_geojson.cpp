@@ -15,10 +15,11 @@ namespace {
 nlohmann::ordered_json linear_ring(const Ring& ring, bool counter_clockwise, int precision) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   const bool reverse = (signed_area(ring) > 0.0) != counter_clockwise;
-  const std::size_t n = ring.size();
+  const Ring rounded = rounded_ring(ring, precision);
+  const std::size_t n = rounded.size();
   for (std::size_t k = 0; k <= n; ++k) {
-    const Point2& p = ring[reverse ? (n - k % n) % n : k % n];
-    out.push_back({rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)});
+    const Point2& p = rounded[reverse ? (n - k % n) % n : k % n];
+    out.push_back({p.x, p.y});
   }
   return out;
 }

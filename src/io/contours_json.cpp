@@ -28,8 +28,7 @@ std::string contours_to_json(const std::vector<Contour>& contours, int width, in
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const Contour& contour : contours) {
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
-    for (const Point2& p : contour.points)
-      points.push_back({rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)});
+    for (const Point2& p : rounded_ring(contour.points, precision)) points.push_back({p.x, p.y});
     list.push_back({{"points", std::move(points)}, {"hole", contour.hole}, {"parent", contour.parent}});
   }
   const nlohmann::ordered_json document{{"width", width}, {"height", height}, {"contours", std::move(list)}};

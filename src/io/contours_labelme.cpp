@@ -18,7 +18,7 @@ constexpr const char* kLabelmeVersion = "5.2.1";
 
 Json shape(const Ring& ring, const std::string& label, int group, bool hole, int precision) {
   Json points = Json::array();
-  for (const Point2& p : ring) points.push_back({rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)});
+  for (const Point2& p : rounded_ring(ring, precision)) points.push_back({p.x, p.y});
   return Json{{"label", label},           {"points", std::move(points)}, {"group_id", group},
               {"description", ""},        {"shape_type", "polygon"},     {"flags", {{"hole", hole}}}};
 }

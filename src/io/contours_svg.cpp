@@ -11,18 +11,19 @@ namespace curvesmooth {
 namespace {
 
 // Shortest decimal form that reads back to the same double.
-void append_number(std::string& out, double value, int precision) {
+void append_number(std::string& out, double value) {
   char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, rounded_coordinate(value, precision)).ptr;
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
   out.append(buffer, end);
 }
 
 void append_ring(std::string& out, const Ring& ring, int precision) {
-  for (std::size_t k = 0; k < ring.size(); ++k) {
+  const Ring rounded = rounded_ring(ring, precision);
+  for (std::size_t k = 0; k < rounded.size(); ++k) {
     out += k == 0 ? "M" : "L";
-    append_number(out, ring[k].x, precision);
+    append_number(out, rounded[k].x);
     out += ' ';
-    append_number(out, ring[k].y, precision);
+    append_number(out, rounded[k].y);
   }
   out += "Z";
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <curvesmooth/errors.hpp>
+#include <curvesmooth/geometry.hpp>
 
 #include <cmath>
 #include <string>
@@ -19,6 +20,21 @@ inline double rounded_coordinate(double value, int precision) {
   if (precision < 0) return value;
   const double scale = std::pow(10.0, precision);
   return std::round(value * scale) / scale;
+}
+
+/// `ring` with each coordinate rounded to `precision` decimals and without the points that rounding made equal
+/// to the one before (cyclically): the marching triangles put points within 1e-5 px of each other where the
+/// curve passes by a mesh vertex, and repeated points are zero-length edges, which a reader takes for a
+/// self-touching ring.
+inline Ring rounded_ring(const Ring& ring, int precision) {
+  Ring out;
+  out.reserve(ring.size());
+  for (const Point2& p : ring) {
+    const Point2 q{rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)};
+    if (out.empty() || q.x != out.back().x || q.y != out.back().y) out.push_back(q);
+  }
+  while (out.size() > 1 && out.back().x == out.front().x && out.back().y == out.front().y) out.pop_back();
+  return out;
 }
 
 }  // namespace curvesmooth

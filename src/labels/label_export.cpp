@@ -18,8 +18,7 @@ std::string label_contours_to_json(const LabelResult& result, int precision) {
   nlohmann::ordered_json contours = nlohmann::ordered_json::array();
   for (const LabelContour& labelled : result.contours) {
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
-    for (const Point2& p : labelled.contour.points)
-      points.push_back({rounded_coordinate(p.x, precision), rounded_coordinate(p.y, precision)});
+    for (const Point2& p : rounded_ring(labelled.contour.points, precision)) points.push_back({p.x, p.y});
     contours.push_back({{"points", std::move(points)},
                         {"hole", labelled.contour.hole},
                         {"parent", labelled.contour.parent},
