@@ -376,9 +376,8 @@ TEST_CASE("a real mask goes through the whole pipeline with consistent outputs",
   REQUIRE(!stats["cycles"].empty());
   CHECK(stats["cycles"][0]["triangles"].get<int>() > 0);
   CHECK(stats["model"] == "polished");  // the default model (issue 8)
-  // At most 1.5 R and (R - 1 px) / 0.6 (a band R wide keeps 1 px through the polish's shifts of 0.3 sigma a side).
-  CHECK(stats["polish_px"].get<double>() ==
-        Approx(std::min({curvesmooth::Options{}.polish_px, 1.5 * radius, (radius - 1.0) / 0.6})));
+  // At most 1.5 R.
+  CHECK(stats["polish_px"].get<double>() == Approx(std::min(curvesmooth::Options{}.polish_px, 1.5 * radius)));
   CHECK(stats["polish_guard_points"].get<int>() > 0);  // Voronoi cells meet at sharp corners: the polish holds off
   CHECK(stats["data_sigma_px"].get<double>() == Approx(std::min(curvesmooth::Options{}.data_sigma_px, radius / 4)));
 
@@ -711,16 +710,16 @@ TEST_CASE("a label image without --labels, and clamped values, each print one wa
   REQUIRE(cv::imwrite(folder / "grey.png", grey));
   CHECK(folder.run("grey.png -o out.png" + kFast).err.empty());
 
-  // --polish 10 runs as 5 ((radius 4 - 1 px) / 0.6) and --data-sigma 3 as 1 (radius / 4): said, and in the stats.
+  // --polish 10 runs as 6 (1.5 x radius 4) and --data-sigma 3 as 1 (radius / 4): said, and in the stats.
   cv::imwrite(folder / "disk.png", disks_mask({64, 64}, {{32, 32, 20}}));
   const Run clamped = folder.run("disk.png -o out.png --stats s.json --radius 4 --polish 10 --data-sigma 3 -q");
   CHECK(clamped.status == 0);
   INFO(clamped.err);
   REQUIRE(clamped.lines().size() == 2);
-  CHECK(clamped.lines()[0] == "curvesmooth: warning: disk.png: --polish 10: used 5 px (scaled with images above 512 px, at most 1.5 x the radius and (radius - 1 px) / 0.6)");
+  CHECK(clamped.lines()[0] == "curvesmooth: warning: disk.png: --polish 10: used 6 px (scaled with images above 512 px, at most 1.5 x the radius)");
   CHECK(clamped.lines()[1] == "curvesmooth: warning: disk.png: --data-sigma 3: used 1 px (at most a quarter of the radius)");
   const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
-  CHECK(stats["polish_px"] == 5.0);
+  CHECK(stats["polish_px"] == 6.0);
   CHECK(stats["polish_px_requested"] == 10.0);
   CHECK(stats["data_sigma_px"] == 1.0);
   CHECK(stats["data_sigma_px_requested"] == 3.0);

@@ -63,9 +63,10 @@ TEST_CASE("the polish removes the wiggle TV-L1 keeps on a noisy circle", "[model
 }
 
 TEST_CASE("at a small radius the polish leaves a band the solve kept in one piece", "[model][thin]") {
-  // A disk with a straight and a slanted band 3 px wide. TV-L1 at R 2.5 to 3 px keeps them; the polish, capped at
-  // 1.5 R only, was 3.75 to 4 px, moved each side by up to 0.3 sigma (1.1 to 1.2 px) and cut the slanted band into
-  // 4 pieces. Its sigma is now at most (R - 1 px) / (2 * 0.3): a band R wide keeps at least 1 px.
+  // A disk with a straight and a slanted band 3 px wide. TV-L1 at R 2 to 3 px keeps them. The heat-flow polish of
+  // session 8, at 1.5 R (3.75 to 4 px), cut the slanted band into 4 pieces, and its sigma was capped at
+  // (R - 1 px) / 0.6. The curve flow keeps every curve embedded and gives each ring its area back, so the band's
+  // sides do not meet at min(4 px, 1.5 R).
   cv::Mat mask(80, 160, CV_8UC1, cv::Scalar(0));
   cv::circle(mask, {30, 40}, 20, cv::Scalar(255), cv::FILLED);
   mask(cv::Rect(45, 39, 105, 3)).setTo(255);
@@ -81,7 +82,7 @@ TEST_CASE("at a small radius the polish leaves a band the solve kept in one piec
     CHECK(result.contours.size() == 1);
     cv::Mat labels;
     CHECK(cv::connectedComponents(result.mask, labels, 8) == 2);  // the background and one piece
-    CHECK(result.report.polish_px <= (radius - 1.0) / 0.6 + 1e-9);
+    CHECK(result.report.polish_px == Approx(std::min(Options{}.polish_px, 1.5 * radius)));
   }
 }
 

@@ -23,8 +23,6 @@ struct PolishSettings {
   double reference_size = 512.0;     // px: sigma = Options::polish_px up to this longer side, the same fraction of
                                      // the image above (the noise does not grow with the image, the shapes do)
   double radius_cap = 1.5;           // sigma is at most this many radii R = 2 / lambda: what R keeps, the polish keeps
-  double kept_width_px = 1.0;        // px: a strip R wide (the thinnest TV-L1 keeps) keeps this much after the polish
-                                     // moved both sides by max_shift: sigma <= (R - this) / (2 max_shift)
   int steps = 16;                    // semi-implicit steps of the curve flow over t = sigma^2 / 2 (a ring's wiggle of
                                      // wavenumber k is damped by (1 + t k^2 / n)^-n, within 3 % of exp(-t k^2)
                                      // where that is above 0.05)

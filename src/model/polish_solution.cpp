@@ -21,13 +21,11 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   const PolishSettings& polish = settings.polish;
   // polish_px pixels up to 512 px images, then the same fraction of the image: shapes grow with the image and the
   // pixel noise does not, so a larger image affords more smoothing for the same shrinkage t kappa (measured at
-  // 1024 px, BENCHMARKS.md). Never more than radius_cap times the model's own scale R = 2 / lambda, nor so much that
-  // its shifts from both sides thin a strip R wide, the thinnest TV-L1 keeps, below kept_width_px: what a small
-  // radius keeps, the polish keeps.
-  const double radius = 2.0 / lambda;
-  const double sigma = std::max(0.0, std::min({options.polish_px * std::max(pixel, 1.0 / polish.reference_size),
-                                               polish.radius_cap * radius,
-                                               (radius - polish.kept_width_px * pixel) / (2.0 * polish.max_shift)}));
+  // 1024 px, BENCHMARKS.md). Never more than radius_cap times the model's own scale R = 2 / lambda. No cap for
+  // thin strips: the flow keeps every curve embedded and, its area given back, moves a strip's sides out
+  // (docs/SPEC.md, "The polish").
+  const double sigma = std::max(
+      0.0, std::min(options.polish_px * std::max(pixel, 1.0 / polish.reference_size), polish.radius_cap * 2.0 / lambda));
   std::vector<Polyline> rings = zero_contour(solution.mesh, solution.phi);
   const int cleared =
       clear_subcritical_regions(solution.mesh, rings, solution.phi, width, height, [&](const Polyline& ring) {
@@ -46,14 +44,7 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
   const double guard_radius = (options.corners ? polish.corner_guard_radius : polish.guard_radius) * sigma;
   std::vector<Vec2> points;
   for (const Polyline& ring : rings) points.insert(points.end(), ring.begin(), ring.end());
-  std::vector<double> weight = distance_guard(points, guarded, guard_radius);
-  // On a kept thin part the polish's scale follows the local radius as it follows the base one elsewhere:
-  // the speed (time) goes down by (lambda / floor)^2 (docs/SPEC.md, "Thin parts").
-  if (!solution.lambda_floor.empty())
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double floor = solution.lambda_floor.at(points[i].x, points[i].y);
-      if (floor > lambda) weight[i] *= (lambda / floor) * (lambda / floor);
-    }
+  const std::vector<double> weight = distance_guard(points, guarded, guard_radius);
   const double side_tolerance = polish.side_tolerance * std::max(width, height);
   if (sigma > 0.0) {
     const std::vector<Polyline> flowed = curve_shortening_flow(rings, weight, 0.5 * sigma * sigma, polish.steps, width,

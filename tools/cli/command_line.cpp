@@ -146,7 +146,7 @@ CommandLine parse_command_line(int argc, char** argv) {
   double polish = curvesmooth::Options{}.polish_px;
   CLI::Option* polish_option = app.add_option(
       "--polish", polish, "polished model: Gaussian scale SIGMA (px) of the polish on images up to 512 px (larger images: the same "
-      "fraction of the image), at most 1.5 x the radius and (radius - 1 px) / 0.6; 0 = none");
+      "fraction of the image), at most 1.5 x the radius; 0 = none");
   polish_option->capture_default_str();
   double data_sigma = curvesmooth::Options{}.data_sigma_px;
   CLI::Option* data_sigma_option = app.add_option(

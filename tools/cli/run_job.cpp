@@ -84,7 +84,7 @@ void warn_if_clamped(const Job& job, const Settings& settings, const curvesmooth
   if (report.stop == curvesmooth::StopReason::Trivial) return;  // nothing was polished or blurred
   if (settings.polish_given && report.polish_px != settings.options.polish_px)
     print_warning(job.input + ": --polish " + number(settings.options.polish_px) + ": used " +
-                  number(report.polish_px) + " px (scaled with images above 512 px, at most 1.5 x the radius and (radius - 1 px) / 0.6)");
+                  number(report.polish_px) + " px (scaled with images above 512 px, at most 1.5 x the radius)");
   if (settings.data_sigma_given && report.data_sigma_px != settings.options.data_sigma_px)
     print_warning(job.input + ": --data-sigma " + number(settings.options.data_sigma_px) + ": used " +
                   number(report.data_sigma_px) + " px (at most a quarter of the radius)");
