@@ -49,6 +49,7 @@ add_library(curvesmooth
   src/front/data_mask.cpp
   src/front/foreground.cpp
   src/front/thin_parts.cpp
+  src/front/isolated_specks.cpp
   src/front/noise_scale.cpp
   src/front/mask_boundary.cpp
   src/render/diagonal_contacts.cpp

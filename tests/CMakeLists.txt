@@ -35,6 +35,7 @@ add_executable(curvesmooth_tests
   rings_test.cpp
   mask_types_test.cpp
   thin_parts_test.cpp
+  isolated_specks_test.cpp
   noise_scale_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain)

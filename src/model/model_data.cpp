@@ -2,6 +2,7 @@
 
 #include "critical_radius.hpp"
 #include "front/data_mask.hpp"
+#include "front/isolated_specks.hpp"
 #include "front/thin_parts.hpp"
 #include "model/model_settings.hpp"
 
@@ -9,15 +10,18 @@ namespace curvesmooth {
 
 ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options) {
   ModelData data;
+  const double radius_px = critical_radius_px(lambda, pixel);
   if (!keeps_thin_parts(options)) {
     data.mask = data_mask(binary, data_sigma);
+    if (options.model == Model::Polished) data.cleared = clear_isolated_specks(data.mask, radius_px, cv::Mat());
     return data;
   }
   // Thin parts are found on the mask as given, and the data blur follows their local radius: blurred first, a
   // tip 1 to 2 px wide was gone before it could be found.
-  const ThinParts thin = find_thin_parts(binary, critical_radius_px(lambda, pixel), model_settings().thin);
+  const ThinParts thin = find_thin_parts(binary, radius_px, model_settings().thin);
   data.mask = data_mask(binary, data_sigma, thin.lambda_px);
   data.thin_parts = thin.foreground + thin.background;
+  data.cleared = clear_isolated_specks(data.mask, radius_px, thin.lambda_px);
   if (thin.lambda_px.empty()) return data;
   data.floor.value = thin.lambda_px / pixel;  // pixel units to normalized: lambda = 2 / (R px * pixel)
   data.floor.pixel = pixel;

@@ -1,0 +1,79 @@
+#include "front/isolated_specks.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace curvesmooth {
+
+namespace {
+
+// Whether component `label` (of `labels`, 8-connected components of `inside`) is cleared by the rule of
+// clear_isolated_specks; `box` and `area` are its bounding box and pixel count.
+bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, int area, double radius_px,
+                       const cv::Mat& lambda_floor_px) {
+  const cv::Rect image(0, 0, labels.cols, labels.rows);
+  const int grow = static_cast<int>(std::ceil(2.0 * radius_px)) + 2;
+  const cv::Rect window = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) & image;
+  // The critical radius: 2 / the largest lambda (pixel units) near K.
+  double lambda_px = 2.0 / radius_px;
+  if (!lambda_floor_px.empty()) {
+    double largest = 0.0;
+    cv::minMaxLoc(lambda_floor_px(window), nullptr, &largest);
+    lambda_px = std::max(lambda_px, largest);
+  }
+  const double critical = 2.0 / lambda_px;
+  const int margin = static_cast<int>(std::ceil(radius_px)) + 1;
+  const bool near_border = box.x < margin || box.y < margin || box.x + box.width > labels.cols - margin ||
+                           box.y + box.height > labels.rows - margin;
+  const double bound = (near_border ? 0.25 : 1.0) * M_PI * critical * critical;
+  if (!(area < bound)) return false;
+  // Isolation: the distance from every other component's pixel centre to K's nearest one, less sqrt 2 (two unit
+  // squares are at least their centres' distance less sqrt 2 apart), exceeds 2 R. Farther pixels are outside the
+  // window.
+  const cv::Mat local = labels(window);
+  cv::Mat not_k = local != label, distance;
+  cv::distanceTransform(not_k, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  for (int r = 0; r < local.rows; ++r)
+    for (int c = 0; c < local.cols; ++c) {
+      const int other = local.at<int>(r, c);
+      if (other != 0 && other != label && distance.at<float>(r, c) - std::sqrt(2.0) <= 2.0 * radius_px) return false;
+    }
+  return true;
+}
+
+// Clears (sets to `fill`) the isolated sub-critical components of `inside` (255 / 0); with `skip_border`, those
+// that touch the image's border are never cleared (the background around the objects). Returns how many.
+int clear_components(const cv::Mat& inside, cv::Mat& mask, std::uint8_t fill, bool skip_border, double radius_px,
+                     const cv::Mat& lambda_floor_px) {
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(inside, labels, stats, centroids, 8, CV_32S);
+  int cleared = 0;
+  for (int label = 1; label < count; ++label) {
+    const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                       stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+    if (skip_border && (box.x == 0 || box.y == 0 || box.x + box.width == mask.cols || box.y + box.height == mask.rows))
+      continue;
+    if (!is_isolated_speck(labels, label, box, stats.at<int>(label, cv::CC_STAT_AREA), radius_px, lambda_floor_px))
+      continue;
+    mask(box).setTo(fill, labels(box) == label);
+    ++cleared;
+  }
+  return cleared;
+}
+
+}  // namespace
+
+ClearedSpecks clear_isolated_specks(cv::Mat& mask, double radius_px, const cv::Mat& lambda_floor_px) {
+  ClearedSpecks cleared;
+  // Holes first, then the components of the mask with those holes filled: each pass certifies on the data it
+  // changes, so the minimizers stay the same sets through both.
+  const cv::Mat background = mask == 0;
+  cleared.holes = clear_components(background, mask, 255, true, radius_px, lambda_floor_px);
+  const cv::Mat foreground = mask != 0;
+  cleared.components = clear_components(foreground, mask, 0, false, radius_px, lambda_floor_px);
+  return cleared;
+}
+
+}  // namespace curvesmooth

@@ -1,0 +1,90 @@
+#include "front/isolated_specks.hpp"
+
+#include <curvesmooth/smooth.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+using namespace curvesmooth;
+
+namespace {
+
+constexpr double kRadius = 4.0;  // px
+
+// A disk of radius 30 px at (60, 60) in a 200 x 120 mask, and a square speck of `side` px with its top-left
+// corner at (x, y).
+cv::Mat disk_and_speck(int side, int x, int y) {
+  cv::Mat mask(120, 200, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {60, 60}, 30, cv::Scalar(255), cv::FILLED);
+  mask(cv::Rect(x, y, side, side)).setTo(255);
+  return mask;
+}
+
+int pixels_in(const cv::Mat& mask, const cv::Rect& box) { return cv::countNonZero(mask(box)); }
+
+}  // namespace
+
+TEST_CASE("an isolated speck below the critical disk is cleared, a larger or a nearer one is not", "[specks]") {
+  // The critical disk's area is pi R^2 = 50.3 px^2: a 7 x 7 speck (49 px) goes, an 8 x 8 one (64 px) stays.
+  cv::Mat small = disk_and_speck(7, 150, 56);
+  CHECK(clear_isolated_specks(small, kRadius, cv::Mat()).components == 1);
+  CHECK(pixels_in(small, cv::Rect(140, 40, 30, 40)) == 0);
+  CHECK(pixels_in(small, cv::Rect(30, 30, 61, 61)) > 2800);  // the disk is kept
+  cv::Mat large = disk_and_speck(8, 150, 56);
+  CHECK(clear_isolated_specks(large, kRadius, cv::Mat()).components == 0);
+  // Within 2 R of the disk (its edge at x = 90, the speck from x = 96: 5 px between the squares): a minimizer may
+  // join them, so the speck is not certified.
+  cv::Mat near = disk_and_speck(7, 96, 56);
+  CHECK(clear_isolated_specks(near, kRadius, cv::Mat()).components == 0);
+  // 10 px apart (more than 2 R = 8 px): isolated.
+  cv::Mat apart = disk_and_speck(7, 101, 56);
+  CHECK(clear_isolated_specks(apart, kRadius, cv::Mat()).components == 1);
+}
+
+TEST_CASE("near the border a speck is cleared only below a quarter of the critical disk", "[specks]") {
+  // Perimeter along the image's side is free: a quarter disk at a corner has Per = sqrt(pi A), so only
+  // A < pi R^2 / 4 = 12.6 px^2 is certified there.
+  cv::Mat corner = disk_and_speck(4, 196, 0);  // 16 px: kept
+  CHECK(clear_isolated_specks(corner, kRadius, cv::Mat()).components == 0);
+  cv::Mat tiny = disk_and_speck(3, 197, 0);  // 9 px: cleared
+  CHECK(clear_isolated_specks(tiny, kRadius, cv::Mat()).components == 1);
+}
+
+TEST_CASE("a lambda floor near a speck shrinks its critical disk", "[specks]") {
+  // A floor of lambda 2 / 2 px (a thin part kept at R 2 px) near the speck: critical area pi 2^2 = 12.6 px^2.
+  cv::Mat mask = disk_and_speck(7, 150, 56);
+  cv::Mat floor(mask.size(), CV_32FC1, cv::Scalar(0.0f));
+  floor(cv::Rect(140, 50, 4, 4)).setTo(1.0f);
+  CHECK(clear_isolated_specks(mask, kRadius, floor).components == 0);
+}
+
+TEST_CASE("a small hole deep inside is filled, one near the outside is not", "[specks]") {
+  cv::Mat mask(120, 200, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(20, 20, 160, 80)).setTo(255);
+  mask(cv::Rect(60, 55, 6, 6)).setTo(0);   // 36 px, 35 px from the outside: filled
+  mask(cv::Rect(24, 55, 6, 6)).setTo(0);   // 4 px from the outside: kept
+  mask(cv::Rect(120, 50, 9, 9)).setTo(0);  // 81 px: above the critical disk, kept
+  const ClearedSpecks cleared = clear_isolated_specks(mask, kRadius, cv::Mat());
+  CHECK(cleared.holes == 1);
+  CHECK(cleared.components == 0);
+  CHECK(pixels_in(mask, cv::Rect(60, 55, 6, 6)) == 36);
+  CHECK(pixels_in(mask, cv::Rect(24, 55, 6, 6)) == 0);
+  CHECK(pixels_in(mask, cv::Rect(120, 50, 9, 9)) == 0);
+}
+
+TEST_CASE("the paper's model, solved on the mask with the speck, removes what the rule clears", "[specks][model]") {
+  // The certificate is about every minimizer of the continuum problem; the product's discrete solve of the
+  // paper's model (which does not clear specks) must agree: nothing of the speck or around it survives, for
+  // a speck at the critical disk's edge (7 x 7 = 49 px against 50.3) and 10 px from the disk.
+  const cv::Mat mask = disk_and_speck(7, 101, 56);
+  cv::Mat cleared = mask.clone();
+  REQUIRE(clear_isolated_specks(cleared, kRadius, cv::Mat()).components == 1);
+  Options options;
+  options.model = Model::Paper;
+  options.radius_px = kRadius;
+  options.gap_tol = 1e-7;
+  const Result result = smooth(mask, options);
+  CHECK(pixels_in(result.mask, cv::Rect(96, 46, 20, 26)) == 0);
+  CHECK(pixels_in(result.mask, cv::Rect(30, 30, 61, 61)) > 2800);
+}
