@@ -74,6 +74,25 @@ cv::Mat width_map(const cv::Mat& inside, const cv::Mat& candidates, int diameter
   return result;
 }
 
+// width_map's values in `box` (box-sized), computed on the box grown by `reach` only when that is cheaper than the
+// whole image's map, which `whole` then holds. Every candidate pixel is less than 2 R + 1 from the other side
+// (narrow pixels: less than half the opening's diameter + 1; pixels of a small opened piece, area below
+// pi (2 R)^2: less than 2 R + 1), so within the grown box the distances that the dilation reads from within
+// diameter / 2 of `box` have their nearest other-side pixel inside it: the same values as the whole map's.
+cv::Mat width_map_in(const cv::Mat& inside, const cv::Mat& candidates, int diameter, const cv::Rect& box, int reach,
+                     long& budget, cv::Mat& whole) {
+  if (!whole.empty()) return whole(box);
+  const cv::Rect grown = cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) &
+                         cv::Rect(0, 0, inside.cols, inside.rows);
+  budget -= grown.area();
+  if (budget < 0) {  // the pieces' boxes add up to more than the image: one map for all
+    whole = width_map(inside, candidates, diameter);
+    return whole(box);
+  }
+  const cv::Rect local(box.x - grown.x, box.y - grown.y, box.width, box.height);
+  return width_map(inside(grown), candidates(grown), diameter)(local).clone();
+}
+
 // The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px (made,
 // all zero, at the first part) and returns how many there were.
 int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px) {
@@ -108,8 +127,10 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   const int count = cv::connectedComponentsWithStats(candidates, labels, stats, centroids, 8, CV_32S);
   // Each pixel's width: 2 max(distance to the other side) - 1 within a disk of radius R / 2 among the candidates
   // (no band narrower than R is wider than that disk), so a twig that tapers gets the floor of its own width
-  // where it is thin, not of its widest point. Made at the first piece that may be long enough.
-  cv::Mat local_width;
+  // where it is thin, not of its widest point. Made per piece on its own box (width_map_in).
+  cv::Mat whole_width;  // the whole image's width map, once the pieces' own boxes would cost more
+  long width_budget = static_cast<long>(inside.total());
+  const int reach = diameter / 2 + static_cast<int>(std::ceil(2.0 * radius_px)) + 2;
   const double min_length = settings.min_length_radii * radius_px;
   int thin = 0;
   for (int label = 1; label < count; ++label) {
@@ -118,12 +139,12 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
                 label, stats.at<int>(label, cv::CC_STAT_AREA)};
     // A path through the piece is at most area * sqrt(2) long: the cheap test first.
     if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
-    if (local_width.empty()) local_width = width_map(inside, candidates, diameter);
     const cv::Mat part = labels(piece.box) == label;
     // The piece's width is its narrow pixels' median (the beads are wider than the band that threads them).
     const cv::Mat part_narrow = part & narrow(piece.box);
     std::vector<float> widths;
-    const cv::Mat width_box = local_width(piece.box);
+    const cv::Mat width_box =
+        width_map_in(inside, candidates, diameter, piece.box, reach, width_budget, whole_width);
     for (int y = 0; y < part_narrow.rows; ++y)
       for (int x = 0; x < part_narrow.cols; ++x)
         if (part_narrow.at<unsigned char>(y, x) != 0) widths.push_back(width_box.at<float>(y, x));
