@@ -133,7 +133,7 @@ std::string result_to_coco(const Result& result, const CocoOptions& options) {
     const Contour& outer = result.contours[i];
     if (outer.hole) continue;
     // Polygons keep the smooth sub-pixel curve; COCO's polygons cannot have holes, so those objects are RLE.
-    const bool polygons = holes[i].empty() && outer.points.size() >= 3;
+    const bool polygons = holes[i].empty() && polygon_after_rounding(outer.points, options.precision);
     add_annotation(annotations, component_pixels(mask, outer, holes[i]), polygons, {&outer.points}, mask.cols,
                    mask.rows, options);
   }
@@ -158,7 +158,7 @@ std::string labels_to_coco(const LabelResult& result, const CocoOptions& options
   std::map<int, std::vector<const Ring*>> outer;
   std::map<int, bool> unfit;  // a hole, or a ring too short for a polygon: RLE
   for (const LabelContour& c : result.contours) {
-    if (c.contour.hole || c.contour.points.size() < 3) unfit[c.label] = true;
+    if (c.contour.hole || !polygon_after_rounding(c.contour.points, options.precision)) unfit[c.label] = true;
     if (!c.contour.hole) outer[c.label].push_back(&c.contour.points);
   }
   Json annotations = Json::array();

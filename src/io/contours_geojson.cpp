@@ -37,11 +37,11 @@ std::string contours_to_geojson(const std::vector<Contour>& contours, int precis
   }
   nlohmann::ordered_json features = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < count; ++k) {
-    if (contours[k].hole || contours[k].points.size() < 3) continue;
+    if (contours[k].hole || !polygon_after_rounding(contours[k].points, precision)) continue;
     nlohmann::ordered_json rings = nlohmann::ordered_json::array();
     rings.push_back(linear_ring(contours[k].points, true, precision));
     for (std::size_t hole : holes[k])
-      if (contours[hole].points.size() >= 3) rings.push_back(linear_ring(contours[hole].points, false, precision));
+      if (polygon_after_rounding(contours[hole].points, precision)) rings.push_back(linear_ring(contours[hole].points, false, precision));
     features.push_back({{"type", "Feature"},
                         {"properties", {{"contour", k}}},
                         {"geometry", {{"type", "Polygon"}, {"coordinates", std::move(rings)}}}});

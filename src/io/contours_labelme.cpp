@@ -41,7 +41,7 @@ std::string result_to_labelme(const Result& result, const LabelmeOptions& option
   Json shapes = Json::array();
   for (std::size_t i = 0; i < result.contours.size(); ++i) {
     const Contour& c = result.contours[i];
-    if (c.points.size() < 3) continue;
+    if (!polygon_after_rounding(c.points, options.precision)) continue;
     const bool parent_ok = c.parent >= 0 && c.parent < static_cast<int>(result.contours.size());
     const int g = c.hole ? (parent_ok ? group[c.parent] : 0) : group[i];
     shapes.push_back(shape(c.points, options.label, g, c.hole, options.precision));
@@ -53,7 +53,7 @@ std::string labels_to_labelme(const LabelResult& result, const LabelmeOptions& o
   check_precision(options.precision);
   Json shapes = Json::array();
   for (const LabelContour& c : result.contours) {
-    if (c.contour.points.size() < 3) continue;
+    if (!polygon_after_rounding(c.contour.points, options.precision)) continue;
     shapes.push_back(shape(c.contour.points, std::to_string(c.label), c.label, c.contour.hole, options.precision));
   }
   return labelme_document(std::move(shapes), result.width, result.height, options).dump() + "\n";

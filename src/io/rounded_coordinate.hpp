@@ -37,4 +37,7 @@ inline Ring rounded_ring(const Ring& ring, int precision) {
   return out;
 }
 
+/// Whether `ring` is still a polygon (3 points or more) once rounded_ring has rounded it.
+inline bool polygon_after_rounding(const Ring& ring, int precision) { return rounded_ring(ring, precision).size() >= 3; }
+
 }  // namespace curvesmooth
