@@ -52,6 +52,7 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   LevelSetSolution solution =
       run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options, data.floor);
   solution.report.thin_parts = data.thin_parts;
+  solution.report.specks_cleared = data.cleared.components + data.cleared.holes;
   Result result = finished_result(solution, width, height, pixel, lambda);
   result.report = std::move(solution.report);
   result.report.lambda = lambda;

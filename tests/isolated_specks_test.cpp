@@ -88,3 +88,18 @@ TEST_CASE("the paper's model, solved on the mask with the speck, removes what th
   CHECK(pixels_in(result.mask, cv::Rect(96, 46, 20, 26)) == 0);
   CHECK(pixels_in(result.mask, cv::Rect(30, 30, 61, 61)) > 2800);
 }
+
+TEST_CASE("near the border a strip across a narrow image, or most of a small one, is not cleared", "[specks]") {
+  // A 10 x 20 block at the end of a 200 x 20 image at R 16 px: 200 px is below the quarter disk (201), but the
+  // minimizer keeps it: its perimeter in the image is 20 (one side), against lambda 200 = 25 to remove it. In a
+  // rectangle the bound is min(pi r^2 / 4, r h / 2) = min(201, 160).
+  cv::Mat strip(20, 200, CV_8UC1, cv::Scalar(0));
+  strip(cv::Rect(0, 0, 10, 20)).setTo(255);
+  CHECK(clear_isolated_specks(strip, 16.0, cv::Mat()).components == 0);
+  CHECK(cv::countNonZero(strip) == 200);
+  // A 90 x 90 square in a 100 x 100 image at R 200 px: filling the whole image costs 19 (lambda times the
+  // background), clearing 81: a minimizer may hold more than half the image, where no perimeter bound holds.
+  cv::Mat square(100, 100, CV_8UC1, cv::Scalar(0));
+  square(cv::Rect(5, 5, 90, 90)).setTo(255);
+  CHECK(clear_isolated_specks(square, 200.0, cv::Mat()).components == 0);
+}

@@ -40,6 +40,19 @@ TEST_CASE("rings below the critical disk's area go, with their pixels and their 
   CHECK(cv::countNonZero(mask) == 900 + 25);  // the hole filled, the small square cleared
 }
 
+TEST_CASE("on the border of a narrow image a strip across it is not below the critical disk", "[rings][analytic]") {
+  // A 10 x 20 ring at the end of a 200 x 20 image, critical radius 16 px: 200 px^2 is below the quarter disk (201),
+  // but its perimeter in the image is 20 against lambda 200 = 25 for removing it: the minimizer keeps it. The
+  // bound along the border is min(pi r^2 / 4, r h / 2) = 160.
+  const Polyline strip{{0, 0}, {10, 0}, {10, 20}, {0, 20}};
+  CHECK_FALSE(is_subcritical(strip, 200, 20, 16.0));
+  const Polyline smaller{{0, 0}, {7, 0}, {7, 20}, {0, 20}};  // 140 px^2 < 160: goes
+  CHECK(is_subcritical(smaller, 200, 20, 16.0));
+  // More than half the image: never (the whole image has no perimeter).
+  const Polyline most{{0, 0}, {9, 0}, {9, 10}, {0, 10}};
+  CHECK_FALSE(is_subcritical(most, 10, 10, 100.0));
+}
+
 TEST_CASE("no smoothed component or hole is smaller than the critical disk", "[rings][analytic][flow]") {
   // Specks and pinholes of radius 1 to 3 px around the critical radius R = 4 px.
   cv::Mat mask(256, 256, CV_8UC1, cv::Scalar(0));

@@ -47,6 +47,8 @@ struct SmoothReport {
                                 // or with corners the detected corners
   double polish_seconds = 0.0;  // time of the polish (sharp turns, curve flow, phi rebuilt)
   int thin_parts = 0;           // parts of the data narrower than the radius kept for being long (keep_thin)
+  int specks_cleared = 0;       // isolated components and holes below the critical disk, cleared from the data
+                                // before the mesh (every minimizer removes them; Model::Polished without corners)
   bool radius_auto = false;     // the radius was read from the mask (Options::radius_auto) ...
   double noise_boundary_px = 0.0;  // ... from the boundary's wiggle amplitude ...
   double noise_speck_px = 0.0;     // ... and the largest speck's inscribed radius (pixels)

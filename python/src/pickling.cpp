@@ -41,7 +41,7 @@ py::tuple report_state(const SmoothReport& r) {
   for (const CycleStats& c : r.cycles) cycles.append(cycle_state(c));
   return py::make_tuple(static_cast<int>(r.stop), r.lambda, r.energy, r.seconds, r.vertices, cycles, r.polish_px,
                         r.polish_guard_points, r.polish_seconds, r.data_sigma_px, r.vertex_budget, r.thin_parts,
-                        r.radius_auto, r.noise_boundary_px, r.noise_speck_px, r.radius_px);
+                        r.radius_auto, r.noise_boundary_px, r.noise_speck_px, r.radius_px, r.specks_cleared);
 }
 
 SmoothReport report_from_state(const py::tuple& s) {
@@ -62,6 +62,7 @@ SmoothReport report_from_state(const py::tuple& s) {
   r.noise_boundary_px = s[13].cast<double>();
   r.noise_speck_px = s[14].cast<double>();
   r.radius_px = s[15].cast<double>();
+  r.specks_cleared = s[16].cast<int>();
   return r;
 }
 

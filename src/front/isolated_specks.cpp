@@ -13,9 +13,17 @@ namespace {
 // clear_isolated_specks; `box` and `area` are its bounding box and pixel count.
 bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, int area, double radius_px,
                        const cv::Mat& lambda_floor_px) {
+  // Nothing at or above the critical disk of the base lambda can qualify (a floor only lowers the bound).
+  if (!(area < M_PI * radius_px * radius_px)) return false;
   const cv::Rect image(0, 0, labels.cols, labels.rows);
   const int grow = static_cast<int>(std::ceil(2.0 * radius_px)) + 2;
   const cv::Rect window = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) & image;
+  // What a minimizer could hold here lies within R of K: if that can be more than half the image, the
+  // isoperimetric bounds below do not hold (the whole image has no perimeter at all).
+  const int reach = static_cast<int>(std::ceil(radius_px)) + 1;
+  const cv::Rect near =
+      cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) & image;
+  if (2.0 * near.area() > static_cast<double>(image.area())) return false;
   // The critical radius: 2 / the largest lambda (pixel units) near K.
   double lambda_px = 2.0 / radius_px;
   if (!lambda_floor_px.empty()) {
@@ -24,10 +32,13 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
     lambda_px = std::max(lambda_px, largest);
   }
   const double critical = 2.0 / lambda_px;
-  const int margin = static_cast<int>(std::ceil(radius_px)) + 1;
-  const bool near_border = box.x < margin || box.y < margin || box.x + box.width > labels.cols - margin ||
-                           box.y + box.height > labels.rows - margin;
-  const double bound = (near_border ? 0.25 : 1.0) * M_PI * critical * critical;
+  // Near a side perimeter along it is free. In a rectangle a set of at most half its area has perimeter at least
+  // min(sqrt(pi A), the shorter side) (a quarter disk at a corner, or a strip across the image), so a kept part
+  // pays off only if lambda |C ∩ K| exceeds that: never when |K| < min(pi c^2 / 4, c h / 2), c = 2 / lambda.
+  const bool near_border = near != cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach);
+  const double shorter_side = std::min(labels.cols, labels.rows);
+  const double bound = near_border ? std::min(0.25 * M_PI * critical * critical, 0.5 * critical * shorter_side)
+                                   : M_PI * critical * critical;
   if (!(area < bound)) return false;
   // Isolation: the distance from every other component's pixel centre to K's nearest one, less sqrt 2 (two unit
   // squares are at least their centres' distance less sqrt 2 apart), exceeds 2 R. Farther pixels are outside the

@@ -14,7 +14,13 @@ bool is_subcritical(const Polyline& ring, double width, double height, double cr
   const bool on_border = std::any_of(ring.begin(), ring.end(), [&](const Vec2& p) {
     return p.x <= tolerance || p.y <= tolerance || p.x >= width - tolerance || p.y >= height - tolerance;
   });
-  return std::abs(0.5 * twice_signed_area(ring)) < (on_border ? rule.border_share * disk : disk);
+  const double area = std::abs(0.5 * twice_signed_area(ring));
+  if (!on_border) return area < disk;
+  // Along a side perimeter is free: in the rectangle a set of at most half its area has perimeter at least
+  // min(sqrt(pi A), the shorter side), a quarter disk at a corner or a strip across the image (docs/SPEC.md,
+  // "Isolated specks").
+  if (2.0 * area > width * height) return false;
+  return area < std::min(rule.border_share * disk, 0.5 * critical_radius * std::min(width, height));
 }
 
 void drop_subcritical_rings(std::vector<Contour>& contours, cv::Mat& mask, double critical_radius_px,

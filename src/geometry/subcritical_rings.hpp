@@ -17,8 +17,9 @@ struct SubcriticalRule {
   double border_tolerance = 1e-9;   // a point within this fraction of the image size of a side is on the border
 };
 
-/// Whether a closed ring is below the critical area: |area| < pi r_c^2, or rule.border_share of it when the
-/// ring touches the border of [0, width] x [0, height] (see drop_subcritical_rings for why).
+/// Whether a closed ring is below the critical area: |area| < pi r_c^2, or, when the ring touches the border of
+/// [0, width] x [0, height], below min(rule.border_share of it, r_c h / 2) with h the shorter side, and at most
+/// half the rectangle (see drop_subcritical_rings for why).
 bool is_subcritical(const Polyline& ring, double width, double height, double critical_radius,
                     const SubcriticalRule& rule = {});
 
@@ -27,7 +28,8 @@ bool is_subcritical(const Polyline& ring, double width, double height, double cr
 /// lambda |C|; by the isoperimetric inequality Per(C) >= 2 sqrt(pi |C|), so C can only pay off
 /// when |C| > pi (2 / lambda)^2, the critical disk (SPEC.md section 2); the same holds for a hole
 /// (the complement's component). A ring touching the image border has its perimeter partly on the
-/// border, where it costs nothing; the quarter disk bound, pi (2 / lambda)^2 / 4, covers it.
+/// border, where it costs nothing; the quarter disk bound, pi (2 / lambda)^2 / 4, covers it while the ring is
+/// smaller than a strip across the image (perimeter h: the bound (2 / lambda) h / 2) and than half of it.
 /// What the discrete solution can leave below these areas (sub-pixel remnants of a blob that sat
 /// at the critical scale) is an artefact, not an answer.
 /// \param critical_radius_px per ring (pixel coordinates): 2 / (lambda * pixel size) in pixels, with

@@ -45,6 +45,7 @@ std::string stats_to_json(const Result& result) {
       {"polish_seconds", report.polish_seconds},
       {"data_sigma_px", report.data_sigma_px},
       {"thin_parts", report.thin_parts},
+      {"specks_cleared", report.specks_cleared},
       {"radius_auto", report.radius_auto},
       {"noise_boundary_px", report.noise_boundary_px},
       {"noise_speck_px", report.noise_speck_px},

@@ -44,6 +44,7 @@ CropLevelSet smooth_crop(const cv::Mat& label_mask, double pixel, double lambda,
   crop.report.radius_px = radius_px;
   crop.report.data_sigma_px = data_sigma;
   crop.report.thin_parts = data.thin_parts;
+  crop.report.specks_cleared = data.cleared.components + data.cleared.holes;
   crop.report.seconds = seconds_since(start);
   return crop;
 }

@@ -20,9 +20,16 @@ struct ModelData {
 /// The data mask is data_mask(binary, data_sigma). For Model::Polished with options.keep_thin, thin parts are
 /// found on the mask as given (front/thin_parts.hpp) and the blur follows their local radius there
 /// (data_mask's lambda_px overload): blurred first, a 1 px line was erased before it could be found. For
-/// Model::Polished the isolated specks no minimizer keeps are then cleared from it (front/isolated_specks.hpp).
+/// Model::Polished without corners the isolated specks no minimizer keeps are then cleared from it
+/// (front/isolated_specks.hpp).
 /// \param lambda, pixel: normalized, as the solver takes them (pixel = 1 / the image's longer side).
 ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options);
+
+/// Whether model_data clears isolated specks: Model::Polished without corner keeping (the corner field raises
+/// lambda where front/isolated_specks.hpp does not look).
+inline bool clears_isolated_specks(const Options& options) {
+  return options.model == Model::Polished && !options.corners;
+}
 
 /// Whether model_data looks for thin parts: Model::Polished with options.keep_thin.
 inline bool keeps_thin_parts(const Options& options) { return options.model == Model::Polished && options.keep_thin; }

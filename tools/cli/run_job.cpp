@@ -171,7 +171,7 @@ std::string model_summary(const curvesmooth::SmoothReport& report) {
   if (report.radius_auto)
     out << " (read from the mask: boundary wiggle " << report.noise_boundary_px << " px, largest speck "
         << report.noise_speck_px << " px)";
-  out << ", " << report.thin_parts << " thin parts kept, polish " << report.polish_px << " px, data sigma "
+  out << ", " << report.thin_parts << " thin parts kept, " << report.specks_cleared << " isolated specks cleared, polish " << report.polish_px << " px, data sigma "
       << report.data_sigma_px << " px, " << report.vertices << " vertices in " << report.cycles.size() << " cycles";
   return out.str();
 }
