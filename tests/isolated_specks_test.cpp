@@ -1,9 +1,11 @@
 #include "front/isolated_specks.hpp"
 
+#include <curvesmooth/contours.hpp>
 #include <curvesmooth/smooth.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 using namespace curvesmooth;
@@ -102,4 +104,20 @@ TEST_CASE("near the border a strip across a narrow image, or most of a small one
   cv::Mat square(100, 100, CV_8UC1, cv::Scalar(0));
   square(cv::Rect(5, 5, 90, 90)).setTo(255);
   CHECK(clear_isolated_specks(square, 200.0, cv::Mat()).components == 0);
+}
+
+TEST_CASE("smooth() reports the specks it cleared; the paper's model and corner keeping clear none", "[specks][stats]") {
+  const cv::Mat mask = disk_and_speck(5, 150, 56);  // 25 px, 60 px from the disk
+  Options options;
+  options.radius_px = kRadius;
+  const Result result = smooth(mask, options);
+  CHECK(result.report.specks_cleared == 1);
+  CHECK(nlohmann::json::parse(stats_to_json(result))["specks_cleared"] == 1);
+  CHECK(pixels_in(result.mask, cv::Rect(140, 40, 30, 40)) == 0);
+  Options paper = options;
+  paper.model = Model::Paper;
+  CHECK(smooth(mask, paper).report.specks_cleared == 0);
+  Options corners = options;
+  corners.corners = true;
+  CHECK(smooth(mask, corners).report.specks_cleared == 0);
 }
