@@ -2,8 +2,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -111,22 +109,11 @@ NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings&
   NoiseScale scale;
   cv::Mat inside;
   cv::compare(binary, 0, inside, cv::CMP_NE);
-  // The wiggle, the components and the holes are independent: side by side when there are threads.
-  double fit = 0.0;
-  std::vector<Region> all, holes;
-  const cv::Mat outside = ~inside;
-#pragma omp parallel sections num_threads(3) if (omp_get_max_threads() > 1)
-  {
-#pragma omp section
-    fit = median_fit_distance(inside, settings.fit_half_window);
-#pragma omp section
-    all = regions(inside);
-#pragma omp section
-    holes = regions(outside);
-  }
+  const double fit = median_fit_distance(inside, settings.fit_half_window);
   const double floor = settings.digitization_px;
   scale.boundary_px = fit > floor ? std::sqrt(fit * fit - floor * floor) : 0.0;
   // Components and holes alike (TV-L1 treats them alike), less the background that holds the objects.
+  std::vector<Region> all = regions(inside), holes = regions(~inside);
   if (!holes.empty()) {
     std::sort(holes.begin(), holes.end(), [](const Region& a, const Region& b) { return a.area < b.area; });
     holes.pop_back();  // the largest background region: what surrounds the objects, not a hole

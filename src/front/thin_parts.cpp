@@ -2,8 +2,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -77,11 +75,10 @@ cv::Mat width_map(const cv::Mat& inside, const cv::Mat& candidates, int diameter
 }
 
 // width_map's values in `box` (box-sized), computed on the box grown by `reach` only when that is cheaper than the
-// whole image's map, which `whole` then holds. Every candidate pixel is less than b R + 1 from the other side
+// whole image's map, which `whole` then holds. Every candidate pixel is less than 2 R + 1 from the other side
 // (narrow pixels: less than half the opening's diameter + 1; pixels of a small opened piece, area below
-// pi (b R)^2 with b = body_radii: less than b R + 1), so within the box grown by diameter / 2 + b R + 2 the distances
-// that the dilation reads from within diameter / 2 of `box` have their nearest other-side pixel inside it: the same
-// values as the whole map's.
+// pi (2 R)^2: less than 2 R + 1), so within the grown box the distances that the dilation reads from within
+// diameter / 2 of `box` have their nearest other-side pixel inside it: the same values as the whole map's.
 cv::Mat width_map_in(const cv::Mat& inside, const cv::Mat& candidates, int diameter, const cv::Rect& box, int reach,
                      long& budget, cv::Mat& whole) {
   if (!whole.empty()) return whole(box);
@@ -133,7 +130,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   // where it is thin, not of its widest point. Made per piece on its own box (width_map_in).
   cv::Mat whole_width;  // the whole image's width map, once the pieces' own boxes would cost more
   long width_budget = static_cast<long>(inside.total());
-  const int reach = diameter / 2 + static_cast<int>(std::ceil(settings.body_radii * radius_px)) + 2;
+  const int reach = diameter / 2 + static_cast<int>(std::ceil(2.0 * radius_px)) + 2;
   const double min_length = settings.min_length_radii * radius_px;
   int thin = 0;
   for (int label = 1; label < count; ++label) {
@@ -179,21 +176,10 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   ThinParts parts;
   cv::Mat inside;
   cv::compare(binary, 0, inside, cv::CMP_NE);
-  // The foreground's parts and the background's, side by side on two threads when there are: each paints only its
-  // own pixels, so the two maps' maximum is what one map painted by both would hold. A map is made by its first
-  // thin part: a mask with none costs no float image.
-  cv::Mat foreground_px, background_px;
-  const cv::Mat outside = ~inside;
-#pragma omp parallel sections num_threads(2) if (omp_get_max_threads() > 1)
-  {
-#pragma omp section
-    parts.foreground = paint_thin_parts(inside, radius_px, settings, foreground_px);
-#pragma omp section
-    parts.background = paint_thin_parts(outside, radius_px, settings, background_px);
-  }
+  cv::Mat lambda_px;  // made by the first thin part: a mask with none costs no float image
+  parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px);
+  parts.background = paint_thin_parts(~inside, radius_px, settings, lambda_px);
   if (parts.foreground + parts.background == 0) return parts;
-  cv::Mat lambda_px = foreground_px.empty() ? background_px : foreground_px;
-  if (!foreground_px.empty() && !background_px.empty()) cv::max(foreground_px, background_px, lambda_px);
   // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
   // may move, and the part's own pixels are only its inside.
   const int reach = 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1;
