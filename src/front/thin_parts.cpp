@@ -75,10 +75,11 @@ cv::Mat width_map(const cv::Mat& inside, const cv::Mat& candidates, int diameter
 }
 
 // width_map's values in `box` (box-sized), computed on the box grown by `reach` only when that is cheaper than the
-// whole image's map, which `whole` then holds. Every candidate pixel is less than 2 R + 1 from the other side
+// whole image's map, which `whole` then holds. Every candidate pixel is less than b R + 1 from the other side
 // (narrow pixels: less than half the opening's diameter + 1; pixels of a small opened piece, area below
-// pi (2 R)^2: less than 2 R + 1), so within the grown box the distances that the dilation reads from within
-// diameter / 2 of `box` have their nearest other-side pixel inside it: the same values as the whole map's.
+// pi (b R)^2 with b = body_radii: less than b R + 1), so within the box grown by diameter / 2 + b R + 2 the distances
+// that the dilation reads from within diameter / 2 of `box` have their nearest other-side pixel inside it: the same
+// values as the whole map's.
 cv::Mat width_map_in(const cv::Mat& inside, const cv::Mat& candidates, int diameter, const cv::Rect& box, int reach,
                      long& budget, cv::Mat& whole) {
   if (!whole.empty()) return whole(box);
@@ -130,7 +131,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   // where it is thin, not of its widest point. Made per piece on its own box (width_map_in).
   cv::Mat whole_width;  // the whole image's width map, once the pieces' own boxes would cost more
   long width_budget = static_cast<long>(inside.total());
-  const int reach = diameter / 2 + static_cast<int>(std::ceil(2.0 * radius_px)) + 2;
+  const int reach = diameter / 2 + static_cast<int>(std::ceil(settings.body_radii * radius_px)) + 2;
   const double min_length = settings.min_length_radii * radius_px;
   int thin = 0;
   for (int label = 1; label < count; ++label) {
