@@ -41,19 +41,47 @@ struct Region {
   int area = 0;
 };
 
-// The 8-connected regions of `inside` with their inscribed radius and area.
-std::vector<Region> regions(const cv::Mat& inside) {
-  cv::Mat labels, stats, centroids, distance;
+// The 8-connected regions of `inside` with their inscribed radius and area; with `drop_largest`, the largest
+// region (the background around the objects) is left out, and its distance transform is not made.
+std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
+  cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(inside, labels, stats, centroids, 8, CV_32S);
-  cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   std::vector<Region> found(static_cast<std::size_t>(std::max(count - 1, 0)));
-  for (int y = 0; y < labels.rows; ++y) {
-    const int* label = labels.ptr<int>(y);
-    const float* d = distance.ptr<float>(y);
-    for (int x = 0; x < labels.cols; ++x)
-      if (label[x] > 0) found[label[x] - 1].inscribed = std::max(found[label[x] - 1].inscribed, double(d[x]));
-  }
   for (int k = 1; k < count; ++k) found[k - 1].area = stats.at<int>(k, cv::CC_STAT_AREA);
+  if (!drop_largest) {
+    cv::Mat distance;
+    cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    for (int y = 0; y < labels.rows; ++y) {
+      const int* label = labels.ptr<int>(y);
+      const float* d = distance.ptr<float>(y);
+      for (int x = 0; x < labels.cols; ++x)
+        if (label[x] > 0) found[label[x] - 1].inscribed = std::max(found[label[x] - 1].inscribed, double(d[x]));
+    }
+    return found;
+  }
+  if (found.empty()) return found;
+  const auto largest = std::max_element(found.begin(), found.end(), [](const Region& a, const Region& b) {
+    return a.area < b.area;
+  });
+  const int skipped = static_cast<int>(largest - found.begin()) + 1;
+  // Each other region's inscribed radius on its box grown by one pixel: the nearest pixel of the other phase to
+  // any of its pixels is next to the region (the segment to it runs inside the region), so inside that box.
+  const cv::Rect image(0, 0, inside.cols, inside.rows);
+  for (int k = 1; k < count; ++k) {
+    if (k == skipped) continue;
+    const cv::Rect box = cv::Rect(stats.at<int>(k, cv::CC_STAT_LEFT) - 1, stats.at<int>(k, cv::CC_STAT_TOP) - 1,
+                                  stats.at<int>(k, cv::CC_STAT_WIDTH) + 2, stats.at<int>(k, cv::CC_STAT_HEIGHT) + 2) &
+                         image;
+    cv::Mat distance;
+    cv::distanceTransform(inside(box), distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const cv::Mat local = labels(box);
+    double inscribed = 0.0;
+    for (int y = 0; y < local.rows; ++y)
+      for (int x = 0; x < local.cols; ++x)
+        if (local.at<int>(y, x) == k) inscribed = std::max(inscribed, double(distance.at<float>(y, x)));
+    found[k - 1].inscribed = inscribed;
+  }
+  found.erase(largest);
   return found;
 }
 
@@ -113,11 +141,9 @@ NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings&
   const double floor = settings.digitization_px;
   scale.boundary_px = fit > floor ? std::sqrt(fit * fit - floor * floor) : 0.0;
   // Components and holes alike (TV-L1 treats them alike), less the background that holds the objects.
-  std::vector<Region> all = regions(inside), holes = regions(~inside);
-  if (!holes.empty()) {
-    std::sort(holes.begin(), holes.end(), [](const Region& a, const Region& b) { return a.area < b.area; });
-    holes.pop_back();  // the largest background region: what surrounds the objects, not a hole
-  }
+  // The largest background region is what surrounds the objects, not a hole.
+  std::vector<Region> all = regions(inside, false), holes = regions(~inside, true);
+  std::sort(holes.begin(), holes.end(), [](const Region& a, const Region& b) { return a.area < b.area; });
   all.insert(all.end(), holes.begin(), holes.end());
   scale.speck_px = largest_speck(all, settings);
   const double wanted = std::max(settings.boundary_factor * scale.boundary_px, settings.speck_factor * scale.speck_px);
