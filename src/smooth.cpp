@@ -141,7 +141,7 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
     for (const Ring& ring : rings) outline.push_back(Contour{ring, false, -1});
     const cv::Mat raster = rasterize(outline, cv::Size(width, height));
     lambda = model_lambda(lambda, options, raster, estimate);
-    data = model_data(raster, 0.0, lambda, 1.0 / std::max(width, height), options);
+    data = curve_model_data(raster, lambda, 1.0 / std::max(width, height), options);
   }
   Result result = smooth_normalized(curves, width, height, lambda, options, data);
   record_estimate(estimate, result.report);

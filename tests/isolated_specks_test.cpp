@@ -121,3 +121,14 @@ TEST_CASE("smooth() reports the specks it cleared; the paper's model and corner 
   corners.corners = true;
   CHECK(smooth(mask, corners).report.specks_cleared == 0);
 }
+
+TEST_CASE("smooth_contours() clears nothing and reports nothing cleared: its data are the curves", "[specks][stats]") {
+  // The curves' raster is read for thin parts only; it was run through the speck rule too, and the report said
+  // 1 speck cleared where the curves had been solved as given.
+  const std::vector<Ring> rings{{{30, 30}, {90, 30}, {90, 90}, {30, 90}}, {{150, 56}, {155, 56}, {155, 61}, {150, 61}}};
+  Options options;
+  options.radius_px = kRadius;
+  const Result result = smooth_contours(rings, 200, 120, options);
+  CHECK(result.report.specks_cleared == 0);
+  CHECK(pixels_in(result.mask, cv::Rect(140, 40, 30, 40)) == 0);  // the solve removes the small square itself
+}

@@ -25,6 +25,10 @@ struct ModelData {
 /// \param lambda, pixel: normalized, as the solver takes them (pixel = 1 / the image's longer side).
 ModelData model_data(const cv::Mat& binary, double data_sigma, double lambda, double pixel, const Options& options);
 
+/// For smooth_contours(), whose data are the curves themselves: the thin parts' floor read from the curves'
+/// raster, and no data mask (nothing is blurred or cleared).
+ModelData curve_model_data(const cv::Mat& raster, double lambda, double pixel, const Options& options);
+
 /// Whether model_data clears isolated specks: Model::Polished without corner keeping (the corner field raises
 /// lambda where front/isolated_specks.hpp does not look).
 inline bool clears_isolated_specks(const Options& options) {
