@@ -21,8 +21,8 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
   // What a minimizer could hold here lies within R of K: if that can be more than half the image, the
   // isoperimetric bounds below do not hold (the whole image has no perimeter at all).
   const int reach = static_cast<int>(std::ceil(radius_px)) + 1;
-  const cv::Rect near =
-      cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach) & image;
+  const cv::Rect grown(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach);
+  const cv::Rect near = grown & image;
   if (2.0 * near.area() > static_cast<double>(image.area())) return false;
   // The critical radius: 2 / the largest lambda (pixel units) near K.
   double lambda_px = 2.0 / radius_px;
@@ -35,7 +35,7 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
   // Near a side perimeter along it is free. In a rectangle a set of at most half its area has perimeter at least
   // min(sqrt(pi A), the shorter side) (a quarter disk at a corner, or a strip across the image), so a kept part
   // pays off only if lambda |C ∩ K| exceeds that: never when |K| < min(pi c^2 / 4, c h / 2), c = 2 / lambda.
-  const bool near_border = near != cv::Rect(box.x - reach, box.y - reach, box.width + 2 * reach, box.height + 2 * reach);
+  const bool near_border = near != grown;
   const double shorter_side = std::min(labels.cols, labels.rows);
   const double bound = near_border ? std::min(0.25 * M_PI * critical * critical, 0.5 * critical * shorter_side)
                                    : M_PI * critical * critical;
