@@ -42,13 +42,30 @@ struct Region {
 };
 
 // The 8-connected regions of `inside` with their inscribed radius and area; with `drop_largest`, the largest
-// region (the background around the objects) is left out, and its distance transform is not made.
+// region (the background around the objects) is left out, and its inscribed radius is not measured.
 std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(inside, labels, stats, centroids, 8, CV_32S);
   std::vector<Region> found(static_cast<std::size_t>(std::max(count - 1, 0)));
   for (int k = 1; k < count; ++k) found[k - 1].area = stats.at<int>(k, cv::CC_STAT_AREA);
-  if (!drop_largest) {
+  if (found.empty()) return found;
+  const auto by_area = [](const Region& a, const Region& b) { return a.area < b.area; };
+  const int skipped =
+      drop_largest ? static_cast<int>(std::max_element(found.begin(), found.end(), by_area) - found.begin()) + 1 : 0;
+  // Each region's inscribed radius on its box grown by one pixel: the nearest pixel of the other phase to any of
+  // its pixels is next to the region (the segment to it runs inside the region), so inside that box. When the
+  // boxes add up to more than the image (nested rings), one distance transform of the whole image instead.
+  const cv::Rect image(0, 0, inside.cols, inside.rows);
+  std::vector<cv::Rect> boxes(static_cast<std::size_t>(count));
+  long covered = 0;
+  for (int k = 1; k < count; ++k) {
+    if (k == skipped) continue;
+    boxes[k] = cv::Rect(stats.at<int>(k, cv::CC_STAT_LEFT) - 1, stats.at<int>(k, cv::CC_STAT_TOP) - 1,
+                        stats.at<int>(k, cv::CC_STAT_WIDTH) + 2, stats.at<int>(k, cv::CC_STAT_HEIGHT) + 2) &
+               image;
+    covered += boxes[k].area();
+  }
+  if (covered > image.area()) {
     cv::Mat distance;
     cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     for (int y = 0; y < labels.rows; ++y) {
@@ -57,31 +74,20 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
       for (int x = 0; x < labels.cols; ++x)
         if (label[x] > 0) found[label[x] - 1].inscribed = std::max(found[label[x] - 1].inscribed, double(d[x]));
     }
-    return found;
+  } else {
+    for (int k = 1; k < count; ++k) {
+      if (k == skipped) continue;
+      cv::Mat distance;
+      cv::distanceTransform(inside(boxes[k]), distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      const cv::Mat local = labels(boxes[k]);
+      double inscribed = 0.0;
+      for (int y = 0; y < local.rows; ++y)
+        for (int x = 0; x < local.cols; ++x)
+          if (local.at<int>(y, x) == k) inscribed = std::max(inscribed, double(distance.at<float>(y, x)));
+      found[k - 1].inscribed = inscribed;
+    }
   }
-  if (found.empty()) return found;
-  const auto largest = std::max_element(found.begin(), found.end(), [](const Region& a, const Region& b) {
-    return a.area < b.area;
-  });
-  const int skipped = static_cast<int>(largest - found.begin()) + 1;
-  // Each other region's inscribed radius on its box grown by one pixel: the nearest pixel of the other phase to
-  // any of its pixels is next to the region (the segment to it runs inside the region), so inside that box.
-  const cv::Rect image(0, 0, inside.cols, inside.rows);
-  for (int k = 1; k < count; ++k) {
-    if (k == skipped) continue;
-    const cv::Rect box = cv::Rect(stats.at<int>(k, cv::CC_STAT_LEFT) - 1, stats.at<int>(k, cv::CC_STAT_TOP) - 1,
-                                  stats.at<int>(k, cv::CC_STAT_WIDTH) + 2, stats.at<int>(k, cv::CC_STAT_HEIGHT) + 2) &
-                         image;
-    cv::Mat distance;
-    cv::distanceTransform(inside(box), distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    const cv::Mat local = labels(box);
-    double inscribed = 0.0;
-    for (int y = 0; y < local.rows; ++y)
-      for (int x = 0; x < local.cols; ++x)
-        if (local.at<int>(y, x) == k) inscribed = std::max(inscribed, double(distance.at<float>(y, x)));
-    found[k - 1].inscribed = inscribed;
-  }
-  found.erase(largest);
+  if (skipped > 0) found.erase(found.begin() + (skipped - 1));
   return found;
 }
 
