@@ -56,6 +56,7 @@ add_library(curvesmooth
   src/render/raster_only_holes.cpp
   src/render/rasterize_mesh.cpp
   src/geometry/point_grid.cpp
+  src/geometry/query_order.cpp
   src/geometry/segment_distance.cpp
   src/geometry/rings.cpp
   src/geometry/subcritical_rings.cpp

@@ -5,6 +5,7 @@ include(Catch)
 add_executable(curvesmooth_tests
   flat_mesh_test.cpp
   signed_distance_test.cpp
+  query_order_test.cpp
   segment_distance_test.cpp
   mask_boundary_test.cpp
   adaptive_test.cpp

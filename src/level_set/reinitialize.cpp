@@ -1,3 +1,4 @@
+#include "geometry/query_order.hpp"
 #include "level_set/flow.hpp"
 #include "level_set/signed_distance.hpp"
 #include "level_set/zero_contour.hpp"
@@ -15,13 +16,16 @@ std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<do
   const ZeroSegments segments = zero_segments(mesh, phi);
   const SegmentDistance distance(segments.a, segments.b);  // +infinity everywhere when empty
   std::vector<double> d(phi.size());
+  const std::vector<int> order = query_order(mesh.point);  // the distances do not depend on it, only the time
   const long n = static_cast<long>(phi.size());
 #pragma omp parallel
   {
-    int nearest = -1;  // vertices are in (x, y) order: the last answer bounds the next search
+    int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
 #pragma omp for schedule(static)
-    for (long i = 0; i < n; ++i)
+    for (long k = 0; k < n; ++k) {
+      const int i = order[k];
       d[i] = distance.within(mesh.point[i], cap ? (*cap)[i] : std::numeric_limits<double>::infinity(), nearest);
+    }
   }
   return d;
 }

@@ -1,5 +1,7 @@
 #include "level_set/signed_distance.hpp"
 
+#include "geometry/query_order.hpp"
+
 #include <curvesmooth/errors.hpp>
 
 #include <algorithm>
@@ -33,12 +35,13 @@ double SignedDistance::operator()(Vec2 p, int& nearest) const {
 
 std::vector<double> SignedDistance::evaluate(const std::vector<Vec2>& points) const {
   std::vector<double> value(points.size());
+  const std::vector<int> order = query_order(points);  // the value does not depend on it, only the time
   const long n = static_cast<long>(points.size());
 #pragma omp parallel
   {
-    int nearest = -1;  // each thread walks a contiguous range: the last answer bounds the next search
+    int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
 #pragma omp for schedule(static)
-    for (long i = 0; i < n; ++i) value[i] = (*this)(points[i], nearest);
+    for (long k = 0; k < n; ++k) value[order[k]] = (*this)(points[order[k]], nearest);
   }
   return value;
 }

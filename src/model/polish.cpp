@@ -1,6 +1,7 @@
 #include "model/polish.hpp"
 
 #include "geometry/point_grid.hpp"
+#include "geometry/query_order.hpp"
 #include "level_set/flow.hpp"
 #include "level_set/signed_distance.hpp"
 
@@ -27,12 +28,14 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
   const EvenOddRule crossings(rings);
   const std::vector<double> before = distance_to_zero_set(mesh, phi);
   const double nudge = 2.0 * side_tolerance;
+  const std::vector<int> order = query_order(mesh.point);  // the values do not depend on it, only the time
   const int n = mesh.vertex_count();
 #pragma omp parallel
   {
-    int nearest = -1;  // vertices are in (x, y) order: the last answer bounds the next search
+    int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      const int i = order[k];
       const Vec2 p = mesh.point[i];
       const double d = to_curve(p, nearest), old = signed_distance_at(phi[i], before[i]);
       // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say

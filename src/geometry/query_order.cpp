@@ -1,0 +1,42 @@
+#include "geometry/query_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace curvesmooth {
+
+std::vector<int> query_order(const std::vector<Vec2>& points) {
+  const int n = static_cast<int>(points.size());
+  std::vector<int> order(n);
+  if (n == 0) return order;
+  double min_x = points[0].x, max_x = min_x, min_y = points[0].y, max_y = min_y;
+  for (const Vec2& p : points) {
+    if (!(std::isfinite(p.x) && std::isfinite(p.y))) continue;
+    min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
+    min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
+  }
+  // About 64 points a cell on average, at most 4096 cells a side (the counts stay small beside the points).
+  constexpr double kPointsPerCell = 64.0;
+  constexpr int kMaxCellsPerSide = 4096;
+  const double extent = std::max(max_x - min_x, max_y - min_y);
+  const double cell = extent > 0.0 ? std::max(std::sqrt((max_x - min_x) * (max_y - min_y) * kPointsPerCell / n),
+                                              extent / kMaxCellsPerSide)
+                                   : 1.0;
+  auto clamp_cell = [](double v, int cells) { return std::clamp(static_cast<int>(v), 0, cells - 1); };
+  const int columns = clamp_cell((max_x - min_x) / cell, kMaxCellsPerSide) + 1;
+  const int rows = clamp_cell((max_y - min_y) / cell, kMaxCellsPerSide) + 1;
+  std::vector<int> bucket(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = points[i];
+    const int row = std::isfinite(p.y) ? clamp_cell((p.y - min_y) / cell, rows) : 0;
+    const int column = std::isfinite(p.x) ? clamp_cell((p.x - min_x) / cell, columns) : 0;
+    bucket[i] = row * columns + (row % 2 == 0 ? column : columns - 1 - column);  // every other row reversed
+  }
+  std::vector<int> start(static_cast<std::size_t>(rows) * columns + 1, 0);
+  for (int b : bucket) ++start[b + 1];
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  for (int i = 0; i < n; ++i) order[start[bucket[i]]++] = i;
+  return order;
+}
+
+}  // namespace curvesmooth
