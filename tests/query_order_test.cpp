@@ -40,8 +40,10 @@ TEST_CASE("query order is stable and takes empty, single and non-finite inputs",
   const std::vector<Vec2> same(5, Vec2{1.0, 1.0});
   CHECK(query_order(same) == std::vector<int>{0, 1, 2, 3, 4});  // one cell: the input's order
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<int> order = query_order({{0.0, 0.0}, {nan, 1.0}, {1.0, 1.0}});
+  const std::vector<int> order = query_order({{0.0, 0.0}, {nan, 1.0}, {1.0, 1.0}, {-1e308, 1e308}, {1e308, -1e308}});
   std::vector<int> sorted = order;
   std::sort(sorted.begin(), sorted.end());
-  CHECK(sorted == std::vector<int>{0, 1, 2});
+  CHECK(sorted == std::vector<int>{0, 1, 2, 3, 4});  // an infinite extent: one cell
+  CHECK(query_order({{nan, nan}, {0.2, 0.1}, {0.1, 0.2}}).size() == 3);  // a non-finite first point
+  CHECK(query_order({{nan, nan}, {nan, 0.0}}) == std::vector<int>{0, 1});  // no finite point: one cell
 }

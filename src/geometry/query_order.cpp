@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace curvesmooth {
 
@@ -9,7 +10,8 @@ std::vector<int> query_order(const std::vector<Vec2>& points) {
   const int n = static_cast<int>(points.size());
   std::vector<int> order(n);
   if (n == 0) return order;
-  double min_x = points[0].x, max_x = min_x, min_y = points[0].y, max_y = min_y;
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  double min_x = kInfinity, max_x = -kInfinity, min_y = kInfinity, max_y = -kInfinity;  // of the finite points
   for (const Vec2& p : points) {
     if (!(std::isfinite(p.x) && std::isfinite(p.y))) continue;
     min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
@@ -22,7 +24,8 @@ std::vector<int> query_order(const std::vector<Vec2>& points) {
   const double cell = extent > 0.0 ? std::max(std::sqrt((max_x - min_x) * (max_y - min_y) * kPointsPerCell / n),
                                               extent / kMaxCellsPerSide)
                                    : 1.0;
-  auto clamp_cell = [](double v, int cells) { return std::clamp(static_cast<int>(v), 0, cells - 1); };
+  // Clamped as a double before the cast (a NaN, from an infinite extent, goes to cell 0).
+  auto clamp_cell = [](double v, int cells) { return v >= 1.0 ? static_cast<int>(std::min(v, cells - 1.0)) : 0; };
   const int columns = clamp_cell((max_x - min_x) / cell, kMaxCellsPerSide) + 1;
   const int rows = clamp_cell((max_y - min_y) / cell, kMaxCellsPerSide) + 1;
   std::vector<int> bucket(n);
