@@ -188,11 +188,11 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
           const double f0 = phi_bar[v[0]], f1 = phi_bar[v[1]], f2 = phi_bar[v[2]];
           double qx = y[t].x + f0 * (s * g[0].x) + f1 * (s * g[1].x) + f2 * (s * g[2].x);
           double qy = y[t].y + f0 * (s * g[0].y) + f1 * (s * g[1].y) + f2 * (s * g[2].y);
+          // The projection without a branch (a factor of exactly 1 inside the ball changes no bit): inside and
+          // outside mix along the band, where a branch is mispredicted.
           const double length2 = qx * qx + qy * qy;
-          if (length2 > 1.0) {
-            const double inverse = 1.0 / std::sqrt(length2);
-            qx *= inverse, qy *= inverse;
-          }
+          const double inverse = length2 > 1.0 ? 1.0 / std::sqrt(length2) : 1.0;
+          qx *= inverse, qy *= inverse;
           y[t] = {y[t].x + rho * (qx - y[t].x), y[t].y + rho * (qy - y[t].y)};  // q: the projected ascent
           if (check) {
             const Vec2* a = &weighted_gradient[3 * static_cast<std::size_t>(t)];
@@ -227,8 +227,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
                          std::abs(q) * (std::abs(psi0) + box) + w * box;
           }
           const double moved = old - tau[i] * q - psi0;
-          const double residual =
-              moved > shrink[i] ? moved - shrink[i] : (moved < -shrink[i] ? moved + shrink[i] : 0.0);
+          // The shrink toward psi0 as moved - clamp(moved, -shrink, shrink): the same bits as its three cases
+          // (moved - (-shrink) is moved + shrink, moved - moved is +0), without their branches.
+          const double residual = moved - std::clamp(moved, -shrink[i], shrink[i]);
           xi[i] = psi0 + std::clamp(residual, -box, box);
           phi[i] = old;
           phi_bar[i] = 2.0 * xi[i] - old;
