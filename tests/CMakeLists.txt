@@ -51,6 +51,7 @@ if(TARGET curvesmooth_cli)
   add_executable(curvesmooth_cli_tests cli_test.cpp)
   target_link_libraries(curvesmooth_cli_tests PRIVATE curvesmooth opencv_imgcodecs nlohmann_json::nlohmann_json
                                                       Catch2::Catch2WithMain)
+  target_include_directories(curvesmooth_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)  # huge_pages.hpp
   target_compile_options(curvesmooth_cli_tests PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_definitions(curvesmooth_cli_tests PRIVATE CURVESMOOTH_CLI="$<TARGET_FILE:curvesmooth_cli>"
                                                            CURVESMOOTH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

@@ -3,6 +3,7 @@
 // coarse h where the mesh does not matter, so the suite stays fast.
 #include <curvesmooth/curvesmooth.hpp>
 
+#include "huge_pages.hpp"
 #include "support/test_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -1114,4 +1115,30 @@ TEST_CASE("a radius read from the mask (--radius auto) is reported with its esti
   CHECK(bad.status == 2);
   CHECK(bad.err.find("--radius automatic") != std::string::npos);
   CHECK(!fs::exists(folder / "bad.png"));
+}
+
+TEST_CASE("the tunable that asks for huge pages is added once, after the user's own", "[cli][memory]") {
+  using curvesmooth::cli::tunables_with_huge_pages;
+  const std::string madvise = "always [madvise] never";
+  CHECK(tunables_with_huge_pages(nullptr, madvise) == std::optional<std::string>("glibc.malloc.hugetlb=1"));
+  CHECK(tunables_with_huge_pages("", madvise) == std::optional<std::string>("glibc.malloc.hugetlb=1"));
+  CHECK(tunables_with_huge_pages("glibc.malloc.check=3", madvise) ==
+        std::optional<std::string>("glibc.malloc.check=3:glibc.malloc.hugetlb=1"));
+  CHECK(!tunables_with_huge_pages("glibc.malloc.hugetlb=1", madvise));  // the second start
+  CHECK(!tunables_with_huge_pages("glibc.malloc.hugetlb=0", madvise));  // the user's choice
+  CHECK(!tunables_with_huge_pages(nullptr, "[always] madvise never"));  // every heap has them already
+  CHECK(!tunables_with_huge_pages(nullptr, "always madvise [never]"));
+  CHECK(!tunables_with_huge_pages(nullptr, ""));  // no such file
+}
+
+TEST_CASE("the restart with huge pages changes no output", "[cli][memory]") {
+  Folder folder("huge_pages");
+  const std::string input = quote(kSamples + "/noisy_shape.png");
+  REQUIRE(folder.run(input + " -o restarted.png --contours restarted.json --precision -1 -q").status == 0);
+  // With the tunable set by the caller there is no restart (and with 0, no huge pages).
+  const std::string command = "cd " + quote(folder.path().string()) + " && GLIBC_TUNABLES=glibc.malloc.hugetlb=0 " +
+                              quote(kCli) + " " + input + " -o direct.png --contours direct.json --precision -1 -q";
+  REQUIRE(std::system(command.c_str()) == 0);
+  CHECK(read_text(folder / "restarted.png") == read_text(folder / "direct.png"));
+  CHECK(read_text(folder / "restarted.json") == read_text(folder / "direct.json"));
 }

@@ -30,6 +30,7 @@
 #include "baselines/curve_distance.hpp"
 #include "baselines/grid_tv_l1.hpp"
 #include "baselines/mask_filters.hpp"
+#include "cli/huge_pages.hpp"
 #include "cli/keep_freed_memory.hpp"
 #include "front/mask_boundary.hpp"
 #include "io/json_enums.hpp"
@@ -429,6 +430,7 @@ std::string cell(double value, const char* format) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  curvesmooth::cli::restart_with_huge_pages(argv);  // as the command line does; the forked rows inherit it
   CLI::App app{"bench_speed: speed and peak memory of the default pipeline and three yardsticks"};
   std::vector<int> sizes{512, 1024, 2048, 4096};
   std::string only;

@@ -3,6 +3,7 @@
 // written to temporary files and renamed, so no half-written file is ever left behind.
 #include "coco_dataset.hpp"
 #include "command_line.hpp"
+#include "huge_pages.hpp"
 #include "keep_freed_memory.hpp"
 #include "messages.hpp"
 #include "run_job.hpp"
@@ -101,6 +102,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace curvesmooth::cli;
+  restart_with_huge_pages(argv);
   keep_freed_memory();
   try {
     return run(argc, argv);
