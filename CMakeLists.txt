@@ -48,6 +48,7 @@ add_library(curvesmooth
   src/model/auto_radius.cpp
   src/front/data_mask.cpp
   src/front/foreground.cpp
+  src/front/pixel_components.cpp
   src/front/thin_parts.cpp
   src/front/isolated_specks.cpp
   src/front/noise_scale.cpp

@@ -37,6 +37,7 @@ add_executable(curvesmooth_tests
   mask_types_test.cpp
   thin_parts_test.cpp
   isolated_specks_test.cpp
+  pixel_components_test.cpp
   noise_scale_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain)

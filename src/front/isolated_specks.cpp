@@ -1,5 +1,7 @@
 #include "front/isolated_specks.hpp"
 
+#include "front/pixel_components.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -58,15 +60,14 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
 // that touch the image's border are never cleared (the background around the objects). Returns how many.
 int clear_components(const cv::Mat& inside, cv::Mat& mask, std::uint8_t fill, bool skip_border, double radius_px,
                      const cv::Mat& lambda_floor_px) {
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(inside, labels, stats, centroids, 8, CV_32S);
+  const PixelComponents parts = pixel_components(inside, 8);
+  const cv::Mat& labels = parts.labels;
   int cleared = 0;
-  for (int label = 1; label < count; ++label) {
-    const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                       stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+  for (int label = 1; label < parts.count(); ++label) {
+    const cv::Rect& box = parts.components[label].box;
     if (skip_border && (box.x == 0 || box.y == 0 || box.x + box.width == mask.cols || box.y + box.height == mask.rows))
       continue;
-    if (!is_isolated_speck(labels, label, box, stats.at<int>(label, cv::CC_STAT_AREA), radius_px, lambda_floor_px))
+    if (!is_isolated_speck(labels, label, box, parts.components[label].area, radius_px, lambda_floor_px))
       continue;
     mask(box).setTo(fill, labels(box) == label);
     ++cleared;

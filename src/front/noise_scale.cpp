@@ -1,5 +1,7 @@
 #include "front/noise_scale.hpp"
 
+#include "front/pixel_components.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -44,10 +46,11 @@ struct Region {
 // The 8-connected regions of `inside` with their inscribed radius and area; with `drop_largest`, the largest
 // region (the background around the objects) is left out, and its inscribed radius is not measured.
 std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(inside, labels, stats, centroids, 8, CV_32S);
+  const PixelComponents parts = pixel_components(inside, 8);
+  const cv::Mat& labels = parts.labels;
+  const int count = parts.count();
   std::vector<Region> found(static_cast<std::size_t>(std::max(count - 1, 0)));
-  for (int k = 1; k < count; ++k) found[k - 1].area = stats.at<int>(k, cv::CC_STAT_AREA);
+  for (int k = 1; k < count; ++k) found[k - 1].area = parts.components[k].area;
   if (found.empty()) return found;
   const auto by_area = [](const Region& a, const Region& b) { return a.area < b.area; };
   const int skipped =
@@ -60,9 +63,8 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
   long covered = 0;
   for (int k = 1; k < count; ++k) {
     if (k == skipped) continue;
-    boxes[k] = cv::Rect(stats.at<int>(k, cv::CC_STAT_LEFT) - 1, stats.at<int>(k, cv::CC_STAT_TOP) - 1,
-                        stats.at<int>(k, cv::CC_STAT_WIDTH) + 2, stats.at<int>(k, cv::CC_STAT_HEIGHT) + 2) &
-               image;
+    const cv::Rect& box = parts.components[k].box;
+    boxes[k] = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & image;
     covered += boxes[k].area();
   }
   if (covered > image.area()) {

@@ -1,5 +1,7 @@
 #include "front/thin_parts.hpp"
 
+#include "front/pixel_components.hpp"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -108,24 +110,22 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   // The body: what the opening kept, less its small pieces. A band cut by noise into beads a little wider than
   // R leaves those beads in the opening, and the band is the beads and what joins them; a speck that wide is
   // a small piece too, and with no narrow pixels it is not a candidate.
-  cv::Mat opened_labels, opened_stats, opened_centroids;
-  const int opened_count =
-      cv::connectedComponentsWithStats(opened, opened_labels, opened_stats, opened_centroids, 8, CV_32S);
+  const PixelComponents opened_parts = pixel_components(opened, 8);
   const double body_area = settings.body_radii * settings.body_radii * M_PI * radius_px * radius_px;
-  std::vector<unsigned char> is_body(static_cast<std::size_t>(opened_count), 0);  // one pass over the image
-  for (int label = 1; label < opened_count; ++label)
-    is_body[label] = opened_stats.at<int>(label, cv::CC_STAT_AREA) >= body_area ? 255 : 0;
+  std::vector<unsigned char> is_body(static_cast<std::size_t>(opened_parts.count()), 0);  // one pass over the image
+  for (int label = 1; label < opened_parts.count(); ++label)
+    is_body[label] = opened_parts.components[label].area >= body_area ? 255 : 0;
   cv::Mat body(inside.size(), CV_8UC1);
   for (int y = 0; y < body.rows; ++y) {
-    const int* label = opened_labels.ptr<int>(y);
+    const int* label = opened_parts.labels.ptr<int>(y);
     unsigned char* out = body.ptr<unsigned char>(y);
     for (int x = 0; x < body.cols; ++x) out[x] = is_body[label[x]];
   }
   cv::Mat candidates, touching_body;
   cv::subtract(inside, body, candidates);
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(candidates, labels, stats, centroids, 8, CV_32S);
+  const PixelComponents pieces = pixel_components(candidates, 8);
+  const cv::Mat& labels = pieces.labels;
   // Each pixel's width: 2 max(distance to the other side) - 1 within a disk of radius R / 2 among the candidates
   // (no band narrower than R is wider than that disk), so a twig that tapers gets the floor of its own width
   // where it is thin, not of its widest point. Made per piece on its own box (width_map_in).
@@ -134,10 +134,8 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   const int reach = diameter / 2 + static_cast<int>(std::ceil(settings.body_radii * radius_px)) + 2;
   const double min_length = settings.min_length_radii * radius_px;
   int thin = 0;
-  for (int label = 1; label < count; ++label) {
-    Piece piece{{stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                 stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT)},
-                label, stats.at<int>(label, cv::CC_STAT_AREA)};
+  for (int label = 1; label < pieces.count(); ++label) {
+    const Piece piece{pieces.components[label].box, label, pieces.components[label].area};
     // A path through the piece is at most area * sqrt(2) long: the cheap test first.
     if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
     const cv::Mat part = labels(piece.box) == label;

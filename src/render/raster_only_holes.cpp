@@ -1,5 +1,6 @@
 #include "render/raster_only_holes.hpp"
 
+#include "front/pixel_components.hpp"
 #include "geometry/polyline.hpp"
 #include "geometry/rings.hpp"
 
@@ -24,13 +25,14 @@ struct Box {
 
 int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
                            const std::function<double(double x, double y)>& critical_radius_px) {
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask == 0, labels, stats, centroids, 4, CV_32S);
+  const PixelComponents parts = pixel_components(mask == 0, 4);
+  const cv::Mat& labels = parts.labels;
+  const int count = parts.count();
   std::vector<int> first(count, -1);  // first pixel (row-major index) of each enclosed region below its disk
   int candidates = 0;
   for (int label = 1; label < count; ++label) {
-    const int x = stats.at<int>(label, cv::CC_STAT_LEFT), y = stats.at<int>(label, cv::CC_STAT_TOP);
-    const int w = stats.at<int>(label, cv::CC_STAT_WIDTH), h = stats.at<int>(label, cv::CC_STAT_HEIGHT);
+    const cv::Rect& box = parts.components[label].box;
+    const int x = box.x, y = box.y, w = box.width, h = box.height;
     if (x == 0 || y == 0 || x + w == mask.cols || y + h == mask.rows) continue;  // open to the border
     first[label] = -2;
     ++candidates;
@@ -57,7 +59,7 @@ int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
     if (first[label] < 0) continue;
     const Vec2 centre{first[label] % labels.cols + 0.5, first[label] / labels.cols + 0.5};
     const double radius = critical_radius_px(centre.x, centre.y);
-    if (stats.at<int>(label, cv::CC_STAT_AREA) >= kPi * radius * radius) continue;
+    if (parts.components[label].area >= kPi * radius * radius) continue;
     bool in_a_ring = false;
     for (std::size_t k = 0; k < rings.size() && !in_a_ring; ++k)
       in_a_ring = boxes[k].holds(centre) && point_in_ring(centre, rings[k]);
