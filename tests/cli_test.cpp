@@ -703,6 +703,13 @@ TEST_CASE("a label image without --labels, and clamped values, each print one wa
   CHECK(run.lines()[0] == "curvesmooth: warning: labels.png: looks like a label image: 4 distinct values; use --labels");
   CHECK(folder.run("labels.png -o out.png --threshold 0" + kFast).err.empty());  // asked for: no warning
   CHECK(folder.run("labels.png --labels -o out.png -q").err.empty());
+  // The same ids in 8 bits (counted by a histogram, not a sort): the same count.
+  cv::Mat small_ids;
+  labels.convertTo(small_ids, CV_8U);  // 0, 3, 9 and 400 saturated to 255
+  REQUIRE(cv::imwrite(folder / "ids8.png", small_ids));
+  const Run eight_bit = folder.run("ids8.png -o out8.png" + kFast);
+  REQUIRE(eight_bit.lines().size() == 1);
+  CHECK(eight_bit.lines()[0] == "curvesmooth: warning: ids8.png: looks like a label image: 4 distinct values; use --labels");
 
   // A grey image with noise is not flat: no warning.
   cv::Mat grey(48, 64, CV_8UC1);

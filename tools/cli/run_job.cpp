@@ -11,10 +11,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <new>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 namespace curvesmooth::cli {
 
@@ -60,22 +62,43 @@ bool is_two_valued(const cv::Mat& image) {
 
 // The number of distinct values of a single-channel integer image that looks like a label image
 // (more than two values, and flat: at least 90 % of horizontal neighbours equal, which a grey photo
-// is not), else 0. Thresholding such an image between ids makes labels vanish (issue 17).
-int label_like_values(const cv::Mat& image) {
-  if (image.channels() != 1 || image.cols < 2 || (image.depth() != CV_8U && image.depth() != CV_16U && image.depth() != CV_32S))
-    return 0;
-  cv::Mat ids;
-  image.convertTo(ids, CV_32S);
+// is not), else 0. Thresholding such an image between ids makes labels vanish (issue 17). Read in
+// the image's own type: 8- and 16-bit values counted in a histogram, 32-bit ones sorted (a sort of
+// a 4 Mpx mask took 0.03 s of every job).
+template <typename Value>
+int label_like_values_of(const cv::Mat& image) {
   std::size_t equal = 0;
-  for (int r = 0; r < ids.rows; ++r) {
-    const int* row = ids.ptr<int>(r);
-    for (int c = 1; c < ids.cols; ++c) equal += row[c] == row[c - 1];
+  for (int r = 0; r < image.rows; ++r) {
+    const Value* row = image.ptr<Value>(r);
+    for (int c = 1; c < image.cols; ++c) equal += row[c] == row[c - 1];
   }
-  if (equal < 0.9 * ids.rows * (ids.cols - 1)) return 0;
-  std::vector<int> values(ids.begin<int>(), ids.end<int>());
-  std::sort(values.begin(), values.end());
-  const int distinct = static_cast<int>(std::unique(values.begin(), values.end()) - values.begin());
+  if (equal < 0.9 * image.rows * (image.cols - 1)) return 0;
+  int distinct = 0;
+  if constexpr (sizeof(Value) <= 2) {
+    std::vector<char> seen(std::size_t{1} << (8 * sizeof(Value)), 0);
+    for (int r = 0; r < image.rows; ++r) {
+      const Value* row = image.ptr<Value>(r);
+      for (int c = 0; c < image.cols; ++c) seen[row[c]] = 1;
+    }
+    for (const char s : seen) distinct += s;
+  } else {
+    std::vector<Value> values;
+    values.reserve(image.total());
+    for (int r = 0; r < image.rows; ++r) values.insert(values.end(), image.ptr<Value>(r), image.ptr<Value>(r) + image.cols);
+    std::sort(values.begin(), values.end());
+    distinct = static_cast<int>(std::unique(values.begin(), values.end()) - values.begin());
+  }
   return distinct > 2 ? distinct : 0;
+}
+
+int label_like_values(const cv::Mat& image) {
+  if (image.channels() != 1 || image.cols < 2) return 0;
+  switch (image.depth()) {
+    case CV_8U: return label_like_values_of<std::uint8_t>(image);
+    case CV_16U: return label_like_values_of<std::uint16_t>(image);
+    case CV_32S: return label_like_values_of<std::int32_t>(image);
+    default: return 0;
+  }
 }
 
 // One warning line for each option the library applied at another value than asked (issue 17:
