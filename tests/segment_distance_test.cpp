@@ -75,3 +75,37 @@ TEST_CASE("a point on a segment is at distance zero and exact on axis-aligned pi
   CHECK(cracks({0.25, 0.125}) == 0.125);
   CHECK(cracks({1.5, 0.5}) == 0.5);
 }
+
+TEST_CASE("queries along a curve, each started from the last answer, read the grid and give the exact minimum", "[distance]") {
+  // A closed wiggly curve of 2 000 short segments, a few long oblique ones across it, and points walked along
+  // and across it in order (as the mesh's vertices are asked), so that most searches start within a cell or two.
+  std::vector<Vec2> a, b;
+  const int pieces = 2000;
+  auto curve = [](double t) {
+    const double r = 0.3 + 0.02 * std::sin(37.0 * t);
+    return Vec2{0.5 + r * std::cos(t), 0.5 + r * std::sin(t)};
+  };
+  for (int k = 0; k < pieces; ++k) {
+    a.push_back(curve(2.0 * M_PI * k / pieces));
+    b.push_back(curve(2.0 * M_PI * (k + 1) / pieces));
+  }
+  a.push_back({0.0, 0.05}), b.push_back({1.0, 0.93});  // long and oblique: listed in the cells it crosses only
+  a.push_back({0.9, 0.0}), b.push_back({0.1, 1.0});
+  a.push_back({0.2, 0.2}), b.push_back({0.2, 0.8});     // vertical
+  const SegmentDistance tree(a, b);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> across(-0.03, 0.03);
+  int nearest = -1;
+  for (int q = 0; q < 20000; ++q) {
+    const double t = 2.0 * M_PI * q / 20000.0;
+    const Vec2 on = curve(t);
+    // Every fourth point exactly on a segment's end or on the long segment: distance 0 must come out as 0.
+    const Vec2 p = q % 4 == 0 ? a[q % pieces] : q % 4 == 1 ? Vec2{0.5, 0.05 + 0.88 * 0.5} : on + Vec2{across(random), across(random)};
+    double brute = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < a.size(); ++k) brute = std::min(brute, squared_distance_to_segment(p, a[k], b[k]));
+    brute = std::sqrt(brute);
+    REQUIRE(tree(p, nearest) == brute);
+    int capped = nearest;
+    REQUIRE(tree.within(p, 0.5 * brute + 1e-6, capped) == std::min(brute, 0.5 * brute + 1e-6));
+  }
+}

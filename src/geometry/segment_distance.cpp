@@ -40,6 +40,76 @@ SegmentDistance::SegmentDistance(const std::vector<Vec2>& a, const std::vector<V
   std::vector<Vec2> centre(a_.size());
   for (std::size_t k = 0; k < a_.size(); ++k) centre[k] = 0.5 * (a_[k] + b_[k]);
   build(centre);
+  margin_ = 1e-9 * std::max(nodes_[0].max_x - nodes_[0].min_x, nodes_[0].max_y - nodes_[0].min_y);
+  build_grid();
+}
+
+// Cells of at least twice the mean segment length, and no more cells than four per segment: an occupied cell
+// then lists a few segments, and the grid's memory follows the segments, not the extent. Each segment is listed in
+// the cells its piece within each column of cells meets (the y-range of that piece, widened by a margin far above
+// its rounding), so a long oblique segment costs the cells it crosses, not its bounding box.
+void SegmentDistance::build_grid() {
+  const Node& root = nodes_[0];
+  const double width = root.max_x - root.min_x, height = root.max_y - root.min_y;
+  const double segments = static_cast<double>(a_.size());
+  double length = 0.0;
+  for (std::size_t k = 0; k < a_.size(); ++k) length += std::sqrt(dot(b_[k] - a_[k], b_[k] - a_[k]));
+  cell_ = std::max(2.0 * length / segments, std::sqrt(width * height / (16.0 * segments)));
+  if (!(cell_ > 0.0) || !std::isfinite(cell_)) return;  // all segments on one line and of no length: the tree only
+  // At most 4 n cells inside the extent, and n / 2 + 1 along a side (the extent is no longer than the segments
+  // together): with the cells cut at the sides, under 5 n + 1 in all.
+  if ((width / cell_ + 1.0) * (height / cell_ + 1.0) > 17.0 * segments + 1.0) return;  // (rounding): the tree only
+  cell_inverse_ = 1.0 / cell_;
+  grid_x0_ = root.min_x, grid_y0_ = root.min_y;
+  columns_ = static_cast<int>(width * cell_inverse_) + 1;
+  rows_ = static_cast<int>(height * cell_inverse_) + 1;
+  const double margin = margin_;
+  auto column_of = [&](double x) { return std::clamp(static_cast<int>((x - grid_x0_) * cell_inverse_), 0, columns_ - 1); };
+  auto row_of = [&](double y) { return std::clamp(static_cast<int>((y - grid_y0_) * cell_inverse_), 0, rows_ - 1); };
+  // Calls visit(cell) for every cell segment k is listed in.
+  auto for_cells_of = [&](std::size_t k, auto&& visit) {
+    const Vec2 a = a_[k], b = b_[k];
+    const int first_column = column_of(std::min(a.x, b.x) - margin), last_column = column_of(std::max(a.x, b.x) + margin);
+    for (int column = first_column; column <= last_column; ++column) {
+      double low = std::min(a.y, b.y), high = std::max(a.y, b.y);
+      if (first_column != last_column && a.x != b.x) {  // the segment's piece over this column's x-interval
+        const double x0 = std::max(std::min(a.x, b.x), grid_x0_ + column * cell_);
+        const double x1 = std::min(std::max(a.x, b.x), grid_x0_ + (column + 1) * cell_);
+        const double slope = (b.y - a.y) / (b.x - a.x);
+        const double y0 = a.y + slope * (x0 - a.x), y1 = a.y + slope * (x1 - a.x);
+        low = std::max(low, std::min(y0, y1)), high = std::min(high, std::max(y0, y1));
+      }
+      for (int row = row_of(low - margin), last_row = row_of(high + margin); row <= last_row; ++row)
+        visit(row * columns_ + column);
+    }
+  };
+  cell_first_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+  for (std::size_t k = 0; k < a_.size(); ++k) for_cells_of(k, [&](int cell) { ++cell_first_[cell + 1]; });
+  for (std::size_t c = 1; c < cell_first_.size(); ++c) cell_first_[c] += cell_first_[c - 1];
+  cell_segment_.resize(static_cast<std::size_t>(cell_first_.back()));
+  std::vector<int> filled(cell_first_.begin(), cell_first_.end() - 1);
+  for (std::size_t k = 0; k < a_.size(); ++k)
+    for_cells_of(k, [&](int cell) { cell_segment_[filled[cell]++] = static_cast<int>(k); });
+  grid_reach2_ = 9.0 * cell_ * cell_;  // at most 7 x 7 cells; farther searches descend the tree
+}
+
+double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
+  // The square around p of the search radius, widened far beyond the rounding of the formula and of the cells'
+  // bounds (both about 1e-16 of the coordinates), so that no segment within the radius is missed.
+  const double reach = std::sqrt(best) * (1.0 + 1e-9) + margin_;
+  const double left = (p.x - reach - grid_x0_) * cell_inverse_, right = (p.x + reach - grid_x0_) * cell_inverse_;
+  const double bottom = (p.y - reach - grid_y0_) * cell_inverse_, top = (p.y + reach - grid_y0_) * cell_inverse_;
+  if (right < 0.0 || top < 0.0 || left >= columns_ || bottom >= rows_) return best;  // no cell: no segment near
+  const int first_column = std::max(0, static_cast<int>(left)), last_column = std::min(columns_ - 1, static_cast<int>(right));
+  const int first_row = std::max(0, static_cast<int>(bottom)), last_row = std::min(rows_ - 1, static_cast<int>(top));
+  for (int row = first_row; row <= last_row; ++row)
+    for (int cell = row * columns_ + first_column, end = row * columns_ + last_column; cell <= end; ++cell)
+      for (int e = cell_first_[cell]; e < cell_first_[cell + 1]; ++e) {
+        const int k = cell_segment_[e];
+        const double d = squared_distance_to_segment(p, a_[k], b_[k]);
+        if (d < best) best = d, nearest = k;
+      }
+  return best;
 }
 
 // Top down: a node holds a leaf of at most kLeafSize segments, or two children split at the median centre along
@@ -97,21 +167,32 @@ double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {
   const int segments = static_cast<int>(a_.size());
   double best = cap * cap;  // squared
   if (nearest >= 0 && nearest < segments) best = std::min(best, squared_distance_to_segment(p, a_[nearest], b_[nearest]));
+  if (best <= grid_reach2_) {
+    best = grid_search(p, best, nearest);
+    return best < cap * cap ? std::sqrt(best) : cap;
+  }
   struct Entry {
     int node;
     double bound;  // squared distance to the node's box
   };
+  // Nodes are skipped only beyond a margin above `best`, far above the rounding of the box bounds and of the
+  // formula (about 1e-16 of the coordinates), so that the answer is the formula's minimum over every segment.
+  const auto limit_for = [this](double squared) {
+    const double reach = std::sqrt(squared) * (1.0 + 1e-9) + margin_;
+    return reach * reach;
+  };
+  double limit = limit_for(best);
   Entry stack[kMaxDepth];
   int top = 0;
   stack[top++] = {0, 0.0};
   while (top > 0) {
     const Entry entry = stack[--top];
-    if (entry.bound >= best) continue;
+    if (entry.bound > limit) continue;
     const Node& node = nodes_[entry.node];
     if (node.count > 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const double d = squared_distance_to_segment(p, a_[k], b_[k]);
-        if (d < best) best = d, nearest = k;
+        if (d < best) best = d, nearest = k, limit = limit_for(best);
       }
       continue;
     }
@@ -121,11 +202,11 @@ double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {
     const double to_left = squared_distance_to_box(p, left.min_x, left.min_y, left.max_x, left.max_y);
     const double to_right = squared_distance_to_box(p, right.min_x, right.min_y, right.max_x, right.max_y);
     if (to_left <= to_right) {
-      if (to_right < best) stack[top++] = {node.first + 1, to_right};
-      if (to_left < best) stack[top++] = {node.first, to_left};
+      if (to_right <= limit) stack[top++] = {node.first + 1, to_right};
+      if (to_left <= limit) stack[top++] = {node.first, to_left};
     } else {
-      if (to_left < best) stack[top++] = {node.first, to_left};
-      if (to_right < best) stack[top++] = {node.first + 1, to_right};
+      if (to_left <= limit) stack[top++] = {node.first, to_left};
+      if (to_right <= limit) stack[top++] = {node.first + 1, to_right};
     }
   }
   return best < cap * cap ? std::sqrt(best) : cap;

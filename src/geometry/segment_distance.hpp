@@ -6,9 +6,11 @@
 
 namespace curvesmooth {
 
-/// Exact unsigned distance from a point to the nearest of a set of segments, through a bounding-volume
-/// hierarchy on flat arrays (2D; CGAL's AABB tree is 3D only in Debian's 5.5 and took three times as long).
-/// The value does not depend on the tree: it is the minimum over all segments of one formula.
+/// Exact unsigned distance from a point to the nearest of a set of segments, through a uniform grid of cells for
+/// searches that start near their answer and a bounding-volume hierarchy for the others, both on flat arrays (2D;
+/// CGAL's AABB tree is 3D only in Debian's 5.5 and took three times as long). The value does not depend on the
+/// path: it is the minimum over all segments of one formula, since neither prunes within a margin of 1e-9 of the
+/// extent above the best value found (the bounds' rounding is about 1e-16 of it).
 class SegmentDistance {
  public:
   /// Segments a[k] -> b[k]; degenerate ones (a[k] == b[k]) are skipped.
@@ -35,9 +37,21 @@ class SegmentDistance {
     int count;  // a leaf's segment count; 0 for an inner node
   };
   void build(std::vector<Vec2>& centre);
+  void build_grid();
+  // The minimum of `best` (squared) and the squared distances to the segments listed in the cells within
+  // sqrt(best) of p: every segment nearer than that crosses one of them.
+  double grid_search(Vec2 p, double best, int& nearest) const;
 
   std::vector<Vec2> a_, b_;  // in the tree's order: each leaf's segments are consecutive
   std::vector<Node> nodes_;
+  double margin_ = 0.0;  // 1e-9 of the extent: searches reach this far beyond their radius (rounding)
+  // A uniform grid over the segments' bounds, each cell listing the segments that cross it (conservatively). A
+  // search whose radius is already small, from the previous answer or the cap, as it is for the ordered queries
+  // along a band, reads a few cells instead of descending the tree from its root.
+  double grid_x0_ = 0.0, grid_y0_ = 0.0, cell_ = 0.0, cell_inverse_ = 0.0;
+  double grid_reach2_ = -1.0;  // the squared search radius up to which the grid answers (-1: no grid)
+  int columns_ = 0, rows_ = 0;
+  std::vector<int> cell_first_, cell_segment_;  // cell c's segments: cell_segment_[cell_first_[c] .. [c + 1])
 };
 
 /// Squared distance from p to the segment a -> b (a != b).
