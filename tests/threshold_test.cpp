@@ -40,6 +40,12 @@ TEST_CASE("a two-valued image is a mask as it is, whatever its values and type",
   ThresholdOptions inverted;
   inverted.invert = true;
   CHECK(mismatches(threshold_image(red, inverted), shape) == 0);
+  // The integer masks' own path: inverted, and on a view into a larger image (rows not contiguous).
+  CHECK(mismatches(threshold_image(bits, inverted), ~shape) == 0);
+  CHECK(mismatches(threshold_image(sixteen, inverted), ~shape) == 0);
+  cv::Mat larger(40, 50, CV_16UC1, cv::Scalar(100));
+  sixteen.copyTo(larger(cv::Rect(7, 9, shape.cols, shape.rows)));
+  CHECK(mismatches(threshold_image(larger(cv::Rect(7, 9, shape.cols, shape.rows))), shape) == 0);
 }
 
 TEST_CASE("constant images are all background when zero and all foreground otherwise", "[front][threshold]") {

@@ -116,6 +116,19 @@ cv::Mat threshold_image(const cv::Mat& image, const ThresholdOptions& options) {
   if (image.channels() > 4)
     throw InvalidInput("image must have 1 to 4 channels, got " + std::to_string(image.channels()));
 
+  // A single-channel 8- or 16-bit image of at most two values (a mask, the common input) answered on its own
+  // integers, which float holds exactly: the general path's answer without its float copy of the image (16 MB at
+  // 2048 px, 4 % of such a job).
+  if (image.channels() == 1 && (image.depth() == CV_8U || image.depth() == CV_16U)) {
+    double lo = 0.0, hi = 0.0;
+    cv::minMaxLoc(image, &lo, &hi);
+    if (lo == hi || cv::countNonZero(image == lo) + cv::countNonZero(image == hi) == static_cast<int>(image.total())) {
+      cv::Mat mask = lo == hi ? cv::Mat(image.size(), CV_8UC1, cv::Scalar(lo != 0.0 ? 255 : 0)) : cv::Mat(image == hi);
+      if (options.invert) cv::bitwise_not(mask, mask);
+      return mask;
+    }
+  }
+
   cv::Mat value = intensity_of(image);
   // Non-finite pixels take no part in the threshold and end as background: one +inf made Otsu's
   // range infinite and emptied the mask (issue 18). For the blur they take the lowest finite value.
