@@ -50,14 +50,30 @@ struct Side {
   }
 };
 
+// The vertices whose flags are set, each listed once, when its flag goes up: a pass reads its list instead of
+// every vertex of the triangulation (23 passes over 4 million vertices on the 2048 px nucleus tile). A removed
+// vertex is never listed: contraction removes only vertices none of whose flags is up (see contract_short_edges).
+struct FlaggedVertices {
+  std::vector<VertexHandle> split, contraction;
+  std::vector<VertexHandle>& of(bool VertexInfo::*flag) {
+    return flag == &VertexInfo::unseen_by_split ? split : contraction;
+  }
+};
+
+void raise_flag(VertexHandle v, bool VertexInfo::*flag, FlaggedVertices& flagged) {
+  if (v->info().*flag) return;
+  v->info().*flag = true;
+  flagged.of(flag).push_back(v);
+}
+
 // The edges with an end flagged, each once, with the lexicographically smaller end first (CGAL's point order is
-// lexicographic in x, y); the flags are cleared. In CGAL's storage order: callers sort what they keep. Only edges
-// that changed need looking at again: a Delaunay insertion's new edges all meet the new vertex, a removal's all
-// join the removed vertex's neighbours.
-std::vector<std::pair<VertexHandle, VertexHandle>> take_flagged_edges(Delaunay& triangulation, bool VertexInfo::*flag) {
+// lexicographic in x, y); the flags are cleared. In no fixed order: callers sort what they keep. Only edges that
+// changed need looking at again: a Delaunay insertion's new edges all meet the new vertex, a removal's all join the
+// removed vertex's neighbours.
+std::vector<std::pair<VertexHandle, VertexHandle>> take_flagged_edges(Delaunay& triangulation, bool VertexInfo::*flag,
+                                                                      FlaggedVertices& listed) {
   std::vector<VertexHandle> flagged;
-  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-    if (v->info().*flag) flagged.push_back(v);
+  flagged.swap(listed.of(flag));
   std::vector<std::pair<VertexHandle, VertexHandle>> edges;
   if (flagged.size() == triangulation.number_of_vertices()) {  // all of them: CGAL's edge list is the quicker walk
     edges.reserve(3 * flagged.size());
@@ -83,28 +99,32 @@ std::vector<std::pair<VertexHandle, VertexHandle>> take_flagged_edges(Delaunay& 
   return edges;
 }
 
-void flag_new_edges(VertexHandle v) { v->info().unseen_by_split = v->info().unseen_by_contraction = true; }
+void flag_new_edges(VertexHandle v, FlaggedVertices& flagged) {
+  raise_flag(v, &VertexInfo::unseen_by_split, flagged);
+  raise_flag(v, &VertexInfo::unseen_by_contraction, flagged);
+}
 
 // A contraction's test looks at the candidate's neighbours (makes_long_edge): a vertex whose set of neighbours, or
 // a neighbour's size, changed has its edges looked at again by the next contraction pass.
-void flag_for_contraction_around(Delaunay& triangulation, VertexHandle v) {
+void flag_for_contraction_around(Delaunay& triangulation, VertexHandle v, FlaggedVertices& flagged) {
   auto neighbour = triangulation.incident_vertices(v), first = neighbour;
   do {
-    if (!triangulation.is_infinite(neighbour)) neighbour->info().unseen_by_contraction = true;
+    if (!triangulation.is_infinite(neighbour)) raise_flag(neighbour, &VertexInfo::unseen_by_contraction, flagged);
   } while (++neighbour != first);
 }
 
 // One pass of midpoint splits of every too-long edge not yet looked at; returns how many were split. New
 // vertices are marked kept when `keep` is set, and get their size and psi0 from `field` when it is given. The pass
 // stops once the triangulation has more than vertex_cap vertices.
-int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field, double vertex_cap) {
+int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field, double vertex_cap,
+                     FlaggedVertices& flagged) {
   struct Midpoint {
     CgalPoint point;
     double size;
     VertexHandle near;  // an end of the split edge: where point location starts
   };
   std::vector<Midpoint> midpoints;
-  for (const auto& [a, b] : take_flagged_edges(triangulation, &VertexInfo::unseen_by_split)) {
+  for (const auto& [a, b] : take_flagged_edges(triangulation, &VertexInfo::unseen_by_split, flagged)) {
     if (!is_long(a, b)) continue;
     const CgalPoint mid(0.5 * (a->point().x() + b->point().x()), 0.5 * (a->point().y() + b->point().y()));
     midpoints.push_back({mid, 0.5 * (a->info().size + b->info().size), a});
@@ -141,23 +161,26 @@ int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field,
     v->info().size = size;
     v->info().psi0 = psi0[k];
     v->info().kept = keep;
-    flag_new_edges(v);
-    flag_for_contraction_around(triangulation, v);  // every vertex that gained or lost an edge is a neighbour of v
+    flag_new_edges(v, flagged);
+    flag_for_contraction_around(triangulation, v, flagged);  // every vertex that gained or lost an edge is v's neighbour
     ++splits;
   }
   return splits;
 }
 
 // One pass of contractions: for each too-short edge (shortest first) remove one end, never a corner,
-// and leave the neighbourhood of a removed vertex alone until the next pass so removals don't pile up.
-int contract_short_edges(Delaunay& triangulation, const Side& side) {
+// and leave the neighbourhood of a removed vertex alone until the next pass so removals don't pile up. A removed
+// vertex has no flag up: the pass starts with every contraction flag taken, after a split pass that split nothing
+// took every split flag, and the flags it raises are on removed vertices' neighbours, which are never removed in
+// the same pass (`touched`).
+int contract_short_edges(Delaunay& triangulation, const Side& side, FlaggedVertices& flagged) {
   int index = 0;
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
     v->info().index = index++;
   // Which vertex goes must not depend on CGAL's storage order: edges are taken shortest first, ties broken by
   // their ends' coordinates.
   std::vector<std::pair<double, std::pair<VertexHandle, VertexHandle>>> short_edges;
-  for (const auto& edge : take_flagged_edges(triangulation, &VertexInfo::unseen_by_contraction)) {
+  for (const auto& edge : take_flagged_edges(triangulation, &VertexInfo::unseen_by_contraction, flagged)) {
     if (exceeds(edge.first, edge.second, 1.0 / std::sqrt(2.0))) continue;
     const double length = normalized(edge.first, edge.second);
     if (length < 1.0 / std::sqrt(2.0)) short_edges.push_back({length, edge});
@@ -197,7 +220,7 @@ int contract_short_edges(Delaunay& triangulation, const Side& side) {
     do {
       if (triangulation.is_infinite(circulator)) continue;
       touched[circulator->info().index] = 1;
-      flag_new_edges(circulator);  // the hole's new edges join these
+      flag_new_edges(circulator, flagged);  // the hole's new edges join these
     } while (++circulator != done);
   }
   for (VertexHandle v : doomed) triangulation.remove(v);
@@ -216,25 +239,31 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   // split and contraction would undo each other pass after pass (measured: 223 vertices a pass, to the cap).
   // Only what changed since the last refinement is looked at: vertices whose size changed, with their neighbours,
   // and the vertices kept last time (their short edges may go now). Everything, the first time (NaN sizes).
+  FlaggedVertices flagged;
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
+    // Flags a refinement stopped early (pass cap, vertex budget) left up are listed too.
+    if (v->info().unseen_by_split) flagged.split.push_back(v);
+    if (v->info().unseen_by_contraction) flagged.contraction.push_back(v);
+  }
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
     VertexInfo& info = v->info();
     const bool resized = !(info.size == info.refined_size);  // NaN compares unequal
-    if (info.kept || resized) flag_new_edges(v);
-    if (resized) flag_for_contraction_around(triangulation, v);
+    if (info.kept || resized) flag_new_edges(v, flagged);
+    if (resized) flag_for_contraction_around(triangulation, v, flagged);
     info.kept = false;
   }
   bool contracted = false;
   bool settled = false;
   for (int pass = 0; pass < max_passes; ++pass) {
     ++stats.passes;
-    const int splits = split_long_edges(triangulation, contracted, field, vertex_cap);
+    const int splits = split_long_edges(triangulation, contracted, field, vertex_cap, flagged);
     stats.splits += splits;
     if (static_cast<double>(triangulation.number_of_vertices()) > vertex_cap) {
       stats.over_budget = true;
       break;
     }
     if (splits > 0) continue;  // split until nothing is too long, then contract
-    const int removals = contract_short_edges(triangulation, side);
+    const int removals = contract_short_edges(triangulation, side, flagged);
     stats.removals += removals;
     contracted = true;
     if (removals == 0) {
