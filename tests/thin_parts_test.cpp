@@ -132,4 +132,12 @@ TEST_CASE("the solver's lambda is the base one, raised to the floor where a floo
   CHECK(largest_ring_lambda({{0.1, 0.1}, {0.6, 0.3}, {0.6, 0.1}}, {}, 10.0, 0.25, floor) == 40.0);
   CHECK(largest_ring_lambda({{0.1, 0.1}, {0.2, 0.1}, {0.2, 0.2}}, {}, 10.0, 0.25, floor) == 10.0);
   CHECK(lambda_field(points, {}, 10.0, 0.25, PixelMap{}) == std::vector<double>(4, 10.0));
+  // The same floor kept on a box of the image, 0 outside it: the same values everywhere, in and out of the image.
+  cv::Mat whole(30, 40, CV_32FC1, cv::Scalar(0.0f));
+  cv::randu(whole(cv::Rect(11, 7, 9, 13)), 1.0f, 50.0f);
+  PixelMap full, boxed;
+  full.value = whole, full.pixel = boxed.pixel = 0.25;
+  boxed.value = whole(cv::Rect(11, 7, 9, 13)).clone(), boxed.origin = {11, 7}, boxed.image = whole.size();
+  for (double x = -0.6; x < 10.6; x += 0.0625)
+    for (double y = -0.6; y < 8.1; y += 0.0625) REQUIRE(boxed.at(x, y) == full.at(x, y));
 }

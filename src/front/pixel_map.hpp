@@ -7,17 +7,23 @@
 namespace curvesmooth {
 
 /// A value per pixel of the image (a lambda floor, a thickness), read at a point (normalized coordinates) from the
-/// pixel that holds it. Empty: no value anywhere (at() is 0).
+/// pixel that holds it, the nearest pixel for a point outside the image. The values may cover only a box of the
+/// image (from `origin`, value's size), 0 elsewhere: a floor set on a few thin parts then holds no float for every
+/// pixel through the whole solve (16 MB at 2048 px). Empty: no value anywhere (at() is 0).
 struct PixelMap {
-  cv::Mat value;  // CV_32FC1, rows x cols of the image
+  cv::Mat value;     // CV_32FC1 over the box
+  cv::Point origin;  // the image pixel at value's (0, 0)
+  cv::Size image;    // the image's size; empty: value's own (the box is the whole image)
   double pixel = 0.0;
 
   bool empty() const { return value.empty(); }
 
   double at(double x, double y) const {
     if (value.empty()) return 0.0;
-    const int col = std::clamp(static_cast<int>(std::floor(x / pixel)), 0, value.cols - 1);
-    const int row = std::clamp(static_cast<int>(std::floor(y / pixel)), 0, value.rows - 1);
+    const cv::Size size = image.empty() ? value.size() : image;
+    const int col = std::clamp(static_cast<int>(std::floor(x / pixel)), 0, size.width - 1) - origin.x;
+    const int row = std::clamp(static_cast<int>(std::floor(y / pixel)), 0, size.height - 1) - origin.y;
+    if (col < 0 || row < 0 || col >= value.cols || row >= value.rows) return 0.0;
     return value.at<float>(row, col);
   }
 };

@@ -5,6 +5,8 @@
 #include "front/thin_parts.hpp"
 #include "model/model_settings.hpp"
 
+#include <opencv2/imgproc.hpp>
+
 namespace curvesmooth {
 
 namespace {
@@ -16,7 +18,11 @@ cv::Mat add_thin_parts(ModelData& data, const cv::Mat& binary, double radius_px,
   const ThinParts thin = find_thin_parts(binary, radius_px, model_settings().thin);
   data.thin_parts = thin.foreground + thin.background;
   if (!thin.lambda_px.empty()) {
-    data.floor.value = thin.lambda_px / pixel;  // pixel units to normalized: lambda = 2 / (R px * pixel)
+    // Kept on the box of the pixels it raises only; pixel units to normalized: lambda = 2 / (R px * pixel).
+    const cv::Rect box = cv::boundingRect(thin.lambda_px > 0.0f);
+    data.floor.value = thin.lambda_px(box) / pixel;
+    data.floor.origin = box.tl();
+    data.floor.image = thin.lambda_px.size();
     data.floor.pixel = pixel;
   }
   return thin.lambda_px;
