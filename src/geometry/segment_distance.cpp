@@ -18,17 +18,6 @@ double squared_distance_to_box(Vec2 p, double min_x, double min_y, double max_x,
 }
 }  // namespace
 
-double squared_distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 along = b - a, from_a = p - a;
-  const double t = dot(from_a, along);
-  if (t <= 0.0) return dot(from_a, from_a);
-  const double length2 = dot(along, along);
-  if (t >= length2) return dot(p - b, p - b);
-  // Inside the segment's slab: the distance to its line, |cross|^2 / |along|^2, which loses no digits
-  // to a projected point's rounding.
-  const double c = cross(along, from_a);
-  return c * c / length2;
-}
 
 SegmentDistance::SegmentDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -94,21 +83,40 @@ void SegmentDistance::build_grid() {
 }
 
 double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
-  // The square around p of the search radius, widened far beyond the rounding of the formula and of the cells'
-  // bounds (both about 1e-16 of the coordinates), so that no segment within the radius is missed.
-  const double reach = std::sqrt(best) * (1.0 + 1e-9) + margin_;
+  // Searches reach beyond sqrt(best) by a margin far above the rounding of the formula and of the cells' bounds
+  // (both about 1e-16 of the coordinates), so that no segment within the radius is missed.
+  const auto reach_for = [this](double squared) { return std::sqrt(squared) * (1.0 + 1e-9) + margin_; };
+  const double reach = reach_for(best);
   const double left = (p.x - reach - grid_x0_) * cell_inverse_, right = (p.x + reach - grid_x0_) * cell_inverse_;
   const double bottom = (p.y - reach - grid_y0_) * cell_inverse_, top = (p.y + reach - grid_y0_) * cell_inverse_;
   if (right < 0.0 || top < 0.0 || left >= columns_ || bottom >= rows_) return best;  // no cell: no segment near
   const int first_column = std::max(0, static_cast<int>(left)), last_column = std::min(columns_ - 1, static_cast<int>(right));
   const int first_row = std::max(0, static_cast<int>(bottom)), last_row = std::min(rows_ - 1, static_cast<int>(top));
-  for (int row = first_row; row <= last_row; ++row)
-    for (int cell = row * columns_ + first_column, end = row * columns_ + last_column; cell <= end; ++cell)
-      for (int e = cell_first_[cell]; e < cell_first_[cell + 1]; ++e) {
-        const int k = cell_segment_[e];
-        const double d = squared_distance_to_segment(p, a_[k], b_[k]);
-        if (d < best) best = d, nearest = k;
-      }
+  const auto search_cell = [&](int cell) {
+    for (int e = cell_first_[cell]; e < cell_first_[cell + 1]; ++e) {
+      const int k = cell_segment_[e];
+      const double d = squared_distance_to_segment(p, a_[k], b_[k]);
+      if (d < best) best = d, nearest = k;
+    }
+  };
+  // The cell holding p first, where the nearest segment usually is; then the others in the square, each skipped
+  // when its box lies beyond the radius the best value so far leaves.
+  const int home_column = std::clamp(static_cast<int>((p.x - grid_x0_) * cell_inverse_), first_column, last_column);
+  const int home_row = std::clamp(static_cast<int>((p.y - grid_y0_) * cell_inverse_), first_row, last_row);
+  search_cell(home_row * columns_ + home_column);
+  double limit = reach_for(best);
+  limit *= limit;
+  for (int row = first_row; row <= last_row; ++row) {
+    const double y0 = grid_y0_ + row * cell_, dy = std::max({y0 - p.y, 0.0, p.y - (y0 + cell_)});
+    for (int column = first_column; column <= last_column; ++column) {
+      if (row == home_row && column == home_column) continue;
+      const double x0 = grid_x0_ + column * cell_, dx = std::max({x0 - p.x, 0.0, p.x - (x0 + cell_)});
+      if (dx * dx + dy * dy > limit) continue;
+      const double before = best;
+      search_cell(row * columns_ + column);
+      if (best < before) limit = reach_for(best), limit *= limit;
+    }
+  }
   return best;
 }
 

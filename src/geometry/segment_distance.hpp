@@ -54,7 +54,17 @@ class SegmentDistance {
   std::vector<int> cell_first_, cell_segment_;  // cell c's segments: cell_segment_[cell_first_[c] .. [c + 1])
 };
 
-/// Squared distance from p to the segment a -> b (a != b).
-double squared_distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
+/// Squared distance from p to the segment a -> b (a != b). Inline: the searches call it for every segment they read.
+inline double squared_distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 along = b - a, from_a = p - a;
+  const double t = dot(from_a, along);
+  if (t <= 0.0) return dot(from_a, from_a);
+  const double length2 = dot(along, along);
+  if (t >= length2) return dot(p - b, p - b);
+  // Inside the segment's slab: the distance to its line, |cross|^2 / |along|^2, which loses no digits
+  // to a projected point's rounding.
+  const double c = cross(along, from_a);
+  return c * c / length2;
+}
 
 }  // namespace curvesmooth
