@@ -79,7 +79,7 @@ void SegmentDistance::build_grid() {
   std::vector<int> filled(cell_first_.begin(), cell_first_.end() - 1);
   for (std::size_t k = 0; k < a_.size(); ++k)
     for_cells_of(k, [&](int cell) { cell_segment_[filled[cell]++] = static_cast<int>(k); });
-  grid_reach2_ = 9.0 * cell_ * cell_;  // at most 7 x 7 cells; farther searches descend the tree
+  grid_reach2_ = 25.0 * cell_ * cell_;  // at most 11 x 11 cells; farther searches descend the tree
 }
 
 double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
