@@ -8,14 +8,15 @@
 namespace curvesmooth {
 
 /// Calls visit(row, column, value) for every pixel centre ((c + 0.5) * pixel, (r + 0.5) * pixel) with
-/// the P1 interpolant of phi there: one pass over the triangles, each visiting the centres it covers.
-/// A centre on an edge shared by two triangles is visited by both with the same value up to
-/// round-off; the small tolerance makes sure none falls between them.
-template <class Visit>
+/// the P1 interpolant of phi there: one pass over the triangles, each visiting the centres it covers, but those for
+/// which skip(t) is true. A centre on an edge shared by two triangles is visited by both with the same value up to
+/// round-off; the small tolerance (1e-12 in the barycentric coordinates) makes sure none falls between them.
+template <class Visit, class Skip>
 void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height,
-                           double pixel, Visit visit) {
+                           double pixel, Visit visit, Skip skip) {
   const double tolerance = 1e-12;
   for (int t = 0; t < mesh.triangle_count(); ++t) {
+    if (skip(t)) continue;
     const TriangleVertices& v = mesh.triangle[t];
     const Vec2 a = mesh.point[v[0]] / pixel, b = mesh.point[v[1]] / pixel, c = mesh.point[v[2]] / pixel;
     const int c0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
@@ -35,6 +36,12 @@ void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi,
       }
     }
   }
+}
+
+template <class Visit>
+void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height,
+                           double pixel, Visit visit) {
+  for_each_pixel_centre(mesh, phi, width, height, pixel, visit, [](int) { return false; });
 }
 
 }  // namespace curvesmooth
