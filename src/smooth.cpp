@@ -66,9 +66,16 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
 // square the one whose bytes compare smaller; the other gets the transposed result.
 bool solve_transposed(const cv::Mat& binary) {
   if (binary.rows != binary.cols) return binary.rows > binary.cols;
-  const cv::Mat transposed = binary.t();
-  return std::lexicographical_compare(transposed.begin<std::uint8_t>(), transposed.end<std::uint8_t>(),
-                                      binary.begin<std::uint8_t>(), binary.end<std::uint8_t>());
+  // The transpose's bytes against the mask's, in row-major order, without making the transpose: the first
+  // position where they differ decides, and it usually comes within the first rows that hold the shape.
+  for (int r = 0; r < binary.rows; ++r) {
+    const std::uint8_t* row = binary.ptr<std::uint8_t>(r);
+    for (int c = 0; c < binary.cols; ++c) {
+      const std::uint8_t mirrored = binary.at<std::uint8_t>(c, r);  // the transpose's (r, c)
+      if (mirrored != row[c]) return mirrored < row[c];
+    }
+  }
+  return false;  // symmetric: either orientation is the same problem
 }
 
 // The result for the transposed image: mask transposed, points (x, y) -> (y, x), each ring reversed so that
