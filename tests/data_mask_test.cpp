@@ -75,3 +75,32 @@ TEST_CASE("a bar broken by one-pixel gaps is kept by the default and removed by 
   CHECK(box.height >= 6);
   CHECK(box.height <= 9);
 }
+
+TEST_CASE("the tiled blur gives the whole image's blur, bit for bit", "[data][identity]") {
+  // The reference: the whole mask as floats, one blur, one threshold.
+  const auto whole_image = [](const cv::Mat& binary, double sigma, int border) {
+    cv::Mat unit, blurred, out;
+    cv::Mat(binary != 0).convertTo(unit, CV_32F, 1.0 / 255.0);
+    const int half = static_cast<int>(std::ceil(4.0 * sigma));
+    cv::GaussianBlur(unit, blurred, cv::Size(2 * half + 1, 2 * half + 1), sigma, sigma, border);
+    cv::compare(blurred, 0.5f, out, cv::CMP_GT);
+    return out;
+  };
+  cv::RNG random(23);
+  for (const cv::Size size : {cv::Size(3, 2), cv::Size(64, 64), cv::Size(65, 130), cv::Size(300, 201)}) {
+    // Blobs and specks on an empty field, so that some tiles are uniform and some are not, and a full border row.
+    cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+    for (int k = 0; k < size.area() / 900 + 2; ++k)
+      cv::circle(mask, {random.uniform(0, size.width), random.uniform(0, size.height)}, random.uniform(1, 40),
+                 cv::Scalar(255), cv::FILLED);
+    for (int k = 0; k < size.area() / 200 + 1; ++k)
+      mask.at<unsigned char>(random.uniform(0, size.height), random.uniform(0, size.width)) ^= 255;
+    mask.row(0).setTo(255);
+    for (const double sigma : {0.5, 0.75, 1.3, 3.0})
+      for (const int border : {cv::BORDER_REFLECT, cv::BORDER_CONSTANT}) {
+        INFO(size.width << " x " << size.height << ", sigma " << sigma << ", border " << border);
+        CHECK(cv::countNonZero(gaussian_threshold(mask, sigma, border) != whole_image(mask, sigma, border)) == 0);
+        CHECK(cv::countNonZero(gaussian_threshold(~mask, sigma, border) != whole_image(~mask, sigma, border)) == 0);
+      }
+  }
+}
