@@ -96,6 +96,16 @@ TEST_CASE("the tiled blur gives the whole image's blur, bit for bit", "[data][id
     for (int k = 0; k < size.area() / 200 + 1; ++k)
       mask.at<unsigned char>(random.uniform(0, size.height), random.uniform(0, size.width)) ^= 255;
     mask.row(0).setTo(255);
+    // And a sparse one, two small disks on a large field: most tiles uniform, so the tiles' own blurs are used
+    // (the dense one's mixed windows add up to more than the image, so it is blurred whole).
+    cv::Mat sparse(size.height * 3, size.width * 3, CV_8UC1, cv::Scalar(0));
+    cv::circle(sparse, {sparse.cols / 3, sparse.rows / 2}, 5, cv::Scalar(255), cv::FILLED);
+    cv::circle(sparse, {sparse.cols - 2, 1}, 3, cv::Scalar(255), cv::FILLED);  // against a corner
+    for (const double sigma : {0.5, 1.3})
+      for (const int border : {cv::BORDER_REFLECT, cv::BORDER_CONSTANT}) {
+        CHECK(cv::countNonZero(gaussian_threshold(sparse, sigma, border) != whole_image(sparse, sigma, border)) == 0);
+        CHECK(cv::countNonZero(gaussian_threshold(~sparse, sigma, border) != whole_image(~sparse, sigma, border)) == 0);
+      }
     for (const double sigma : {0.5, 0.75, 1.3, 3.0})
       for (const int border : {cv::BORDER_REFLECT, cv::BORDER_CONSTANT}) {
         INFO(size.width << " x " << size.height << ", sigma " << sigma << ", border " << border);

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <utility>
+#include <vector>
 
 namespace curvesmooth {
 
@@ -62,29 +64,45 @@ cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
   cv::compare(binary, 0, foreground, cv::CMP_NE);
   const int half = static_cast<int>(std::ceil(4.0 * sigma_px));
   const cv::Size kernel(2 * half + 1, 2 * half + 1);
+  const auto blurred_above_half = [&](const cv::Rect& window, const cv::Rect& inner, cv::Mat& above) {
+    cv::Mat unit, blurred;
+    foreground(window).convertTo(unit, CV_32F, 1.0 / 255.0);
+    cv::GaussianBlur(unit, blurred, kernel, sigma_px, sigma_px, border);
+    cv::compare(blurred(inner), 0.5f, above, cv::CMP_GT);
+  };
   // Tile by tile. Where a tile's window (the tile grown by the kernel's reach) is all foreground or all background,
   // the blur there is that value and the threshold gives the mask back; a constant border of 0 beyond a side
   // makes a window reaching past it mixed. Elsewhere the window is blurred on its own: the same sums of the same
   // pixels as a blur of the whole image, and at the image's sides the same border, so the same bits (checked
-  // against the whole image's blur in tests/data_mask_test.cpp), without a float copy of the image.
-  cv::Mat out = foreground.clone();
+  // against the whole image's blur in tests/data_mask_test.cpp), without a float copy of the image. Tiles are at
+  // least 8 reaches wide, and when the mixed tiles' windows add up to half the image or more, the whole image is blurred
+  // at once instead (the windows overlap: that would cost more).
   const cv::Rect image(0, 0, binary.cols, binary.rows);
-  constexpr int kTile = 64;
-  cv::Mat unit, blurred, above;
-  for (int y = 0; y < binary.rows; y += kTile)
-    for (int x = 0; x < binary.cols; x += kTile) {
-      const cv::Rect tile = cv::Rect(x, y, kTile, kTile) & image;
+  const int side = std::max(64, 8 * half);
+  std::vector<std::pair<cv::Rect, cv::Rect>> mixed;  // (tile, window)
+  long mixed_area = 0;
+  for (int y = 0; y < binary.rows; y += side)
+    for (int x = 0; x < binary.cols; x += side) {
+      const cv::Rect tile = cv::Rect(x, y, side, side) & image;
       const cv::Rect reach(tile.x - half, tile.y - half, tile.width + 2 * half, tile.height + 2 * half);
       const cv::Rect window = reach & image;
       const int count = cv::countNonZero(foreground(window));
       const bool zeros_beyond = border == cv::BORDER_CONSTANT && window != reach;
       if (count == 0 || (count == window.area() && !zeros_beyond)) continue;
-      foreground(window).convertTo(unit, CV_32F, 1.0 / 255.0);
-      cv::GaussianBlur(unit, blurred, kernel, sigma_px, sigma_px, border);
-      const cv::Rect inner(tile.x - window.x, tile.y - window.y, tile.width, tile.height);
-      cv::compare(blurred(inner), 0.5f, above, cv::CMP_GT);
-      above.copyTo(out(tile));
+      mixed.push_back({tile, window});
+      mixed_area += window.area();
     }
+  cv::Mat out;
+  if (2 * mixed_area >= image.area()) {
+    blurred_above_half(image, image, out);
+    return out;
+  }
+  out = foreground.clone();
+  cv::Mat above;
+  for (const auto& [tile, window] : mixed) {
+    blurred_above_half(window, cv::Rect(tile.x - window.x, tile.y - window.y, tile.width, tile.height), above);
+    above.copyTo(out(tile));
+  }
   return out;
 }
 
