@@ -11,6 +11,10 @@ namespace {
 constexpr int kLeafSize = 4;
 constexpr int kMaxDepth = 128;  // the median split halves every level: 2^64 segments would fit
 
+// v (a position in cells) as a cell index in [0, count): floor, clamped as a double before the conversion, so that
+// an infinite or NaN position (from extreme coordinates) is a side cell, not an undefined conversion.
+int clamped_cell(double v, int count) { return v >= 1.0 ? static_cast<int>(std::min(v, count - 1.0)) : 0; }
+
 double squared_distance_to_box(Vec2 p, double min_x, double min_y, double max_x, double max_y) {
   const double dx = std::max({min_x - p.x, 0.0, p.x - max_x});
   const double dy = std::max({min_y - p.y, 0.0, p.y - max_y});
@@ -44,7 +48,8 @@ void SegmentDistance::build_grid() {
   double length = 0.0;
   for (std::size_t k = 0; k < a_.size(); ++k) length += std::sqrt(dot(b_[k] - a_[k], b_[k] - a_[k]));
   cell_ = std::max(2.0 * length / segments, std::sqrt(width * height / (16.0 * segments)));
-  if (!(cell_ > 0.0) || !std::isfinite(cell_)) return;  // all segments on one line and of no length: the tree only
+  // No grid for an extent or a length that is not finite (extreme coordinates overflow): the tree only.
+  if (!(cell_ > 0.0) || !std::isfinite(cell_) || !std::isfinite(width) || !std::isfinite(height)) return;
   // At most 4 n cells inside the extent, and n / 2 + 1 along a side (the extent is no longer than the segments
   // together): with the cells cut at the sides, under 5 n + 1 in all.
   if ((width / cell_ + 1.0) * (height / cell_ + 1.0) > 17.0 * segments + 1.0) return;  // (rounding): the tree only
@@ -53,8 +58,8 @@ void SegmentDistance::build_grid() {
   columns_ = static_cast<int>(width * cell_inverse_) + 1;
   rows_ = static_cast<int>(height * cell_inverse_) + 1;
   const double margin = margin_;
-  auto column_of = [&](double x) { return std::clamp(static_cast<int>((x - grid_x0_) * cell_inverse_), 0, columns_ - 1); };
-  auto row_of = [&](double y) { return std::clamp(static_cast<int>((y - grid_y0_) * cell_inverse_), 0, rows_ - 1); };
+  auto column_of = [&](double x) { return clamped_cell((x - grid_x0_) * cell_inverse_, columns_); };
+  auto row_of = [&](double y) { return clamped_cell((y - grid_y0_) * cell_inverse_, rows_); };
   // Calls visit(cell) for every cell segment k is listed in.
   auto for_cells_of = [&](std::size_t k, auto&& visit) {
     const Vec2 a = a_[k], b = b_[k];
@@ -66,7 +71,8 @@ void SegmentDistance::build_grid() {
         const double x1 = std::min(std::max(a.x, b.x), grid_x0_ + (column + 1) * cell_);
         const double slope = (b.y - a.y) / (b.x - a.x);
         const double y0 = a.y + slope * (x0 - a.x), y1 = a.y + slope * (x1 - a.x);
-        low = std::max(low, std::min(y0, y1)), high = std::min(high, std::max(y0, y1));
+        if (std::isfinite(y0) && std::isfinite(y1))  // else (a slope that overflows) the whole y-range
+          low = std::max(low, std::min(y0, y1)), high = std::min(high, std::max(y0, y1));
       }
       for (int row = row_of(low - margin), last_row = row_of(high + margin); row <= last_row; ++row)
         visit(row * columns_ + column);
@@ -90,8 +96,8 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
   const double left = (p.x - reach - grid_x0_) * cell_inverse_, right = (p.x + reach - grid_x0_) * cell_inverse_;
   const double bottom = (p.y - reach - grid_y0_) * cell_inverse_, top = (p.y + reach - grid_y0_) * cell_inverse_;
   if (right < 0.0 || top < 0.0 || left >= columns_ || bottom >= rows_) return best;  // no cell: no segment near
-  const int first_column = std::max(0, static_cast<int>(left)), last_column = std::min(columns_ - 1, static_cast<int>(right));
-  const int first_row = std::max(0, static_cast<int>(bottom)), last_row = std::min(rows_ - 1, static_cast<int>(top));
+  const int first_column = clamped_cell(left, columns_), last_column = clamped_cell(right, columns_);
+  const int first_row = clamped_cell(bottom, rows_), last_row = clamped_cell(top, rows_);
   const auto search_cell = [&](int cell) {
     for (int e = cell_first_[cell]; e < cell_first_[cell + 1]; ++e) {
       const int k = cell_segment_[e];
@@ -101,8 +107,8 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
   };
   // The cell holding p first, where the nearest segment usually is; then the others in the square, each skipped
   // when its box lies beyond the radius the best value so far leaves.
-  const int home_column = std::clamp(static_cast<int>((p.x - grid_x0_) * cell_inverse_), first_column, last_column);
-  const int home_row = std::clamp(static_cast<int>((p.y - grid_y0_) * cell_inverse_), first_row, last_row);
+  const int home_column = std::clamp(clamped_cell((p.x - grid_x0_) * cell_inverse_, columns_), first_column, last_column);
+  const int home_row = std::clamp(clamped_cell((p.y - grid_y0_) * cell_inverse_, rows_), first_row, last_row);
   search_cell(home_row * columns_ + home_column);
   double limit = reach_for(best);
   limit *= limit;
