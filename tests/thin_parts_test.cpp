@@ -5,6 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
+
 #include <opencv2/imgproc.hpp>
 
 #include <random>
@@ -140,4 +143,9 @@ TEST_CASE("the solver's lambda is the base one, raised to the floor where a floo
   boxed.value = whole(cv::Rect(11, 7, 9, 13)).clone(), boxed.origin = {11, 7}, boxed.image = whole.size();
   for (double x = -0.6; x < 10.6; x += 0.0625)
     for (double y = -0.6; y < 8.1; y += 0.0625) REQUIRE(boxed.at(x, y) == full.at(x, y));
+  // Far outside, or not finite: the nearest side pixel (NaN: the first), never an undefined conversion.
+  const double huge = 1e300, inf = std::numeric_limits<double>::infinity();
+  CHECK(full.at(huge, -huge) == full.at(10.0 - 1e-9, 0.0));
+  CHECK(full.at(-inf, inf) == full.at(0.0, 7.5 - 1e-9));
+  CHECK(boxed.at(std::nan(""), 1.0) == full.at(0.0, 1.0));
 }

@@ -21,8 +21,13 @@ struct PixelMap {
   double at(double x, double y) const {
     if (value.empty()) return 0.0;
     const cv::Size size = image.empty() ? value.size() : image;
-    const int col = std::clamp(static_cast<int>(std::floor(x / pixel)), 0, size.width - 1) - origin.x;
-    const int row = std::clamp(static_cast<int>(std::floor(y / pixel)), 0, size.height - 1) - origin.y;
+    // Clamped as doubles before the conversion: a point far outside (or not finite) reads the nearest side pixel.
+    const auto pixel_index = [this](double v, int count) {
+      const double index = std::floor(v / pixel);
+      return index >= 0.0 ? static_cast<int>(std::min(index, count - 1.0)) : 0;
+    };
+    const int col = pixel_index(x, size.width) - origin.x;
+    const int row = pixel_index(y, size.height) - origin.y;
     if (col < 0 || row < 0 || col >= value.cols || row >= value.rows) return 0.0;
     return value.at<float>(row, col);
   }
