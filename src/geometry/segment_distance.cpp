@@ -37,7 +37,7 @@ SegmentDistance::SegmentDistance(const std::vector<Vec2>& a, const std::vector<V
   build_grid();
 }
 
-// Cells of at least twice the mean segment length, and no more cells than four per segment: an occupied cell
+// Cells of at least twice the mean segment length, and no more cells than 16 per segment: an occupied cell
 // then lists a few segments, and the grid's memory follows the segments, not the extent. Each segment is listed in
 // the cells its piece within each column of cells meets (the y-range of that piece, widened by a margin far above
 // its rounding), so a long oblique segment costs the cells it crosses, not its bounding box.
@@ -50,8 +50,8 @@ void SegmentDistance::build_grid() {
   cell_ = std::max(2.0 * length / segments, std::sqrt(width * height / (16.0 * segments)));
   // No grid for an extent or a length that is not finite (extreme coordinates overflow): the tree only.
   if (!(cell_ > 0.0) || !std::isfinite(cell_) || !std::isfinite(width) || !std::isfinite(height)) return;
-  // At most 4 n cells inside the extent, and n / 2 + 1 along a side (the extent is no longer than the segments
-  // together): with the cells cut at the sides, under 5 n + 1 in all.
+  // At most 16 n cells inside the extent, and n / 2 + 1 along a side (the extent is no longer than the segments
+  // together): with the cells cut at the sides, under 17 n + 1 in all.
   if ((width / cell_ + 1.0) * (height / cell_ + 1.0) > 17.0 * segments + 1.0) return;  // (rounding): the tree only
   cell_inverse_ = 1.0 / cell_;
   grid_x0_ = root.min_x, grid_y0_ = root.min_y;
@@ -88,11 +88,10 @@ void SegmentDistance::build_grid() {
   grid_reach2_ = 25.0 * cell_ * cell_;  // at most 11 x 11 cells; farther searches descend the tree
 }
 
+double SegmentDistance::padded_reach(double squared) const { return std::sqrt(squared) * (1.0 + 1e-9) + margin_; }
+
 double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
-  // Searches reach beyond sqrt(best) by a margin far above the rounding of the formula and of the cells' bounds
-  // (both about 1e-16 of the coordinates), so that no segment within the radius is missed.
-  const auto reach_for = [this](double squared) { return std::sqrt(squared) * (1.0 + 1e-9) + margin_; };
-  const double reach = reach_for(best);
+  const double reach = padded_reach(best);
   const double left = (p.x - reach - grid_x0_) * cell_inverse_, right = (p.x + reach - grid_x0_) * cell_inverse_;
   const double bottom = (p.y - reach - grid_y0_) * cell_inverse_, top = (p.y + reach - grid_y0_) * cell_inverse_;
   if (right < 0.0 || top < 0.0 || left >= columns_ || bottom >= rows_) return best;  // no cell: no segment near
@@ -110,17 +109,17 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
   const int home_column = std::clamp(clamped_cell((p.x - grid_x0_) * cell_inverse_, columns_), first_column, last_column);
   const int home_row = std::clamp(clamped_cell((p.y - grid_y0_) * cell_inverse_, rows_), first_row, last_row);
   search_cell(home_row * columns_ + home_column);
-  double limit = reach_for(best);
-  limit *= limit;
+  const auto limit_for = [this](double squared) { return padded_reach(squared) * padded_reach(squared); };
+  double limit = limit_for(best);
   for (int row = first_row; row <= last_row; ++row) {
-    const double y0 = grid_y0_ + row * cell_, dy = std::max({y0 - p.y, 0.0, p.y - (y0 + cell_)});
+    const double y0 = grid_y0_ + row * cell_;
     for (int column = first_column; column <= last_column; ++column) {
       if (row == home_row && column == home_column) continue;
-      const double x0 = grid_x0_ + column * cell_, dx = std::max({x0 - p.x, 0.0, p.x - (x0 + cell_)});
-      if (dx * dx + dy * dy > limit) continue;
+      const double x0 = grid_x0_ + column * cell_;
+      if (squared_distance_to_box(p, x0, y0, x0 + cell_, y0 + cell_) > limit) continue;
       const double before = best;
       search_cell(row * columns_ + column);
-      if (best < before) limit = reach_for(best), limit *= limit;
+      if (best < before) limit = limit_for(best);
     }
   }
   return best;
@@ -189,12 +188,9 @@ double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {
     int node;
     double bound;  // squared distance to the node's box
   };
-  // Nodes are skipped only beyond a margin above `best`, far above the rounding of the box bounds and of the
-  // formula (about 1e-16 of the coordinates), so that the answer is the formula's minimum over every segment.
-  const auto limit_for = [this](double squared) {
-    const double reach = std::sqrt(squared) * (1.0 + 1e-9) + margin_;
-    return reach * reach;
-  };
+  // Nodes are skipped only beyond the padded reach of `best`, so that the answer is the formula's minimum over
+  // every segment.
+  const auto limit_for = [this](double squared) { return padded_reach(squared) * padded_reach(squared); };
   double limit = limit_for(best);
   Entry stack[kMaxDepth];
   int top = 0;
