@@ -106,7 +106,11 @@ Result smooth(const cv::Mat& mask, const Options& options) {
     return result;
   }
   const bool flip = solve_transposed(binary);
-  if (flip) binary = binary.t();
+  if (flip) {  // into a new matrix: `binary = binary.t()` transposes a square one in place, and binary may be the caller's
+    cv::Mat transposed;
+    cv::transpose(binary, transposed);
+    binary = transposed;
+  }
   SmoothReport estimate;  // --radius auto: what the mask says its noise is
   lambda = model_lambda(lambda, options, binary, estimate);
   // The radius as 2 max(w, h) / lambda: the bits data_sigma_applied's clamp at radius / 4 was measured with.

@@ -54,3 +54,16 @@ TEST_CASE("smooth() gives bit-identical results when called again in the same pr
     }
   }
 }
+
+// smooth() reads a 0/255 mask in place (front/foreground.hpp) and solves a square mask in one of its two
+// orientations: the caller's pixels must survive both (a transpose assigned to the shared matrix once wrote
+// into them, and the next call saw another mask).
+TEST_CASE("smooth() leaves the caller's mask as it was, in either orientation", "[determinism]") {
+  const synthetic::CornerShape shape = synthetic::noisy_circle(160, 1.5);
+  const cv::Mat transposed = shape.mask.t();
+  for (const cv::Mat& given : {shape.mask, transposed}) {
+    const cv::Mat before = given.clone();
+    smooth(given);
+    CHECK(cv::countNonZero(given != before) == 0);
+  }
+}

@@ -131,17 +131,14 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
   }
   // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, as 3 t + k, in triangle order),
-  // so that the per-vertex loop runs in parallel with no races and sums in the same order for every thread count;
-  // each pair's |T| grad(hat_k)_T is read from one array by 3 t + k (an index of 4 bytes a pair, not a copy of 24).
+  // so that the per-vertex loop runs in parallel with no races and sums in the same order for every thread count.
+  // Each pair's |T| grad(hat_k)_T is formed from the mesh as it is read (grad_hat[t][k] times |T|): the same
+  // products as a stored copy, without its 48 bytes a triangle (16 MB at 2048 px, the largest array of the solve).
   std::vector<int> first(n + 1, 0);
   for (const TriangleVertices& v : mesh.triangle)
     for (int k = 0; k < 3; ++k) ++first[v[k] + 1];
   for (int i = 0; i < n; ++i) first[i + 1] += first[i];
   std::vector<int> corner(first[n]);
-  std::vector<Vec2> weighted_gradient(3 * static_cast<std::size_t>(triangles));  // |T| grad(hat_k)_T at 3 t + k
-  for (int t = 0; t < triangles; ++t)
-    for (int k = 0; k < 3; ++k)
-      weighted_gradient[3 * t + k] = {mesh.area[t] * mesh.grad_hat[t][k].x, mesh.area[t] * mesh.grad_hat[t][k].y};
   {
     std::vector<int> next(first.begin(), first.end() - 1);
     for (int t = 0; t < triangles; ++t)
@@ -195,9 +192,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
           qx *= inverse, qy *= inverse;
           y[t] = {y[t].x + rho * (qx - y[t].x), y[t].y + rho * (qy - y[t].y)};  // q: the projected ascent
           if (check) {
-            const Vec2* a = &weighted_gradient[3 * static_cast<std::size_t>(t)];
-            const double gx = xi[v[0]] * a[0].x + xi[v[1]] * a[1].x + xi[v[2]] * a[2].x;
-            const double gy = xi[v[0]] * a[0].y + xi[v[1]] * a[1].y + xi[v[2]] * a[2].y;
+            const double area = mesh.area[t];
+            const double gx = xi[v[0]] * (area * g[0].x) + xi[v[1]] * (area * g[1].x) + xi[v[2]] * (area * g[2].x);
+            const double gy = xi[v[0]] * (area * g[0].y) + xi[v[1]] * (area * g[1].y) + xi[v[2]] * (area * g[2].y);
             variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
           }
         }
@@ -213,8 +210,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
           double q = 0.0;
           for (int e = first[i]; e < first[i + 1]; ++e) {
             const int t = corner[e] / 3;
-            const Vec2 a = weighted_gradient[corner[e]];
-            q += y[t].x * a.x + y[t].y * a.y;
+            const double area = mesh.area[t];
+            const Vec2 g = mesh.grad_hat[t][corner[e] - 3 * t];
+            q += y[t].x * (area * g.x) + y[t].y * (area * g.y);
           }
           const double old = phi[i] + rho * (xi[i] - phi[i]), psi0 = problem.psi0[i];  // the relaxed iterate
           if (check) {
