@@ -149,3 +149,80 @@ TEST_CASE("the solver's lambda is the base one, raised to the floor where a floo
   CHECK(full.at(-inf, inf) == full.at(0.0, 7.5 - 1e-9));
   CHECK(boxed.at(std::nan(""), 1.0) == full.at(0.0, 1.0));
 }
+
+namespace {
+
+// A body 120 x 30 px with a tooth 160 px long below it that noise has cut into diamonds one row apart, as a band 3 px
+// wide whose zigzag sides (amplitude 1.5 px, period 8 px) cross: rows of 1, 3, 5, 6, 5, 3, 1 and 0 pixels, the
+// first diamond touching the body. `gap_rows` empty rows between the diamonds (1: what the noise leaves).
+cv::Mat beaded_tooth(int gap_rows) {
+  cv::Mat mask(230, 160, CV_8UC1, cv::Scalar(0));
+  mask(cv::Rect(20, 20, 120, 30)).setTo(255);
+  const int runs[7][2] = {{80, 80}, {79, 81}, {78, 82}, {78, 83}, {79, 83}, {80, 82}, {81, 81}};
+  for (int y = 50; y < 210;) {
+    for (int k = 0; k < 7 && y < 210; ++k, ++y) mask(cv::Rect(runs[k][0], y, runs[k][1] - runs[k][0] + 1, 1)).setTo(255);
+    y += gap_rows;
+  }
+  return mask;
+}
+
+}  // namespace
+
+TEST_CASE("a band noise cut into beads one pixel apart is one thin part, and its gaps join the data", "[thin]") {
+  const cv::Mat beads = beaded_tooth(1);
+  const ThinParts parts = find_thin_parts(beads, 8.0);
+  CHECK(parts.foreground == 1);
+  REQUIRE_FALSE(parts.joined.empty());
+  CHECK(parts.cut.empty());
+  CHECK(cv::countNonZero(parts.joined & beads) == 0);  // gaps only: every joined pixel was background
+  // Beads on rows 50-56, 58-64, ...: every empty row between two of them is bridged.
+  for (int y = 57; y < 205; y += 8) CHECK(cv::countNonZero(parts.joined(cv::Rect(78, y, 6, 1))) > 0);
+  CHECK(floor_at(parts, 80, 65) == Approx(floor_at(parts, 80, 61)));  // a gap has its part's floor
+  // Two rows apart, the beads are specks, each shorter than four widths: no part, nothing joined.
+  const ThinParts apart = find_thin_parts(beaded_tooth(2), 8.0);
+  CHECK(apart.foreground == 0);
+  CHECK(apart.joined.empty());
+  // The background's rule is the same: the inverted mask's crack has the same gaps, which the data loses.
+  const ThinParts inverted = find_thin_parts(~beads, 8.0);
+  CHECK(inverted.background == 1);
+  REQUIRE_FALSE(inverted.cut.empty());
+  CHECK(cv::countNonZero(inverted.cut != parts.joined) == 0);
+}
+
+TEST_CASE("smooth() keeps a beaded band as one band joined to its body", "[thin][model]") {
+  Options options;
+  options.radius_px = 8.0;
+  const Result ours = smooth(beaded_tooth(1), options);
+  cv::Mat labels;
+  CHECK(cv::connectedComponents(ours.mask, labels, 8) == 2);  // the background and one component
+  // Along the tooth's middle column (x = 80 to 81), nearly every row inside: one straight band, not beads.
+  int inside = 0;
+  for (int y = 52; y < 205; ++y) inside += ours.mask.at<unsigned char>(y, 80) || ours.mask.at<unsigned char>(y, 81);
+  CHECK(inside >= 150);
+  // Without thin parts the diamonds, each narrower than the radius, go.
+  Options without = options;
+  without.keep_thin = false;
+  CHECK(cv::countNonZero(smooth(beaded_tooth(1), without).mask(cv::Rect(70, 70, 20, 130))) == 0);
+}
+
+TEST_CASE("objects a pixel apart are not joined: only beads, narrow pieces touching no body, are", "[thin]") {
+  // Two disks one pixel apart, at a radius where both are bodies and where both are small kept blobs.
+  cv::Mat disks(60, 100, CV_8UC1, cv::Scalar(0));
+  cv::circle(disks, {30, 30}, 12, cv::Scalar(255), cv::FILLED);
+  cv::circle(disks, {56, 30}, 12, cv::Scalar(255), cv::FILLED);  // columns 18..42 and 44..68: a one-pixel gap
+  REQUIRE(disks.at<unsigned char>(30, 43) == 0);
+  for (double radius : {2.0, 4.0, 8.0}) {
+    const ThinParts parts = find_thin_parts(disks, radius);
+    CHECK(parts.joined.empty());
+    CHECK(parts.cut.empty());
+  }
+  // Two small squares (nuclei of 7 x 7 px) diagonally a pixel apart, at R 2 px: the opening keeps both.
+  cv::Mat squares(30, 30, CV_8UC1, cv::Scalar(0));
+  squares(cv::Rect(5, 5, 7, 7)).setTo(255);
+  squares(cv::Rect(13, 13, 7, 7)).setTo(255);
+  CHECK(find_thin_parts(squares, 2.0).joined.empty());
+  Options options;
+  options.radius_px = 2.0;
+  cv::Mat labels;
+  CHECK(cv::connectedComponents(smooth(squares, options).mask, labels, 8) == 3);
+}

@@ -96,9 +96,72 @@ cv::Mat width_map_in(const cv::Mat& inside, const cv::Mat& candidates, int diame
   return width_map(inside(grown), candidates(grown), diameter)(local).clone();
 }
 
+// The gaps that join beads to the pieces next to them. A bead is a piece of the candidates that is all narrow (it
+// touches nothing the opening kept) and holds a square of side s = 2 gap + 1 of narrow pixels (it is as wide as the
+// gaps it bridges: chains of pixel noise are not beads); its gaps are the pixels outside `inside` within `gap` of
+// it that a closing of the narrow pixels by that square fills. Two objects a pixel apart are not joined: the rims
+// along their sides touch what the opening kept of them, and small blobs the opening keeps whole (touching nuclei)
+// are not narrow. The tests are OpenCV's dilate, erode and closing at each pixel, borders included (outside the
+// image nothing is set for a dilation, everything for an erosion), read only around beads.
+std::vector<cv::Point> bead_gaps(const cv::Mat& inside, const cv::Mat& opened, const cv::Mat& narrow,
+                                 const PixelComponents& pieces, int gap) {
+  std::vector<cv::Point> gaps;
+  if (gap <= 0) return gaps;
+  const int w = inside.cols, h = inside.rows;
+  const auto in_image = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h; };
+  const auto set_at = [](const cv::Mat& m, int x, int y) { return m.at<unsigned char>(y, x) != 0; };
+  // Whether the square of radius r around (x, y) meets `m` (a dilation's value), or lies in it (an erosion's).
+  const auto meets = [&](const cv::Mat& m, int x, int y, int r) {
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (in_image(x + dx, y + dy) && set_at(m, x + dx, y + dy)) return true;
+    return false;
+  };
+  const auto within = [&](const cv::Mat& m, int x, int y, int r) {
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (in_image(x + dx, y + dy) && !set_at(m, x + dx, y + dy)) return false;
+    return true;
+  };
+  // Per piece: 1 once a pixel touches what the opening kept (8-neighbours), 2 once one holds the square.
+  std::vector<unsigned char> seen(static_cast<std::size_t>(pieces.count()), 0);
+  for (int y = 0; y < h; ++y) {
+    const int* label = pieces.labels.ptr<int>(y);
+    for (int x = 0; x < w; ++x) {
+      if (label[x] <= 0 || seen[label[x]] & 1) continue;
+      if (meets(opened, x, y, 1)) seen[label[x]] |= 1;
+      else if (!(seen[label[x]] & 2) && within(narrow, x, y, gap)) seen[label[x]] |= 2;
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    const int* label = pieces.labels.ptr<int>(y);
+    for (int x = 0; x < w; ++x) {
+      if (label[x] <= 0 || seen[label[x]] != 2) continue;
+      for (int dy = -gap; dy <= gap; ++dy)
+        for (int dx = -gap; dx <= gap; ++dx) {
+          const int px = x + dx, py = y + dy;
+          if (!in_image(px, py) || set_at(inside, px, py)) continue;
+          // The closing at p: every square of radius gap around p's neighbours q meets the narrow pixels (a q outside
+          // the image is left out of the erosion).
+          bool closed = true;
+          for (int qy = py - gap; closed && qy <= py + gap; ++qy)
+            for (int qx = px - gap; closed && qx <= px + gap; ++qx)
+              if (in_image(qx, qy) && !meets(narrow, qx, qy, gap)) closed = false;
+          if (closed) gaps.push_back({px, py});
+        }
+    }
+  }
+  std::sort(gaps.begin(), gaps.end(), [](const cv::Point& a, const cv::Point& b) {
+    return a.y != b.y ? a.y < b.y : a.x < b.x;
+  });
+  gaps.erase(std::unique(gaps.begin(), gaps.end()), gaps.end());
+  return gaps;
+}
+
 // The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px (made,
-// all zero, at the first part) and returns how many there were.
-int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px) {
+// all zero, at the first part) and its gap pixels into `gaps` (the same), and returns how many there were.
+int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px,
+                     cv::Mat& gaps) {
   // Opening by a disk of diameter R removes every part narrower than R, which is what TV-L1 at radius R removes
   // from a band (docs/SPEC.md section 2); the smallest odd kernel at least R + 1 px wide (R 4: 5 px; R 3.3: 5 px,
   // where flooring took 3 px and left the bands of 3 to 3.3 px that TV-L1 removes out of the candidates).
@@ -124,7 +187,17 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   cv::Mat candidates, touching_body;
   cv::subtract(inside, body, candidates);
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
-  const PixelComponents pieces = pixel_components(candidates, 8);
+  // Beads join across gaps up to join_gap_px wide: noise that cuts a band where its two sides cross leaves beads a
+  // pixel apart, and the band is the beads and the gaps between them (bead_gaps). The gaps are few: only then are
+  // the pieces labelled again, so that no second label image is held (16 MB at 2048 px).
+  PixelComponents pieces = pixel_components(candidates, 8);
+  const std::vector<cv::Point> gap_pixels = bead_gaps(inside, opened, narrow, pieces, settings.join_gap_px);
+  if (!gap_pixels.empty()) {
+    cv::Mat joined = candidates.clone();
+    for (const cv::Point& p : gap_pixels) joined.at<unsigned char>(p) = 255;
+    pieces = PixelComponents();
+    pieces = pixel_components(joined, 8);
+  }
   const cv::Mat& labels = pieces.labels;
   // Each pixel's width: 2 max(distance to the other side) - 1 within a disk of radius R / 2 among the candidates
   // (no band narrower than R is wider than that disk), so a twig that tapers gets the floor of its own width
@@ -138,7 +211,8 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
     const Piece piece{pieces.components[label].box, label, pieces.components[label].area};
     // A path through the piece is at most area * sqrt(2) long: the cheap test first.
     if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
-    const cv::Mat part = labels(piece.box) == label;
+    const cv::Mat whole = labels(piece.box) == label;  // the part and its gaps
+    const cv::Mat part = whole & candidates(piece.box);
     // The piece's width is its narrow pixels' median (the beads are wider than the band that threads them).
     const cv::Mat part_narrow = part & narrow(piece.box);
     std::vector<float> widths;
@@ -155,10 +229,17 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
     if (length < settings.elongation * width || length < min_length) continue;
     if (piece.area > settings.max_fill * length * width) continue;
     if (attached > settings.max_attached * length) continue;
-    // Each pixel's floor 2 / (keep_width w), where it asks more than the base lambda 2 / R.
-    cv::Mat floor = 2.0 / (settings.keep_width * width_box);
-    const cv::Mat raise = part & (floor > 2.0 / radius_px);
+    // Each pixel's floor 2 / (keep_width w), where it asks more than the base lambda 2 / R; a gap's w is the part's.
+    const cv::Mat part_gaps = whole & ~candidates(piece.box);
+    cv::Mat widths_here = width_box.clone();
+    widths_here.setTo(width, part_gaps);
+    cv::Mat floor = 2.0 / (settings.keep_width * widths_here);
+    const cv::Mat raise = whole & (floor > 2.0 / radius_px);
     if (cv::countNonZero(raise) == 0) continue;
+    if (cv::countNonZero(part_gaps) > 0) {
+      if (gaps.empty()) gaps = cv::Mat(inside.size(), CV_8UC1, cv::Scalar(0));
+      gaps(piece.box).setTo(255, part_gaps);
+    }
     if (lambda_px.empty()) lambda_px = cv::Mat(inside.size(), CV_32FC1, cv::Scalar(0.0f));
     cv::Mat region = lambda_px(piece.box);
     cv::max(region, floor, floor);  // parts do not overlap; keeps what a wider neighbour's reach already painted
@@ -176,8 +257,8 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   cv::Mat inside;
   cv::compare(binary, 0, inside, cv::CMP_NE);
   cv::Mat lambda_px;  // made by the first thin part: a mask with none costs no float image
-  parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px);
-  parts.background = paint_thin_parts(~inside, radius_px, settings, lambda_px);
+  parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px, parts.joined);
+  parts.background = paint_thin_parts(~inside, radius_px, settings, lambda_px, parts.cut);
   if (parts.foreground + parts.background == 0) return parts;
   // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
   // may move, and the part's own pixels are only its inside.

@@ -15,12 +15,17 @@ struct ThinPartSettings {
   double body_radii = 2.0;        // the body: what the opening keeps, in pieces of at least the area of a disk
                                   // of this many radii (smaller kept pieces are beads of a band, or specks)
   double keep_width = 0.5;        // there lambda keeps bands down to this fraction of the part's width
+  int join_gap_px = 1;            // beads (narrow pieces that touch nothing the opening kept and hold a square of
+                                  // side 2 g + 1) this many pixels from a piece join it, and the gaps join the data:
+                                  // noise that cuts a band where its sides cross leaves beads a pixel apart
 };
 
 /// The thin, long parts of a mask and the lambda that keeps them.
 struct ThinParts {
   cv::Mat lambda_px;  // CV_32FC1 per pixel: the lambda floor in pixel units (2 / the radius kept), 0 elsewhere;
                       // empty when there is no thin part
+  cv::Mat joined;  // CV_8UC1, 255 at the gaps of the foreground's thin parts, which the data gains; empty when none
+  cv::Mat cut;     // the same for the background's (bridges across a crack), which the data loses
   int foreground = 0;  // thin parts of the foreground (bands, tentacles, twigs) ...
   int background = 0;  // ... and of the background (cracks, channels)
 };
@@ -30,6 +35,8 @@ struct ThinParts {
 /// geodesic diameter of the part, at least `elongation` widths and `min_length_radii` radii, where the width
 /// is 2 max(distance to the other side) - 1 over the part. Each gets lambda 2 / (keep_width * width) on its
 /// pixels and within about R / 2 of them, so that TV-L1 keeps it (a band of width w survives lambda > 2 / w).
+/// Beads (see ThinPartSettings::join_gap_px) join the pieces a pixel from them; a kept part's gaps are returned
+/// (joined, cut) for the data to close, and get the part's floor.
 /// \pre binary is CV_8UC1, non-zero = foreground; radius_px > 0.
 ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPartSettings& settings = {});
 

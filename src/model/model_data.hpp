@@ -18,8 +18,9 @@ struct ModelData {
 };
 
 /// The data mask is data_mask(binary, data_sigma). For Model::Polished with options.keep_thin, thin parts are
-/// found on the mask as given (front/thin_parts.hpp) and the blur follows their local radius there
-/// (data_mask's lambda_px overload): blurred first, a 1 px line was erased before it could be found. For
+/// found on the mask as given (front/thin_parts.hpp), their one-pixel gaps are closed in it, and the blur follows
+/// their local radius there (data_mask's lambda_px overload): blurred first, a 1 px line was erased before it
+/// could be found. For
 /// Model::Polished without corners the isolated specks no minimizer keeps are then cleared from it
 /// (front/isolated_specks.hpp).
 /// \param lambda, pixel: normalized, as the solver takes them (pixel = 1 / the image's longer side).
