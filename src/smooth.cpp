@@ -115,12 +115,18 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   lambda = model_lambda(lambda, options, binary, estimate);
   // The radius as 2 max(w, h) / lambda: the bits data_sigma_applied's clamp at radius / 4 was measured with.
   const double data_sigma = data_sigma_applied(options, 2.0 * std::max(binary.cols, binary.rows) / lambda);
-  const ModelData data = model_data(binary, data_sigma, lambda, 1.0 / std::max(binary.cols, binary.rows), options);
+  ModelData data = model_data(binary, data_sigma, lambda, 1.0 / std::max(binary.cols, binary.rows), options);
+  binary.release();  // data.mask is what the rest reads (at data sigma 0, binary itself)
   const int foreground = cv::countNonZero(data.mask);
-  Result result = foreground == 0 ? trivial_result(data.mask, lambda, false)
-                  : foreground == data.mask.cols * data.mask.rows
-                      ? trivial_result(data.mask, lambda, true)
-                      : smooth_normalized(mask_boundary(data.mask), data.mask.cols, data.mask.rows, lambda, options, data);
+  Result result;
+  if (foreground == 0 || foreground == data.mask.cols * data.mask.rows) {
+    result = trivial_result(data.mask, lambda, foreground > 0);
+  } else {
+    const int width = data.mask.cols, height = data.mask.rows;
+    const std::vector<Polyline> boundary = mask_boundary(data.mask);
+    data.mask.release();  // the solve reads the boundary, not the pixels: 4 MB less at its peak at 2048 px
+    result = smooth_normalized(boundary, width, height, lambda, options, data);
+  }
   result.report.data_sigma_px = data_sigma;
   record_estimate(estimate, result.report);
   return flip ? transposed(std::move(result)) : result;

@@ -311,6 +311,7 @@ Figures run_row(const Case& c, Method method, const std::string& folder, long gr
   cv::Mat result_mask;
   for (int run = 0; run < max_runs; ++run) {
     if (ours && !seconds.empty() && seconds.front() > kOneRunSeconds) break;
+    result_mask.release();  // the last run's output is not this run's memory
     const auto start = std::chrono::steady_clock::now();
     const cv::Mat input = read_input(c);
     if (ours && labels) {
