@@ -226,3 +226,21 @@ TEST_CASE("objects a pixel apart are not joined: only beads, narrow pieces touch
   cv::Mat labels;
   CHECK(cv::connectedComponents(smooth(squares, options).mask, labels, 8) == 3);
 }
+
+TEST_CASE("each of the bead rules holds on its own: no join beside what the opening kept, none of pixel chains",
+          "[thin]") {
+  // Two bodies with a stub 5 px wide (narrow at R 8, and holding a 3 x 3 square) pointing at each other, their tips
+  // a pixel apart: the stubs touch what the opening kept of their bodies, so they are not beads. (The lower stub
+  // points up: its tip, which holds the square, comes before its root in raster order.)
+  cv::Mat stubs(130, 60, CV_8UC1, cv::Scalar(0));
+  stubs(cv::Rect(10, 5, 40, 40)).setTo(255);   // rows 5..44
+  stubs(cv::Rect(28, 45, 5, 20)).setTo(255);   // rows 45..64
+  stubs(cv::Rect(28, 66, 5, 20)).setTo(255);   // rows 66..85: row 65 empty
+  stubs(cv::Rect(10, 86, 40, 40)).setTo(255);  // rows 86..125
+  CHECK(find_thin_parts(stubs, 8.0).joined.empty());
+  // Two lines one pixel wide, touching nothing, in a row with a one-pixel gap: too thin to hold the square.
+  cv::Mat lines(20, 100, CV_8UC1, cv::Scalar(0));
+  lines(cv::Rect(10, 10, 39, 1)).setTo(255);  // columns 10..48
+  lines(cv::Rect(50, 10, 40, 1)).setTo(255);  // columns 50..89: column 49 empty
+  CHECK(find_thin_parts(lines, 8.0).joined.empty());
+}
