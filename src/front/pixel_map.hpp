@@ -1,8 +1,7 @@
 #pragma once
-#include <opencv2/core.hpp>
+#include "geometry/cell_index.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <opencv2/core.hpp>
 
 namespace curvesmooth {
 
@@ -22,12 +21,8 @@ struct PixelMap {
     if (value.empty()) return 0.0;
     const cv::Size size = image.empty() ? value.size() : image;
     // Clamped as doubles before the conversion: a point far outside (or not finite) reads the nearest side pixel.
-    const auto pixel_index = [this](double v, int count) {
-      const double index = std::floor(v / pixel);
-      return index >= 0.0 ? static_cast<int>(std::min(index, count - 1.0)) : 0;
-    };
-    const int col = pixel_index(x, size.width) - origin.x;
-    const int row = pixel_index(y, size.height) - origin.y;
+    const int col = clamped_cell(x / pixel, size.width) - origin.x;
+    const int row = clamped_cell(y / pixel, size.height) - origin.y;
     if (col < 0 || row < 0 || col >= value.cols || row >= value.rows) return 0.0;
     return value.at<float>(row, col);
   }

@@ -1,5 +1,7 @@
 #include "geometry/query_order.hpp"
 
+#include "geometry/cell_index.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,15 +26,14 @@ std::vector<int> query_order(const std::vector<Vec2>& points) {
   const double cell = extent > 0.0 ? std::max(std::sqrt((max_x - min_x) * (max_y - min_y) * kPointsPerCell / n),
                                               extent / kMaxCellsPerSide)
                                    : 1.0;
-  // Clamped as a double before the cast (a NaN, from an infinite extent, goes to cell 0).
-  auto clamp_cell = [](double v, int cells) { return v >= 1.0 ? static_cast<int>(std::min(v, cells - 1.0)) : 0; };
-  const int columns = clamp_cell((max_x - min_x) / cell, kMaxCellsPerSide) + 1;
-  const int rows = clamp_cell((max_y - min_y) / cell, kMaxCellsPerSide) + 1;
+  // Cells clamped as doubles before the cast (a NaN, from an infinite extent, goes to cell 0).
+  const int columns = clamped_cell((max_x - min_x) / cell, kMaxCellsPerSide) + 1;
+  const int rows = clamped_cell((max_y - min_y) / cell, kMaxCellsPerSide) + 1;
   std::vector<int> bucket(n);
   for (int i = 0; i < n; ++i) {
     const Vec2 p = points[i];
-    const int row = std::isfinite(p.y) ? clamp_cell((p.y - min_y) / cell, rows) : 0;
-    const int column = std::isfinite(p.x) ? clamp_cell((p.x - min_x) / cell, columns) : 0;
+    const int row = std::isfinite(p.y) ? clamped_cell((p.y - min_y) / cell, rows) : 0;
+    const int column = std::isfinite(p.x) ? clamped_cell((p.x - min_x) / cell, columns) : 0;
     bucket[i] = row * columns + (row % 2 == 0 ? column : columns - 1 - column);  // every other row reversed
   }
   std::vector<int> start(static_cast<std::size_t>(rows) * columns + 1, 0);

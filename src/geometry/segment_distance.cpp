@@ -1,5 +1,7 @@
 #include "geometry/segment_distance.hpp"
 
+#include "geometry/cell_index.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,10 +12,6 @@ namespace curvesmooth {
 namespace {
 constexpr int kLeafSize = 4;
 constexpr int kMaxDepth = 128;  // the median split halves every level: 2^64 segments would fit
-
-// v (a position in cells) as a cell index in [0, count): floor, clamped as a double before the conversion, so that
-// an infinite or NaN position (from extreme coordinates) is a side cell, not an undefined conversion.
-int clamped_cell(double v, int count) { return v >= 1.0 ? static_cast<int>(std::min(v, count - 1.0)) : 0; }
 
 double squared_distance_to_box(Vec2 p, double min_x, double min_y, double max_x, double max_y) {
   const double dx = std::max({min_x - p.x, 0.0, p.x - max_x});
@@ -90,6 +88,11 @@ void SegmentDistance::build_grid() {
 
 double SegmentDistance::padded_reach(double squared) const { return std::sqrt(squared) * (1.0 + 1e-9) + margin_; }
 
+double SegmentDistance::padded_limit(double squared) const {
+  const double reach = padded_reach(squared);
+  return reach * reach;
+}
+
 double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
   const double reach = padded_reach(best);
   const double left = (p.x - reach - grid_x0_) * cell_inverse_, right = (p.x + reach - grid_x0_) * cell_inverse_;
@@ -109,8 +112,7 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
   const int home_column = std::clamp(clamped_cell((p.x - grid_x0_) * cell_inverse_, columns_), first_column, last_column);
   const int home_row = std::clamp(clamped_cell((p.y - grid_y0_) * cell_inverse_, rows_), first_row, last_row);
   search_cell(home_row * columns_ + home_column);
-  const auto limit_for = [this](double squared) { return padded_reach(squared) * padded_reach(squared); };
-  double limit = limit_for(best);
+  double limit = padded_limit(best);
   for (int row = first_row; row <= last_row; ++row) {
     const double y0 = grid_y0_ + row * cell_;
     for (int column = first_column; column <= last_column; ++column) {
@@ -119,7 +121,7 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
       if (squared_distance_to_box(p, x0, y0, x0 + cell_, y0 + cell_) > limit) continue;
       const double before = best;
       search_cell(row * columns_ + column);
-      if (best < before) limit = limit_for(best);
+      if (best < before) limit = padded_limit(best);
     }
   }
   return best;
@@ -190,8 +192,7 @@ double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {
   };
   // Nodes are skipped only beyond the padded reach of `best`, so that the answer is the formula's minimum over
   // every segment.
-  const auto limit_for = [this](double squared) { return padded_reach(squared) * padded_reach(squared); };
-  double limit = limit_for(best);
+  double limit = padded_limit(best);
   Entry stack[kMaxDepth];
   int top = 0;
   stack[top++] = {0, 0.0};
@@ -202,7 +203,7 @@ double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {
     if (node.count > 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const double d = squared_distance_to_segment(p, a_[k], b_[k]);
-        if (d < best) best = d, nearest = k, limit = limit_for(best);
+        if (d < best) best = d, nearest = k, limit = padded_limit(best);
       }
       continue;
     }

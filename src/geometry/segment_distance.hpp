@@ -41,6 +41,7 @@ class SegmentDistance {
   // sqrt(squared) widened by a margin far above the rounding of the formula and of the boxes' and cells' bounds
   // (both about 1e-16 of the coordinates): how far the searches look, so that no segment within it is missed.
   double padded_reach(double squared) const;
+  double padded_limit(double squared) const;  // padded_reach squared: what squared bounds are pruned beyond
   // The minimum of `best` (squared) and the squared distances to the segments listed in the cells within
   // sqrt(best) of p: every segment nearer than that crosses one of them.
   double grid_search(Vec2 p, double best, int& nearest) const;
