@@ -63,6 +63,7 @@ add_library(curvesmooth
   src/geometry/subcritical_rings.cpp
   src/mesh/flat_mesh.cpp
   src/mesh/triangulation.cpp
+  src/mesh/hilbert_order.cpp
   src/mesh/sizing.cpp
   src/mesh/refine.cpp
   src/mesh/triangle_locator.cpp

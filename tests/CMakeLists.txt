@@ -4,6 +4,7 @@ include(Catch)
 # Unit and property tests of the library (they may use private headers under src/).
 add_executable(curvesmooth_tests
   flat_mesh_test.cpp
+  hilbert_order_test.cpp
   signed_distance_test.cpp
   query_order_test.cpp
   segment_distance_test.cpp

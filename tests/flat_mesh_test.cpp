@@ -30,7 +30,8 @@ TEST_CASE("the P1 gradient of a linear field is exact on every triangle", "[mesh
 
 TEST_CASE("hat gradients sum to zero on each triangle (constants have no gradient)", "[mesh][identity]") {
   const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, 0.08);
-  for (const HatGradients& g : mesh.grad_hat) {
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const HatGradients g = hat_gradients(mesh, t);
     const Vec2 sum = g[0] + g[1] + g[2];
     CHECK(std::abs(sum.x) + std::abs(sum.y) < 1e-9 * (norm(g[0]) + 1.0));
   }

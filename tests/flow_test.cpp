@@ -214,10 +214,11 @@ TEST_CASE("the explicit step never increases the functional it descends when dt 
   const Polyline noisy = synthetic::radial_noise(synthetic::circle(kCentre, 0.3, 60), kCentre, 0.03, 7);
   const Setup s({noisy}, 0.05, lambda);
   std::vector<double> row_sum(s.mesh.vertex_count(), 0.0);
-  for (int t = 0; t < s.mesh.triangle_count(); ++t)
+  for (int t = 0; t < s.mesh.triangle_count(); ++t) {
+    const HatGradients g = hat_gradients(s.mesh, t);
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        row_sum[s.mesh.triangle[t][a]] += s.mesh.area[t] * std::abs(dot(s.mesh.grad_hat[t][a], s.mesh.grad_hat[t][b]));
+      for (int b = 0; b < 3; ++b) row_sum[s.mesh.triangle[t][a]] += s.mesh.area[t] * std::abs(dot(g[a], g[b]));
+  }
   double lipschitz_tv = 0.0;
   for (int i = 0; i < s.mesh.vertex_count(); ++i)
     lipschitz_tv = std::max(lipschitz_tv, row_sum[i] / (s.mesh.dual_area[i] * std::sqrt(eps)));
@@ -356,6 +357,25 @@ TEST_CASE("the duality gap is positive away from the saddle point", "[flow][iden
   std::vector<Vec2> unit(s.mesh.triangle_count());
   for (int t = 0; t < s.mesh.triangle_count(); ++t) unit[t] = {std::cos(0.7 * t), std::sin(0.7 * t)};
   CHECK(relative_duality_gap(s.problem(), s.psi0, unit, 0.1) >= 0.0);
+}
+
+TEST_CASE("the gap the solver stops on is the gap of the pair it returns, computed from the hat gradients",
+          "[flow][identity]") {
+  // The solver forms K^T y from its per-triangle records (half the opposite edges, turned); relative_duality_gap
+  // from the hat gradients |T| grad(hat_k)_T. At the returned pair the two agree up to the gap's rounding floor.
+  const Polyline noisy = synthetic::radial_noise(synthetic::circle(kCentre, 0.3, 60), kCentre, 0.03, 7);
+  const Setup s({noisy}, 0.01, 20.0);
+  std::vector<double> phi = s.psi0;
+  std::vector<Vec2> y;
+  const PrimalDualSettings primal_dual;
+  const FlowResult result = solve_primal_dual(s.problem(), phi, fast_settings(), primal_dual, &y);
+  REQUIRE(result.steady);
+  REQUIRE(static_cast<int>(y.size()) == s.mesh.triangle_count());
+  const double box = primal_dual.box_factor * 2.0 / 20.0;
+  const double independent = relative_duality_gap(s.problem(), phi, y, box);
+  CHECK(independent >= 0.0);
+  CHECK(independent <= fast_settings().gap_tol);
+  CHECK(std::abs(independent - result.gap) <= 1e-9);  // the floor is about 1e-12 of P here
 }
 
 TEST_CASE("the primal-dual solver gives the same bits for every thread count", "[flow][determinism]") {

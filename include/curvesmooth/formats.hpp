@@ -27,7 +27,8 @@ struct CocoOptions {
 /// - segmentation: without holes, polygons [[x1, y1, x2, y2, ...]]: the outer ring as it is (the sub-pixel
 ///   curve, after any simplify()), pixel coordinates (geometry.hpp), implicitly closed (the first point not
 ///   repeated), at least 3 points. Its pixel centres are the object's pixels, except where smooth() cleared
-///   a diagonal contact (smooth.hpp) or simplify() moved the ring. With holes (COCO polygons have none) or an
+///   a diagonal contact (smooth.hpp) or simplify() moved the ring, and, with a precision, where a centre lies
+///   within the rounding (10^-precision px) of the ring, on either side of it. With holes (COCO polygons have none) or an
 ///   outer ring under 3 points: uncompressed RLE {"counts": [...], "size": [height, width]} of the object's
 ///   pixels in COCO's order: column-major, runs alternating background and foreground, starting with
 ///   background (a first count of 0 when pixel (0, 0) is foreground), summing to width * height.

@@ -50,21 +50,52 @@ def cleared_diagonal_contact(mask, r, c):
     return False
 
 
-def objects(coco, shape, mask=None):
+def distance_to_polygons(polygons, x, y):
+    """Distance from the point (x, y) to the nearest edge of the polygons."""
+    best = np.inf
+    for flat in polygons:
+        p = np.asarray(flat, float).reshape(-1, 2)
+        d = np.roll(p, -1, axis=0) - p
+        t = np.clip(((np.array([x, y]) - p) * d).sum(axis=1) / np.maximum((d * d).sum(axis=1), 1e-300), 0.0, 1.0)
+        best = min(best, np.min(np.hypot(p[:, 0] + t * d[:, 0] - x, p[:, 1] + t * d[:, 1] - y)))
+    return best
+
+
+def objects(coco, shape, mask=None, precision=-1):
     """Each annotation's pixels. A polygon's pixel centres are the object's pixels, except where smooth() cleared
-    a diagonal contact (formats.hpp): given the mask, those are checked to be such pixels and left out."""
+    a diagonal contact, and, with coordinates rounded to `precision` decimals, a centre within the rounding of the
+    ring (formats.hpp): given the mask, those are checked to be such pixels and decided by the mask."""
+    # Rounding moves each point, so each edge, by at most sqrt(2) / 2 units of the last decimal: a centre that
+    # changes side was within that of the exact ring, so within twice that of the rounded one.
+    rounding = 0.0 if precision < 0 else np.sqrt(2.0) * 10.0 ** -precision
     out = []
     for annotation in coco["annotations"]:
         segmentation = annotation["segmentation"]
         pixels = decode_rle(segmentation) if isinstance(segmentation, dict) else rasterize_polygons(segmentation, shape)
         if mask is not None and not isinstance(segmentation, dict):
             for r, c in np.argwhere(pixels & ~(mask > 0)):
-                assert cleared_diagonal_contact(mask > 0, r, c), (r, c)
+                assert cleared_diagonal_contact(mask > 0, r, c) or \
+                    distance_to_polygons(segmentation, c + 0.5, r + 0.5) <= rounding, (r, c)
             pixels = pixels & (mask > 0)
+            if rounding > 0.0:  # the mask's pixels the rounded ring just left out: at most one pixel from it
+                near = np.zeros_like(pixels)
+                for r, c in np.argwhere(binary_dilation(pixels) & ~pixels & (mask > 0)):
+                    near[r, c] = distance_to_polygons(segmentation, c + 0.5, r + 0.5) <= rounding
+                pixels = pixels | near
         assert annotation["area"] == pixels.sum()
         rows, cols = np.nonzero(pixels)
         assert annotation["bbox"] == [cols.min(), rows.min(), cols.max() - cols.min() + 1, rows.max() - rows.min() + 1]
         out.append(pixels)
+    return out
+
+
+def binary_dilation(pixels):
+    """The pixels and their 8-neighbours."""
+    padded = np.pad(pixels, 1)
+    out = np.zeros_like(pixels)
+    for dr in (0, 1, 2):
+        for dc in (0, 1, 2):
+            out |= padded[dr:dr + pixels.shape[0], dc:dc + pixels.shape[1]]
     return out
 
 
@@ -121,7 +152,8 @@ def test_smooth_file_writes_coco_and_labelme_next_to_the_mask(samples, tmp_path)
     labelme = json.loads((tmp_path / "a.labelme.json").read_text())
     assert os.path.normpath(tmp_path / labelme["imagePath"]) == os.path.normpath(source)
     mask = curvesmooth.read_image(str(tmp_path / "a.png"))
-    assert np.array_equal(np.sum(objects(coco, mask.shape, mask), axis=0) > 0, mask > 0)
+    found = objects(coco, mask.shape, mask, precision=3)  # smooth_file's default precision
+    assert np.array_equal(np.sum(found, axis=0) > 0, mask > 0)
 
 
 def test_a_bad_precision_is_a_value_error():

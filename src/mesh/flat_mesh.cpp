@@ -18,7 +18,6 @@ FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
   mesh.triangle = std::move(triangle);
   const std::size_t nt = mesh.triangle.size();
   mesh.area.resize(nt);
-  mesh.grad_hat.resize(nt);
   mesh.dual_area.assign(mesh.point.size(), 0.0);
 
   for (std::size_t t = 0; t < nt; ++t) {
@@ -31,12 +30,6 @@ FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
     if (!(twice_area > 0.0))
       throw SolverError("mesh has a degenerate triangle (" + std::to_string(t) + ")");
     mesh.area[t] = 0.5 * twice_area;
-    // grad(hat_k) is the inward normal of the opposite edge divided by twice the area:
-    // rotate the opposite edge (k+1 -> k+2) by +90 degrees.
-    for (int k = 0; k < 3; ++k) {
-      const Vec2 edge = mesh.point[v[(k + 2) % 3]] - mesh.point[v[(k + 1) % 3]];
-      mesh.grad_hat[t][k] = Vec2{-edge.y, edge.x} / twice_area;
-    }
     for (int k = 0; k < 3; ++k) mesh.dual_area[v[k]] += mesh.area[t] / 3.0;
   }
 

@@ -1,9 +1,12 @@
 #include "mesh/triangulation.hpp"
 
+#include "mesh/hilbert_order.hpp"
+
 #include <curvesmooth/errors.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -42,15 +45,25 @@ Delaunay uniform_triangulation(double width, double height, double h) {
 
 FlatMesh flatten(Delaunay& triangulation, double width, double height) {
   // CGAL's storage order is not a function of the triangulation: the same refinement gave the same
-  // triangles in another order on a process's first call. So the arrays get a canonical order,
-  // vertices by (x, y) and triangles by their vertex indices, and the same mesh always gives the same
-  // floating-point sums.
-  std::vector<Delaunay::Vertex_handle> vertices;
-  vertices.reserve(triangulation.number_of_vertices());
+  // triangles in another order on a process's first call. So the arrays get a canonical order: vertices along a
+  // Hilbert curve (ties, within a cell of 2^-24 of a side, by CGAL's point order, lexicographic in (x, y)) and
+  // triangles by their vertex indices, so the same mesh always gives the same floating-point sums, and a vertex's
+  // neighbours and triangles are near it in memory (the solver's loops are bound by memory).
+  struct Keyed {
+    std::uint64_t key;
+    Delaunay::Vertex_handle vertex;
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(triangulation.number_of_vertices());
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-    vertices.push_back(v);
-  std::sort(vertices.begin(), vertices.end(),  // CGAL's point order: lexicographic in (x, y)
-            [](Delaunay::Vertex_handle a, Delaunay::Vertex_handle b) { return a->point() < b->point(); });
+    keyed.push_back({hilbert_index(v->point().x(), v->point().y(), width, height), v});
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
+    return a.key != b.key ? a.key < b.key : a.vertex->point() < b.vertex->point();
+  });
+  std::vector<Delaunay::Vertex_handle> vertices;
+  vertices.reserve(keyed.size());
+  for (const Keyed& k : keyed) vertices.push_back(k.vertex);
+  keyed = std::vector<Keyed>();
   std::vector<Vec2> point;
   point.reserve(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {

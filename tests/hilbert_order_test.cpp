@@ -1,0 +1,58 @@
+#include "mesh/hilbert_order.hpp"
+#include "mesh/triangulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <vector>
+
+using namespace curvesmooth;
+
+TEST_CASE("the Hilbert order visits a dyadic grid's cells one neighbour after another", "[mesh][hilbert]") {
+  // The curve fills each dyadic block before it leaves it, at every level: the centres of a 2^k x 2^k grid of blocks,
+  // sorted by index, are the level-k curve, whose consecutive cells share a side.
+  for (int side : {2, 8, 64}) {
+    INFO("side " << side);
+    struct Cell {
+      std::uint64_t key;
+      int column, row;
+    };
+    std::vector<Cell> cells;
+    const double width = 3.0, height = 0.75;  // a rectangle: each axis is scaled on its own
+    for (int row = 0; row < side; ++row)
+      for (int column = 0; column < side; ++column)
+        cells.push_back({hilbert_index((column + 0.5) * width / side, (row + 0.5) * height / side, width, height),
+                         column, row});
+    std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.key < b.key; });
+    for (std::size_t k = 1; k < cells.size(); ++k) {
+      CHECK(cells[k].key > cells[k - 1].key);
+      CHECK(std::abs(cells[k].column - cells[k - 1].column) + std::abs(cells[k].row - cells[k - 1].row) == 1);
+    }
+    CHECK(cells.front().column == 0);  // the curve starts at the origin's corner ...
+    CHECK(cells.front().row == 0);
+    CHECK(cells.back().row == 0);  // ... and ends at the next corner along the x side
+    CHECK(cells.back().column == side - 1);
+  }
+}
+
+TEST_CASE("points on the sides and outside the rectangle get the index of the nearest cell", "[mesh][hilbert]") {
+  CHECK(hilbert_index(0.0, 0.0, 2.0, 1.0) == 0);
+  CHECK(hilbert_index(-1.0, -5.0, 2.0, 1.0) == 0);
+  CHECK(hilbert_index(2.0, 0.0, 2.0, 1.0) == hilbert_index(2.0 - 1e-12, 0.0, 2.0, 1.0));
+  CHECK(hilbert_index(3.0, 2.0, 2.0, 1.0) == hilbert_index(2.0, 1.0, 2.0, 1.0));
+}
+
+TEST_CASE("the flat mesh numbers its vertices along the Hilbert curve, and the same mesh the same way", "[mesh][hilbert]") {
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 0.5, 0.03);
+  for (int i = 1; i < mesh.vertex_count(); ++i) {
+    const Vec2 a = mesh.point[i - 1], b = mesh.point[i];
+    CHECK(hilbert_index(a.x, a.y, 1.0, 0.5) <= hilbert_index(b.x, b.y, 1.0, 0.5));
+  }
+  const FlatMesh again = uniform_flat_mesh(1.0, 0.5, 0.03);
+  CHECK(again.point.size() == mesh.point.size());
+  CHECK(std::equal(mesh.point.begin(), mesh.point.end(), again.point.begin(),
+                   [](const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }));
+  CHECK(again.triangle == mesh.triangle);
+}
