@@ -1,13 +1,12 @@
 #include "mesh/refine.hpp"
 
+#include "mesh/hilbert_order.hpp"
 #include "mesh/sizing.hpp"
 
-#include <CGAL/Spatial_sort_traits_adapter_2.h>
-#include <CGAL/property_map.h>
-#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <tuple>
 #include <vector>
@@ -116,7 +115,7 @@ void flag_for_contraction_around(Delaunay& triangulation, VertexHandle v, Flagge
 // One pass of midpoint splits of every too-long edge not yet looked at; returns how many were split. New
 // vertices are marked kept when `keep` is set, and get their size and psi0 from `field` when it is given. The pass
 // stops once the triangulation has more than vertex_cap vertices.
-int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field, double vertex_cap,
+int split_long_edges(Delaunay& triangulation, const Side& side, bool keep, const SizeField& field, double vertex_cap,
                      FlaggedVertices& flagged) {
   struct Midpoint {
     CgalPoint point;
@@ -130,21 +129,24 @@ int split_long_edges(Delaunay& triangulation, bool keep, const SizeField& field,
     midpoints.push_back({mid, 0.5 * (a->info().size + b->info().size), a});
   }
   // Inserted along a Hilbert curve, each walk starting at the previous vertex, so that consecutive insertions
-  // touch neighbouring memory. CGAL's spatial sort splits at medians, where the order of ties depends on the
-  // input's: the midpoints are sorted first, so the order never depends on CGAL's storage.
-  std::sort(midpoints.begin(), midpoints.end(), [](const Midpoint& x, const Midpoint& y) { return x.point < y.point; });
-  std::vector<CgalPoint> points;
-  points.reserve(midpoints.size());
-  for (const Midpoint& m : midpoints) points.push_back(m.point);
+  // touch neighbouring memory; ties (within a cell of 2^-24 of a side) by the points' order, so the order never
+  // depends on CGAL's storage. The pass's points are fixed before any is inserted, so the triangulation after it,
+  // the Delaunay triangulation of a given point set (made unique by CGAL's symbolic perturbation), does not depend on
+  // the order either; only a pass cut short by vertex_cap keeps another subset.
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(midpoints.size());
+  for (std::size_t k = 0; k < midpoints.size(); ++k)
+    keyed[k] = {hilbert_index(midpoints[k].point.x(), midpoints[k].point.y(), side.width, side.height), k};
+  std::sort(keyed.begin(), keyed.end(), [&](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first < y.first : midpoints[x.second].point < midpoints[y.second].point;
+  });
   std::vector<std::size_t> order(midpoints.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  using SortTraits = CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<CgalPoint>::type>;
-  CGAL::spatial_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(points)));
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = keyed[k].second;
+  keyed = {};
   std::vector<double> psi0(midpoints.size(), std::numeric_limits<double>::quiet_NaN());
   if (field) {  // evaluated in the Hilbert order, where each query starts near the previous one's answer
     std::vector<Vec2> ordered;
     ordered.reserve(order.size());
-    for (std::size_t k : order) ordered.push_back({points[k].x(), points[k].y()});
+    for (std::size_t k : order) ordered.push_back({midpoints[k].point.x(), midpoints[k].point.y()});
     std::vector<double> ordered_psi0, ordered_size;
     field(ordered, ordered_psi0, ordered_size);
     for (std::size_t j = 0; j < order.size(); ++j) psi0[order[j]] = ordered_psi0[j], midpoints[order[j]].size = ordered_size[j];
@@ -256,7 +258,7 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   bool settled = false;
   for (int pass = 0; pass < max_passes; ++pass) {
     ++stats.passes;
-    const int splits = split_long_edges(triangulation, contracted, field, vertex_cap, flagged);
+    const int splits = split_long_edges(triangulation, side, contracted, field, vertex_cap, flagged);
     stats.splits += splits;
     if (static_cast<double>(triangulation.number_of_vertices()) > vertex_cap) {
       stats.over_budget = true;
