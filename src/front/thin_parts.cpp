@@ -158,6 +158,24 @@ std::vector<cv::Point> bead_gaps(const cv::Mat& inside, const cv::Mat& opened, c
   return gaps;
 }
 
+// The body: what the opening kept, less its pieces smaller than body_area. A band cut by noise into beads a little
+// wider than R leaves those beads in the opening, and the band is the beads and what joins them; a speck that wide
+// is a small piece too, and with no narrow pixels it is not a candidate. Its own function, so that the label image
+// (16 MB at 2048 px) is gone before the candidates are labelled.
+cv::Mat body_of(const cv::Mat& opened, double body_area) {
+  const PixelComponents opened_parts = pixel_components(opened, 8);
+  std::vector<unsigned char> is_body(static_cast<std::size_t>(opened_parts.count()), 0);  // one pass over the image
+  for (int label = 1; label < opened_parts.count(); ++label)
+    is_body[label] = opened_parts.components[label].area >= body_area ? 255 : 0;
+  cv::Mat body(opened.size(), CV_8UC1);
+  for (int y = 0; y < body.rows; ++y) {
+    const int* label = opened_parts.labels.ptr<int>(y);
+    unsigned char* out = body.ptr<unsigned char>(y);
+    for (int x = 0; x < body.cols; ++x) out[x] = is_body[label[x]];
+  }
+  return body;
+}
+
 // The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px (made,
 // all zero, at the first part) and its gap pixels into `gaps` (the same), and returns how many there were.
 int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px,
@@ -170,20 +188,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   cv::Mat opened, narrow;
   cv::morphologyEx(inside, opened, cv::MORPH_OPEN, disk);
   cv::subtract(inside, opened, narrow);
-  // The body: what the opening kept, less its small pieces. A band cut by noise into beads a little wider than
-  // R leaves those beads in the opening, and the band is the beads and what joins them; a speck that wide is
-  // a small piece too, and with no narrow pixels it is not a candidate.
-  const PixelComponents opened_parts = pixel_components(opened, 8);
-  const double body_area = settings.body_radii * settings.body_radii * M_PI * radius_px * radius_px;
-  std::vector<unsigned char> is_body(static_cast<std::size_t>(opened_parts.count()), 0);  // one pass over the image
-  for (int label = 1; label < opened_parts.count(); ++label)
-    is_body[label] = opened_parts.components[label].area >= body_area ? 255 : 0;
-  cv::Mat body(inside.size(), CV_8UC1);
-  for (int y = 0; y < body.rows; ++y) {
-    const int* label = opened_parts.labels.ptr<int>(y);
-    unsigned char* out = body.ptr<unsigned char>(y);
-    for (int x = 0; x < body.cols; ++x) out[x] = is_body[label[x]];
-  }
+  const cv::Mat body = body_of(opened, settings.body_radii * settings.body_radii * M_PI * radius_px * radius_px);
   cv::Mat candidates, touching_body;
   cv::subtract(inside, body, candidates);
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
@@ -192,6 +197,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   // the pieces labelled again, so that no second label image is held (16 MB at 2048 px).
   PixelComponents pieces = pixel_components(candidates, 8);
   const std::vector<cv::Point> gap_pixels = bead_gaps(inside, opened, narrow, pieces, settings.join_gap_px);
+  opened.release();
   if (!gap_pixels.empty()) {
     cv::Mat joined = candidates.clone();
     for (const cv::Point& p : gap_pixels) joined.at<unsigned char>(p) = 255;
@@ -258,7 +264,8 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   cv::compare(binary, 0, inside, cv::CMP_NE);
   cv::Mat lambda_px;  // made by the first thin part: a mask with none costs no float image
   parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px, parts.joined);
-  parts.background = paint_thin_parts(~inside, radius_px, settings, lambda_px, parts.cut);
+  cv::bitwise_not(inside, inside);  // the background's turn, in the same pixels
+  parts.background = paint_thin_parts(inside, radius_px, settings, lambda_px, parts.cut);
   if (parts.foreground + parts.background == 0) return parts;
   // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
   // may move, and the part's own pixels are only its inside.

@@ -42,6 +42,12 @@ inline double dual_term(double q, double psi0, double w, double box) {
   return q * psi0 - box * std::max(0.0, std::abs(q) - w);
 }
 
+// Gives the vectors' memory back.
+template <class... Vectors>
+void release(Vectors&... vectors) {
+  ((vectors = Vectors()), ...);
+}
+
 double relative_gap(double primal, double dual) { return (primal - dual) / std::max(primal, 1e-300); }
 
 // The gap the sums can resolve. P and D are each summed term by term in blocks of kSumBlock, then block by block,
@@ -272,10 +278,14 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
   else
     phi.swap(xi);  // the last prox output, inside the box
+  // The loop's arrays go before y is copied out and the energy is measured, which allocate (at 4 M vertices the
+  // arrays are 0.3 GB and the copy 0.13 GB: the peak of the solve was there).
+  release(corner, first, c, tau, shrink, phi_bar, phi_checked, xi, variation_weight, dual_step);
   if (dual) {
     dual->resize(triangles);
     for (int t = 0; t < triangles; ++t) (*dual)[t] = record[t].y;
   }
+  release(record);
   result.energy = energy(mesh, phi, problem.psi0, problem.lambda).total();
   result.seconds = seconds_since(start);
   return result;
