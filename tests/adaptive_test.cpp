@@ -286,3 +286,28 @@ TEST_CASE("validate refuses a finest mesh size below 0.1 px, as the command line
     CHECK_THROWS_AS(validate(options), InvalidInput);
   }
 }
+
+TEST_CASE("the finest size is half the radius under the polish, a quarter where the curve is the output or lambda is "
+          "raised", "[adaptive][loop]") {
+  // R = 2 px on a 256 px image: R / 2 = 1 px (also min_size_px), R / 4 = 0.5 px. The cycle's min_size is the smallest
+  // mean edge length at a vertex, within [1 / sqrt(2), sqrt(2)] of the finest size.
+  const Vec2 centre{0.5, 0.5};
+  const SignedDistance psi({synthetic::circle(centre, 0.3, 300)});
+  const double pixel = 1.0 / 256.0, lambda = 2.0 / (2.0 * pixel);
+  const auto finest_edge_px = [&](const Options& options, const PixelMap& floor) {
+    const LevelSetSolution solution = solve_adaptive(psi, 1.0, 1.0, pixel, lambda, options, floor);
+    REQUIRE(!solution.report.cycles.empty());
+    return solution.report.cycles.front().min_size / pixel;
+  };
+  Options polished;
+  CHECK(finest_edge_px(polished, PixelMap()) >= 1.0 / std::sqrt(2.0));
+  Options paper;
+  paper.model = Model::Paper;
+  CHECK(finest_edge_px(paper, PixelMap()) <= 0.5 * std::sqrt(2.0));
+  PixelMap floor;  // a thin part's floor somewhere in the image
+  floor.pixel = pixel;
+  floor.image = cv::Size(256, 256);
+  floor.origin = cv::Point(10, 10);
+  floor.value = cv::Mat(4, 4, CV_32FC1, cv::Scalar(static_cast<float>(4.0 * lambda)));
+  CHECK(finest_edge_px(polished, floor) <= 0.5 * std::sqrt(2.0));
+}

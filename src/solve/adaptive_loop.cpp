@@ -115,10 +115,15 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
                                 const Options& options, const PixelMap& floor, const AdaptiveSettings& settings,
                                 const CornerSettings& corner_settings) {
   auto clock = std::chrono::steady_clock::now();
-  // Never coarser than a quarter of the model's radius 2 / lambda (the arcs TV-L1 draws have radius 1 / lambda; the
-  // default radius 4 px meets min_size 1 px exactly), though never finer for it than a quarter pixel, nor coarser
-  // than a quarter of the shorter side (a band one pixel high needs a mesh finer than a pixel).
-  const double resolves_radius = std::max(settings.min_size_radius * 2.0 / lambda, settings.min_size_pixel * pixel);
+  // Never coarser than a quarter of the model's radius R = 2 / lambda (the arcs TV-L1 draws have radius R / 2), nor
+  // than half of it when the polish redraws the curve (it smooths over polish_px, 4 px at the default) and lambda is
+  // raised nowhere (thin parts, issue 14, and corner keeping, issue 6, have smaller radii of their own); though
+  // never finer for it than a quarter pixel, nor coarser than a quarter of the shorter side (a band one pixel high
+  // needs a mesh finer than a pixel).
+  const bool polished = options.model == Model::Polished && options.polish_px > 0.0;
+  const bool raised = options.corners || !floor.empty();
+  const double radius_share = polished && !raised ? settings.min_size_radius : settings.raised_min_size_radius;
+  const double resolves_radius = std::max(radius_share * 2.0 / lambda, settings.min_size_pixel * pixel);
   const double min_size =
       std::min({options.min_size_px * pixel, resolves_radius, settings.min_size_side * std::min(width, height)});
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
