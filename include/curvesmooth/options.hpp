@@ -69,8 +69,9 @@ struct Options {
   double band_factor = 2.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4). 2 since issue
                                  // 15: 3 gave the same accuracy tables (96 cases, within 0.01 px) with 20 % more vertices
   double gradation = 1.5;        // largest size ratio allowed along an edge (H-correction)
-  double min_size_px = 1.0;      // adaptive mode: never refine below this size (pixels; at most a quarter of the
-                                 // radius and of the shorter side). 1 px since issue 15: 0.5 was 1.8 to 4.0 times slower, as accurate
+  double min_size_px = 1.0;      // adaptive mode: never refine below this size (pixels; at most half the radius
+                                 // under the polish, a quarter with thin parts, corners or Model::Paper, and a
+                                 // quarter of the shorter side). 1 px since issue 15: 0.5 was 1.8 to 4.0 times slower, as accurate
   double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
   int max_cycles = 10;           // adaptive mode: cycle cap
   long max_vertices = 0;         // adaptive mode: a refinement that would make more vertices is not done, and the
