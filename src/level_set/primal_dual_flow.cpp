@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include <omp.h>
@@ -106,6 +107,8 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const auto start = std::chrono::steady_clock::now();
   const FlatMesh& mesh = problem.mesh;
   const int n = mesh.vertex_count(), triangles = mesh.triangle_count();
+  if (triangles >= (1 << 29))
+    throw SolverError("mesh of " + std::to_string(triangles) + " triangles is over the solver's 2^29 (lower max_vertices)");
   const double box = box_half_width(problem.lambda, primal_dual.box_factor);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 
@@ -150,7 +153,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   }
   // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, as 4 t + k, in triangle order),
   // so that the per-vertex loop runs in parallel with no races and sums in the same order for every thread count.
-  // 4 t + k fits an int: the pixel budget keeps meshes far below 2^29 triangles.
+  // 4 t + k must fit an int: below 2^29 triangles (some 50 GB of mesh and solver; refused, not wrapped).
   std::vector<int> first(n + 1, 0);
   for (const TriangleVertices& v : mesh.triangle)
     for (int k = 0; k < 3; ++k) ++first[v[k] + 1];
