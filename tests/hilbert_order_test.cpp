@@ -56,3 +56,11 @@ TEST_CASE("the flat mesh numbers its vertices along the Hilbert curve, and the s
                    [](const Vec2& a, const Vec2& b) { return a.x == b.x && a.y == b.y; }));
   CHECK(again.triangle == mesh.triangle);
 }
+
+TEST_CASE("hilbert_order is a permutation by index, ties within a cell by (x, y)", "[mesh][hilbert]") {
+  // Three points in one cell of 2^-24 (same index) in reverse (x, y) order, and one far away first along the curve.
+  const double tiny = 1e-9;
+  const std::vector<Vec2> points{{0.5 + 2 * tiny, 0.5}, {0.5 + tiny, 0.5 + tiny}, {0.5 + tiny, 0.5}, {0.0, 0.0}};
+  REQUIRE(hilbert_index(points[0].x, points[0].y, 1.0, 1.0) == hilbert_index(points[2].x, points[2].y, 1.0, 1.0));
+  CHECK(hilbert_order(points, 1.0, 1.0) == std::vector<std::size_t>{3, 2, 1, 0});
+}

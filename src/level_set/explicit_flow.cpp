@@ -49,7 +49,7 @@ FlowResult solve_explicit(const FlowProblem& problem, std::vector<double>& phi, 
     for (int t = 0; t < mesh.triangle_count(); ++t) {
       const TriangleVertices& v = mesh.triangle[t];
       const HatGradients grad = hat_gradients(mesh, t);
-      const Vec2 g = phi[v[0]] * grad[0] + phi[v[1]] * grad[1] + phi[v[2]] * grad[2];
+      const Vec2 g = p1_gradient(v, grad, phi);
       const Vec2 normal = g / std::sqrt(dot(g, g) + eps);
       for (int k = 0; k < 3; ++k) flux[v[k]] -= mesh.area[t] * dot(normal, grad[k]);
     }

@@ -31,7 +31,6 @@ struct FlatMesh {
 FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
                         std::vector<TriangleVertices> triangle);
 
-/// Gradient of the P1 interpolant of per-vertex values `f` on triangle t.
 /// Twice the area of triangle t times the gradient of its vertex k's hat function: the inward normal of the edge
 /// opposite vertex k (edge k+1 -> k+2 turned by +90 degrees), as long as that edge. Read from the points, not stored:
 /// the solver's loops are bound by memory, and two points a triangle are mostly in cache where 48 bytes are not.
@@ -48,11 +47,16 @@ inline HatGradients hat_gradients(const FlatMesh& mesh, int t) {
           turned_opposite_edge(mesh, t, 2) / twice_area};
 }
 
+/// Gradient of the P1 interpolant of per-vertex values `f` on a triangle of vertices v and hat gradients g.
+template <class Values>
+inline Vec2 p1_gradient(const TriangleVertices& v, const HatGradients& g, const Values& f) {
+  return f[v[0]] * g[0] + f[v[1]] * g[1] + f[v[2]] * g[2];
+}
+
+/// Gradient of the P1 interpolant of per-vertex values `f` on triangle t.
 template <class Values>
 inline Vec2 p1_gradient(const FlatMesh& mesh, int t, const Values& f) {
-  const TriangleVertices& v = mesh.triangle[t];
-  const HatGradients g = hat_gradients(mesh, t);
-  return f[v[0]] * g[0] + f[v[1]] * g[1] + f[v[2]] * g[2];
+  return p1_gradient(mesh.triangle[t], hat_gradients(mesh, t), f);
 }
 
 /// Smallest interior angle over all triangles, in degrees.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
 
 namespace curvesmooth {
@@ -30,6 +31,18 @@ std::uint64_t hilbert_index(double x, double y, double width, double height) {
     }
   }
   return index;
+}
+
+std::vector<std::size_t> hilbert_order(const std::vector<Vec2>& points, double width, double height) {
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) keyed[k] = {hilbert_index(points[k].x, points[k].y, width, height), k};
+  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+    const Vec2 p = points[a.second], q = points[b.second];
+    return std::tie(a.first, p.x, p.y) < std::tie(b.first, q.x, q.y);
+  });
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = keyed[k].second;
+  return order;
 }
 
 }  // namespace curvesmooth

@@ -3,10 +3,8 @@
 #include "mesh/hilbert_order.hpp"
 #include "mesh/sizing.hpp"
 
-
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <tuple>
 #include <vector>
@@ -133,20 +131,15 @@ int split_long_edges(Delaunay& triangulation, const Side& side, bool keep, const
   // depends on CGAL's storage. The pass's points are fixed before any is inserted, so the triangulation after it,
   // the Delaunay triangulation of a given point set (made unique by CGAL's symbolic perturbation), does not depend on
   // the order either; only a pass cut short by vertex_cap keeps another subset.
-  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(midpoints.size());
-  for (std::size_t k = 0; k < midpoints.size(); ++k)
-    keyed[k] = {hilbert_index(midpoints[k].point.x(), midpoints[k].point.y(), side.width, side.height), k};
-  std::sort(keyed.begin(), keyed.end(), [&](const auto& x, const auto& y) {
-    return x.first != y.first ? x.first < y.first : midpoints[x.second].point < midpoints[y.second].point;
-  });
-  std::vector<std::size_t> order(midpoints.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = keyed[k].second;
-  keyed = {};
+  std::vector<Vec2> points;
+  points.reserve(midpoints.size());
+  for (const Midpoint& m : midpoints) points.push_back({m.point.x(), m.point.y()});
+  const std::vector<std::size_t> order = hilbert_order(points, side.width, side.height);
   std::vector<double> psi0(midpoints.size(), std::numeric_limits<double>::quiet_NaN());
   if (field) {  // evaluated in the Hilbert order, where each query starts near the previous one's answer
     std::vector<Vec2> ordered;
     ordered.reserve(order.size());
-    for (std::size_t k : order) ordered.push_back({midpoints[k].point.x(), midpoints[k].point.y()});
+    for (std::size_t k : order) ordered.push_back(points[k]);
     std::vector<double> ordered_psi0, ordered_size;
     field(ordered, ordered_psi0, ordered_size);
     for (std::size_t j = 0; j < order.size(); ++j) psi0[order[j]] = ordered_psi0[j], midpoints[order[j]].size = ordered_size[j];

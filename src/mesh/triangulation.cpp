@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -49,26 +48,18 @@ FlatMesh flatten(Delaunay& triangulation, double width, double height) {
   // Hilbert curve (ties, within a cell of 2^-24 of a side, by CGAL's point order, lexicographic in (x, y)) and
   // triangles by their vertex indices, so the same mesh always gives the same floating-point sums, and a vertex's
   // neighbours and triangles are near it in memory (the solver's loops are bound by memory).
-  struct Keyed {
-    std::uint64_t key;
-    Delaunay::Vertex_handle vertex;
-  };
-  std::vector<Keyed> keyed;
-  keyed.reserve(triangulation.number_of_vertices());
+  std::vector<Delaunay::Vertex_handle> handle;
+  std::vector<Vec2> stored;  // in CGAL's storage order
+  handle.reserve(triangulation.number_of_vertices());
+  stored.reserve(triangulation.number_of_vertices());
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-    keyed.push_back({hilbert_index(v->point().x(), v->point().y(), width, height), v});
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
-    return a.key != b.key ? a.key < b.key : a.vertex->point() < b.vertex->point();
-  });
-  std::vector<Delaunay::Vertex_handle> vertices;
-  vertices.reserve(keyed.size());
-  for (const Keyed& k : keyed) vertices.push_back(k.vertex);
-  keyed = std::vector<Keyed>();
+    handle.push_back(v), stored.push_back({v->point().x(), v->point().y()});
+  const std::vector<std::size_t> order = hilbert_order(stored, width, height);
   std::vector<Vec2> point;
-  point.reserve(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    vertices[i]->info().index = static_cast<int>(i);
-    point.push_back({vertices[i]->point().x(), vertices[i]->point().y()});
+  point.reserve(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    handle[order[i]]->info().index = static_cast<int>(i);
+    point.push_back(stored[order[i]]);
   }
   std::vector<TriangleVertices> triangle;
   triangle.reserve(triangulation.number_of_faces());
