@@ -244,3 +244,34 @@ TEST_CASE("each of the bead rules holds on its own: no join beside what the open
   lines(cv::Rect(50, 10, 40, 1)).setTo(255);  // columns 50..89: column 49 empty
   CHECK(find_thin_parts(lines, 8.0).joined.empty());
 }
+
+TEST_CASE("the thin parts of a mask's transpose are the transpose of its thin parts", "[thin]") {
+  // smooth() solves a square mask in whichever orientation compares smaller, so the parts must not depend on it.
+  // Random disks and lines at R 3 px, where OpenCV's 5 px ellipse alone made 399 of 400 such masks differ.
+  const auto transposed = [](const cv::Mat& m) {
+    cv::Mat t;
+    if (!m.empty()) cv::transpose(m, t);
+    return t;
+  };
+  const auto same = [](const cv::Mat& a, const cv::Mat& b) {
+    return a.empty() == b.empty() && (a.empty() || cv::countNonZero(a != b) == 0);
+  };
+  int with_parts = 0;
+  for (unsigned seed = 0; seed < 50; ++seed) {
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<int> at(0, 95);
+    cv::Mat mask(96, 96, CV_8UC1, cv::Scalar(0));
+    for (int k = 0; k < 6; ++k) cv::circle(mask, {at(random), at(random)}, 4 + at(random) % 12, 255, cv::FILLED);
+    for (int k = 0; k < 4; ++k) cv::line(mask, {at(random), at(random)}, {at(random), at(random)}, 255, 1 + at(random) % 3);
+    const ThinParts parts = find_thin_parts(mask, 3.0);
+    const ThinParts of_transpose = find_thin_parts(transposed(mask), 3.0);
+    INFO("seed " << seed);
+    CHECK(parts.foreground == of_transpose.foreground);
+    CHECK(parts.background == of_transpose.background);
+    CHECK(same(parts.lambda_px, transposed(of_transpose.lambda_px)));
+    CHECK(same(parts.joined, transposed(of_transpose.joined)));
+    CHECK(same(parts.cut, transposed(of_transpose.cut)));
+    with_parts += parts.foreground + parts.background > 0;
+  }
+  CHECK(with_parts >= 10);  // the masks do have thin parts to compare
+}

@@ -16,6 +16,15 @@ namespace curvesmooth {
 
 namespace {
 
+// OpenCV's MORPH_ELLIPSE disk united with its transpose. The ellipse of 5 and 7 px is not symmetric under
+// transposition (the 5 px one has 1 pixel in its first row and 3 in its first column), and then neither were the
+// thin parts: 399 of 400 random masks' parts differed from the transpose of their transpose's (BENCHMARKS.md,
+// session 17), and smooth() solves a square mask in whichever orientation compares smaller.
+cv::Mat symmetric_disk(int diameter) {
+  const cv::Mat ellipse = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(diameter, diameter));
+  return ellipse | ellipse.t();
+}
+
 // One component of what the opening removed, in its bounding box.
 struct Piece {
   cv::Rect box;
@@ -69,7 +78,7 @@ cv::Mat width_map(const cv::Mat& inside, const cv::Mat& candidates, int diameter
   cv::Mat to_other_side, among_candidates(inside.size(), CV_32FC1, cv::Scalar(0.0f)), widest;
   cv::distanceTransform(inside, to_other_side, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   to_other_side.copyTo(among_candidates, candidates);
-  cv::dilate(among_candidates, widest, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(diameter, diameter)));
+  cv::dilate(among_candidates, widest, symmetric_disk(diameter));
   cv::Mat width = cv::max(2.0 * widest - 1.0, 1.0);
   cv::Mat result(inside.size(), CV_32FC1, cv::Scalar(0.0f));
   width.copyTo(result, candidates);
@@ -184,7 +193,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
   // from a band (docs/SPEC.md section 2); the smallest odd kernel at least R + 1 px wide (R 4: 5 px; R 3.3: 5 px,
   // where flooring took 3 px and left the bands of 3 to 3.3 px that TV-L1 removes out of the candidates).
   const int diameter = std::max(3, 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1);
-  const cv::Mat disk = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(diameter, diameter));
+  const cv::Mat disk = symmetric_disk(diameter);
   cv::Mat opened, narrow;
   cv::morphologyEx(inside, opened, cv::MORPH_OPEN, disk);
   cv::subtract(inside, opened, narrow);
@@ -270,7 +279,7 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
   // may move, and the part's own pixels are only its inside.
   const int reach = 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1;
-  cv::dilate(lambda_px, parts.lambda_px, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(reach, reach)));
+  cv::dilate(lambda_px, parts.lambda_px, symmetric_disk(reach));
   return parts;
 }
 
