@@ -47,7 +47,6 @@ Result trivial_result(const cv::Mat& binary, double lambda, bool full) {
 
 Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int height, double lambda,
                          const Options& options, const ModelData& data) {
-  const auto start = std::chrono::steady_clock::now();
   const double pixel = 1.0 / std::max(width, height);
   LevelSetSolution solution =
       run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options, data.floor);
@@ -57,7 +56,6 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
   result.report = std::move(solution.report);
   result.report.lambda = lambda;
   result.report.radius_px = critical_radius_px(lambda, pixel);
-  result.report.seconds = seconds_since(start);
   return result;
 }
 
@@ -92,6 +90,7 @@ Result transposed(Result result) {
 }  // namespace
 
 Result smooth(const cv::Mat& mask, const Options& options) {
+  const auto start = std::chrono::steady_clock::now();  // report.seconds: the whole call, the pixel stages too
   if (mask.empty()) throw InvalidInput("mask is empty");
   // Validates the options; the same for the mask and its transpose (it reads max(width, height)).
   double lambda = effective_lambda(options, mask.cols, mask.rows);
@@ -103,6 +102,7 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   if (before == 0 || before == mask.cols * mask.rows) {
     Result result = trivial_result(binary, lambda, before > 0);
     result.report.data_sigma_px = data_sigma_applied(options, 2.0 * std::max(mask.cols, mask.rows) / lambda);
+    result.report.seconds = seconds_since(start);
     return result;
   }
   const bool flip = solve_transposed(binary);
@@ -129,10 +129,13 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   }
   result.report.data_sigma_px = data_sigma;
   record_estimate(estimate, result.report);
-  return flip ? transposed(std::move(result)) : result;
+  if (flip) result = transposed(std::move(result));
+  result.report.seconds = seconds_since(start);
+  return result;
 }
 
 Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
   double lambda = effective_lambda(options, width, height);  // validates the options and the size
   check_pixel_budget(options, width, height);  // the raster is width x height (100000^2 threw cv::Exception)
   std::vector<Polyline> curves;
@@ -147,7 +150,9 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
   }
   if (curves.empty()) {
     cv::Mat empty(height, width, CV_8UC1, cv::Scalar(0));
-    return trivial_result(empty, lambda, false);
+    Result result = trivial_result(empty, lambda, false);
+    result.report.seconds = seconds_since(start);
+    return result;
   }
   // Thin parts and the radius estimate are read from the curves' raster, made only when one of them is asked for;
   // the curves themselves are the data, as given.
@@ -162,6 +167,7 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
   }
   Result result = smooth_normalized(curves, width, height, lambda, options, data);
   record_estimate(estimate, result.report);
+  result.report.seconds = seconds_since(start);
   return result;
 }
 

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <chrono>
 #include <cmath>
 
 using namespace curvesmooth;
@@ -122,4 +123,20 @@ TEST_CASE("the default keeps a clean disk's radius", "[polish][model]") {
   };
   INFO("paper " << radius(tv.contours[0]) << " px, default " << radius(ours.contours[0]) << " px");
   CHECK(std::abs(radius(ours.contours[0]) - radius(tv.contours[0])) < 0.05);
+}
+
+TEST_CASE("report.seconds is the whole call: at least its parts, at most the caller's own clock", "[model]") {
+  // It used to start after the pixel stages (threshold, radius estimate, thin parts, data blur, boundary), 0.6 s
+  // of a 2.7 s call at 4096 px that the CLI's summary and --stats left out.
+  const synthetic::CornerShape shape = synthetic::noisy_circle(256, 1.5);
+  const auto before = std::chrono::steady_clock::now();
+  const Result result = smooth(shape.mask, Options{});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+  double parts = result.report.polish_seconds;
+  for (const CycleStats& cycle : result.report.cycles) parts += cycle.solve_seconds + cycle.remesh_seconds;
+  REQUIRE(!result.report.cycles.empty());
+  CHECK(result.report.seconds >= parts);
+  CHECK(result.report.seconds <= wall);
+  // An empty mask is answered before any mesh, and its time is still counted (it was 0).
+  CHECK(smooth(cv::Mat(256, 256, CV_8UC1, cv::Scalar(0)), Options{}).report.seconds > 0.0);
 }
