@@ -247,7 +247,7 @@ TEST_CASE("each of the bead rules holds on its own: no join beside what the open
 
 TEST_CASE("the thin parts of a mask's transpose are the transpose of its thin parts", "[thin]") {
   // smooth() solves a square mask in whichever orientation compares smaller, so the parts must not depend on it.
-  // Random disks and lines at R 3 px, where OpenCV's 5 px ellipse alone made 399 of 400 such masks differ.
+  // Random disks and lines at R 3 and 5 px, where OpenCV's 5 px ellipse alone made 399 of 400 such masks differ.
   const auto transposed = [](const cv::Mat& m) {
     cv::Mat t;
     if (!m.empty()) cv::transpose(m, t);
@@ -256,15 +256,25 @@ TEST_CASE("the thin parts of a mask's transpose are the transpose of its thin pa
   const auto same = [](const cv::Mat& a, const cv::Mat& b) {
     return a.empty() == b.empty() && (a.empty() || cv::countNonZero(a != b) == 0);
   };
+  // The geodesic diameter's sweeps started from the first pixel in row order and broke ties by index: 8 of 800
+  // such masks still differed after the ellipse was made symmetric.
   int with_parts = 0;
-  for (unsigned seed = 0; seed < 50; ++seed) {
+  for (unsigned seed = 0; seed < 100; ++seed) {
     std::mt19937 random(seed);
     std::uniform_int_distribution<int> at(0, 95);
+    const auto next = [&] { return at(random); };  // one draw per statement: argument order is unspecified
     cv::Mat mask(96, 96, CV_8UC1, cv::Scalar(0));
-    for (int k = 0; k < 6; ++k) cv::circle(mask, {at(random), at(random)}, 4 + at(random) % 12, 255, cv::FILLED);
-    for (int k = 0; k < 4; ++k) cv::line(mask, {at(random), at(random)}, {at(random), at(random)}, 255, 1 + at(random) % 3);
-    const ThinParts parts = find_thin_parts(mask, 3.0);
-    const ThinParts of_transpose = find_thin_parts(transposed(mask), 3.0);
+    for (int k = 0; k < 6; ++k) {
+      const int x = next(), y = next(), radius = 4 + next() % 12;
+      cv::circle(mask, {x, y}, radius, 255, cv::FILLED);
+    }
+    for (int k = 0; k < 4; ++k) {
+      const int x0 = next(), y0 = next(), x1 = next(), y1 = next(), thickness = 1 + next() % 3;
+      cv::line(mask, {x0, y0}, {x1, y1}, 255, thickness);
+    }
+    const double radius_px = seed % 2 == 0 ? 3.0 : 5.0;
+    const ThinParts parts = find_thin_parts(mask, radius_px);
+    const ThinParts of_transpose = find_thin_parts(transposed(mask), radius_px);
     INFO("seed " << seed);
     CHECK(parts.foreground == of_transpose.foreground);
     CHECK(parts.background == of_transpose.background);
@@ -273,5 +283,5 @@ TEST_CASE("the thin parts of a mask's transpose are the transpose of its thin pa
     CHECK(same(parts.cut, transposed(of_transpose.cut)));
     with_parts += parts.foreground + parts.background > 0;
   }
-  CHECK(with_parts >= 10);  // the masks do have thin parts to compare
+  CHECK(with_parts >= 20);  // the masks do have thin parts to compare
 }

@@ -62,14 +62,32 @@ std::pair<int, double> farthest_from(const cv::Mat& labels, const Piece& piece, 
 }
 
 // Two sweeps: the farthest pixel from any pixel is an end of a long path, and the farthest from it is the
-// other end (exact on a band or a tree of bands, a lower bound in general).
+// other end (exact on a band or a tree of bands, a lower bound in general). Independent of the image's
+// orientation, as a mask and its transpose must have the same thin parts: the first sweep runs from the piece's
+// first pixel in row order and from its first in column order (the transpose's first in row order), the second
+// from every pixel at the first's largest distance (a tie that the queue's order would break by index), and the
+// longest is kept. The distances themselves are the same bits either way: the same sums in the same order.
 double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
+  const int w = piece.box.width, h = piece.box.height;
+  const auto in_piece = [&](int x, int y) { return labels.at<int>(piece.box.y + y, piece.box.x + x) == piece.label; };
+  int by_rows = -1, by_columns = -1;
+  for (int i = 0; i < w * h && by_rows < 0; ++i)
+    if (in_piece(i % w, i / w)) by_rows = i;
+  for (int i = 0; i < w * h && by_columns < 0; ++i)
+    if (in_piece(i / h, i % h)) by_columns = (i % h) * w + i / h;
   std::vector<double> distance(static_cast<std::size_t>(piece.box.area()));
-  int start = 0;
-  while (labels.at<int>(piece.box.y + start / piece.box.width, piece.box.x + start % piece.box.width) != piece.label)
-    ++start;
-  const int end = farthest_from(labels, piece, start, distance).first;
-  return farthest_from(labels, piece, end, distance).second;
+  std::vector<int> ends;
+  for (const int start : {by_rows, by_columns}) {
+    if (start == by_columns && by_columns == by_rows && !ends.empty()) break;
+    const double farthest = farthest_from(labels, piece, start, distance).second;
+    for (int i = 0; i < w * h; ++i)
+      if (distance[i] == farthest) ends.push_back(i);
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  double longest = 0.0;
+  for (const int end : ends) longest = std::max(longest, farthest_from(labels, piece, end, distance).second);
+  return longest;
 }
 
 // Per pixel of `candidates`: 2 max(distance to outside `inside`) - 1 over the candidates within the disk of
