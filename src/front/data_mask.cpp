@@ -75,8 +75,9 @@ cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
   // makes a window reaching past it mixed. Elsewhere the window is blurred on its own: the same sums of the same
   // pixels as a blur of the whole image, and at the image's sides the same border, so the same bits (checked
   // against the whole image's blur in tests/data_mask_test.cpp), without a float copy of the image. Tiles are at
-  // least 8 reaches wide, and when the mixed tiles' windows add up to half the image or more, the whole image is blurred
-  // at once instead (the windows overlap: that would cost more).
+  // least 8 reaches wide, and when the mixed tiles' windows add up to half the image or more, the image goes by
+  // full-width strips of at least 32 reaches instead (their windows overlap less). Tiles and strips are
+  // independent, so they run in parallel (OpenMP's threads; in a parallel region, on its thread).
   const cv::Rect image(0, 0, binary.cols, binary.rows);
   const int side = std::max(64, 8 * half);
   std::vector<std::pair<cv::Rect, cv::Rect>> mixed;  // (tile, window)
@@ -94,12 +95,21 @@ cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
     }
   cv::Mat out;
   if (2 * mixed_area >= image.area()) {
-    blurred_above_half(image, image, out);
-    return out;
+    mixed.clear();
+    const int rows = std::max(128, 32 * half);
+    for (int y = 0; y < binary.rows; y += rows) {
+      const cv::Rect strip = cv::Rect(0, y, binary.cols, rows) & image;
+      mixed.push_back({strip, cv::Rect(0, strip.y - half, binary.cols, strip.height + 2 * half) & image});
+    }
+    out.create(binary.size(), CV_8UC1);
+  } else {
+    out = foreground.clone();
   }
-  out = foreground.clone();
-  cv::Mat above;
-  for (const auto& [tile, window] : mixed) {
+  const int count = static_cast<int>(mixed.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < count; ++k) {
+    const auto& [tile, window] = mixed[k];
+    cv::Mat above;
     blurred_above_half(window, cv::Rect(tile.x - window.x, tile.y - window.y, tile.width, tile.height), above);
     above.copyTo(out(tile));
   }
