@@ -289,21 +289,11 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   ThinParts parts;
   cv::Mat inside;
   cv::compare(binary, 0, inside, cv::CMP_NE);
-  // The foreground's parts and the background's are independent: side by side when there is a second thread (in a
-  // parallel region, or on one thread, one after the other). Each paints its own floor (made by its first part: a
-  // side with none costs no float image); a pixel's floor is the larger of the two, which is what one image painted
-  // by both held, since painting keeps the larger value.
-  cv::Mat foreground_floor, background_floor;
-#pragma omp parallel sections
-  {
-#pragma omp section
-    parts.foreground = paint_thin_parts(inside, radius_px, settings, foreground_floor, parts.joined);
-#pragma omp section
-    parts.background = paint_thin_parts(~inside, radius_px, settings, background_floor, parts.cut);
-  }
+  cv::Mat lambda_px;  // made by the first thin part: a mask with none costs no float image
+  parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px, parts.joined);
+  cv::bitwise_not(inside, inside);  // the background's turn, in the same pixels
+  parts.background = paint_thin_parts(inside, radius_px, settings, lambda_px, parts.cut);
   if (parts.foreground + parts.background == 0) return parts;
-  cv::Mat lambda_px = foreground_floor.empty() ? background_floor : foreground_floor;
-  if (!foreground_floor.empty() && !background_floor.empty()) cv::max(foreground_floor, background_floor, lambda_px);
   // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
   // may move, and the part's own pixels are only its inside.
   const int reach = 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1;
