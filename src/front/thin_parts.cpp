@@ -76,9 +76,9 @@ double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
   for (int i = 0; i < w * h && by_columns < 0; ++i)
     if (in_piece(i / h, i % h)) by_columns = (i % h) * w + i / h;
   std::vector<double> distance(static_cast<std::size_t>(piece.box.area()));
-  std::vector<int> ends;
-  for (const int start : {by_rows, by_columns}) {
-    if (start == by_columns && by_columns == by_rows && !ends.empty()) break;
+  std::vector<int> starts{by_rows}, ends;
+  if (by_columns != by_rows) starts.push_back(by_columns);
+  for (const int start : starts) {
     const double farthest = farthest_from(labels, piece, start, distance).second;
     for (int i = 0; i < w * h; ++i)
       if (distance[i] == farthest) ends.push_back(i);
