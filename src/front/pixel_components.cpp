@@ -19,10 +19,17 @@ PixelComponents pixel_components(const cv::Mat& image, int connectivity) {
   std::vector<Extent> extent(static_cast<std::size_t>(count));
   for (int y = 0; y < found.labels.rows; ++y) {
     const int* row = found.labels.ptr<int>(y);
-    for (int x = 0; x < found.labels.cols;) {
-      const int label = row[x], start = x;
-      while (++x < found.labels.cols && row[x] == label) {
+    const int cols = found.labels.cols;
+    for (int x = 0; x < cols;) {
+      const int label = row[x], start = x++;
+      // The run's end, eight labels at a time while all eight are its own (a branch-free test the compiler
+      // vectorizes: runs of the background are most of a mask's pixels), then one at a time.
+      for (; x + 8 <= cols; x += 8) {
+        int differs = 0;
+        for (int k = 0; k < 8; ++k) differs |= row[x + k] ^ label;
+        if (differs != 0) break;
       }
+      while (x < cols && row[x] == label) ++x;
       Extent& e = extent[label];
       e.left = std::min(e.left, start), e.right = std::max(e.right, x - 1);
       e.top = std::min(e.top, y), e.bottom = y;
