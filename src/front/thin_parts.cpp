@@ -32,21 +32,21 @@ struct Piece {
   int area = 0;
 };
 
-// Geodesic distances (8-neighbour steps of 1 and sqrt 2) inside the piece from one pixel (box coordinates);
-// returns the farthest pixel and its distance.
-std::pair<int, double> farthest_from(const cv::Mat& labels, const Piece& piece, int start, std::vector<double>& distance) {
+// Geodesic distances (8-neighbour steps of 1 and sqrt 2) inside the piece from one pixel (box coordinates) into
+// `distance` (infinity outside the piece); returns the largest.
+double farthest_from(const cv::Mat& labels, const Piece& piece, int start, std::vector<double>& distance) {
   const int w = piece.box.width, h = piece.box.height;
   std::fill(distance.begin(), distance.end(), std::numeric_limits<double>::infinity());
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   distance[start] = 0.0;
   queue.push({0.0, start});
-  int farthest = start;
+  double farthest = 0.0;
   while (!queue.empty()) {
     const auto [d, index] = queue.top();
     queue.pop();
     if (d > distance[index]) continue;
-    if (d > distance[farthest]) farthest = index;
+    farthest = std::max(farthest, d);
     const int x = index % w, y = index / w;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
@@ -58,7 +58,7 @@ std::pair<int, double> farthest_from(const cv::Mat& labels, const Piece& piece, 
         if (next < distance[neighbour]) distance[neighbour] = next, queue.push({next, neighbour});
       }
   }
-  return {farthest, distance[farthest]};
+  return farthest;
 }
 
 // Two sweeps: the farthest pixel from any pixel is an end of a long path, and the farthest from it is the
@@ -79,14 +79,14 @@ double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
   std::vector<int> starts{by_rows}, ends;
   if (by_columns != by_rows) starts.push_back(by_columns);
   for (const int start : starts) {
-    const double farthest = farthest_from(labels, piece, start, distance).second;
+    const double farthest = farthest_from(labels, piece, start, distance);
     for (int i = 0; i < w * h; ++i)
       if (distance[i] == farthest) ends.push_back(i);
   }
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   double longest = 0.0;
-  for (const int end : ends) longest = std::max(longest, farthest_from(labels, piece, end, distance).second);
+  for (const int end : ends) longest = std::max(longest, farthest_from(labels, piece, end, distance));
   return longest;
 }
 
