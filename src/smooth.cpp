@@ -87,10 +87,7 @@ Result transposed(Result result) {
   return result;
 }
 
-}  // namespace
-
-Result smooth(const cv::Mat& mask, const Options& options) {
-  const auto start = std::chrono::steady_clock::now();  // report.seconds: the whole call, the pixel stages too
+Result smooth_mask(const cv::Mat& mask, const Options& options) {
   if (mask.empty()) throw InvalidInput("mask is empty");
   // Validates the options; the same for the mask and its transpose (it reads max(width, height)).
   double lambda = effective_lambda(options, mask.cols, mask.rows);
@@ -102,7 +99,6 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   if (before == 0 || before == mask.cols * mask.rows) {
     Result result = trivial_result(binary, lambda, before > 0);
     result.report.data_sigma_px = data_sigma_applied(options, 2.0 * std::max(mask.cols, mask.rows) / lambda);
-    result.report.seconds = seconds_since(start);
     return result;
   }
   const bool flip = solve_transposed(binary);
@@ -129,13 +125,10 @@ Result smooth(const cv::Mat& mask, const Options& options) {
   }
   result.report.data_sigma_px = data_sigma;
   record_estimate(estimate, result.report);
-  if (flip) result = transposed(std::move(result));
-  result.report.seconds = seconds_since(start);
-  return result;
+  return flip ? transposed(std::move(result)) : result;
 }
 
-Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
-  const auto start = std::chrono::steady_clock::now();
+Result smooth_rings(const std::vector<Ring>& rings, int width, int height, const Options& options) {
   double lambda = effective_lambda(options, width, height);  // validates the options and the size
   check_pixel_budget(options, width, height);  // the raster is width x height (100000^2 threw cv::Exception)
   std::vector<Polyline> curves;
@@ -150,9 +143,7 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
   }
   if (curves.empty()) {
     cv::Mat empty(height, width, CV_8UC1, cv::Scalar(0));
-    Result result = trivial_result(empty, lambda, false);
-    result.report.seconds = seconds_since(start);
-    return result;
+    return trivial_result(empty, lambda, false);
   }
   // Thin parts and the radius estimate are read from the curves' raster, made only when one of them is asked for;
   // the curves themselves are the data, as given.
@@ -167,8 +158,26 @@ Result smooth_contours(const std::vector<Ring>& rings, int width, int height, co
   }
   Result result = smooth_normalized(curves, width, height, lambda, options, data);
   record_estimate(estimate, result.report);
+  return result;
+}
+
+// report.seconds of the whole call, the pixel stages (threshold, radius estimate, thin parts, data blur) too.
+template <class Smoothing>
+Result timed(const Smoothing& smoothing) {
+  const auto start = std::chrono::steady_clock::now();
+  Result result = smoothing();
   result.report.seconds = seconds_since(start);
   return result;
+}
+
+}  // namespace
+
+Result smooth(const cv::Mat& mask, const Options& options) {
+  return timed([&] { return smooth_mask(mask, options); });
+}
+
+Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
+  return timed([&] { return smooth_rings(rings, width, height, options); });
 }
 
 }  // namespace curvesmooth
