@@ -65,6 +65,7 @@ add_library(curvesmooth
   src/mesh/triangulation.cpp
   src/mesh/hilbert_order.cpp
   src/mesh/sizing.cpp
+  src/mesh/red_green.cpp
   src/mesh/refine.cpp
   src/mesh/triangle_locator.cpp
   src/level_set/transfer.cpp

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 using namespace curvesmooth;
 
@@ -21,12 +22,16 @@ Polyline circle(Vec2 centre, double radius, int points) {
   return ring;
 }
 
+// Each edge of the mesh once (from the triangle that has it as a -> b with a < b, or as its only triangle).
 template <class EdgeVisit>
-void for_each_edge(const Delaunay& triangulation, EdgeVisit visit) {
-  for (auto e = triangulation.finite_edges_begin(); e != triangulation.finite_edges_end(); ++e)
-    visit(e->first->vertex(Delaunay::cw(e->second))->info(), e->first->vertex(Delaunay::ccw(e->second))->info(),
-          std::sqrt(triangulation.segment(*e).squared_length()));
+void for_each_edge(const FlatMesh& mesh, EdgeVisit visit) {
+  std::map<std::pair<int, int>, int> count;
+  for (const TriangleVertices& t : mesh.triangle)
+    for (int k = 0; k < 3; ++k) ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+  for (const auto& [edge, triangles] : count) visit(edge.first, edge.second, triangles);
 }
+
+bool on_side(Vec2 p) { return p.x == 0.0 || p.y == 0.0 || p.x == 1.0 || p.y == 1.0; }
 
 // A disk and, far from it, a speck a little larger than the finest size, on the unit square; the default rule
 // (band factor 2, gradation 1.5) at a 1/512 finest size from a 1/32 coarse mesh.
@@ -45,32 +50,61 @@ TEST_CASE("the first mesh is graded to the data in one refinement: the halving r
           "[adaptive][mesh][grading]") {
   const Scene scene;
   const FirstMesh first = graded_first_mesh(scene.psi, 1.0, 1.0, scene.h0, scene.rule, 1e9);
-  const Delaunay& mesh = first.triangulation;
+  const FlatMesh& mesh = first.mesh;
   CHECK(first.floor == scene.min_size);
-  std::vector<double> size, data_distance;
-  for (auto v = mesh.finite_vertices_begin(); v != mesh.finite_vertices_end(); ++v) {
-    const Vec2 p{v->point().x(), v->point().y()};
-    CHECK(v->info().psi0 == scene.psi(p));  // exact at every vertex, new ones too (never interpolated)
-    CHECK(v->info().size <= scene.size_at(v->info().psi0));  // the rule's size, or the coarse vertex's own below it
-    CHECK(v->info().size >= scene.min_size);
-    size.push_back(v->info().size);
-    data_distance.push_back(std::abs(v->info().psi0));
+  std::vector<double> data_distance;
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    CHECK(first.psi0[i] == scene.psi(mesh.point[i]));  // exact at every vertex, new ones too (never interpolated)
+    CHECK(first.size[i] <= scene.size_at(first.psi0[i]));  // the rule's size, or the coarse vertex's own below it
+    CHECK(first.size[i] >= scene.min_size);
+    data_distance.push_back(std::abs(first.psi0[i]));
   }
   // A fixed point of SIZING's halving rule on the data's band: nothing in it is left above the finest size.
+  std::vector<double> size = first.size;
   CHECK(halve_sizes_in_band(size, data_distance, scene.band_factor, scene.min_size) <= scene.min_size);
-  // Graded: the sizes grow by at most gradation - 1 per unit length along every edge (|psi0| is 1-Lipschitz), so
-  // the loop's H-correction has nothing to do; and settled: no edge longer than sqrt(2) of its sizes.
-  double steepest = 0.0, longest = 0.0;
-  for_each_edge(mesh, [&](const VertexInfo& a, const VertexInfo& b, double length) {
-    steepest = std::max(steepest, std::abs(a.size - b.size) / length);
-    longest = std::max(longest, normalized_length(length, a.size, b.size));
+  // Conforming: every edge inside the square has two triangles, every edge on a side one; the triangles tile the
+  // square. Graded: the sizes grow by at most gradation - 1 per unit length along every edge (|psi0| is
+  // 1-Lipschitz), so the loop's H-correction has nothing to do.
+  double steepest = 0.0, area = 0.0;
+  for_each_edge(mesh, [&](int a, int b, int triangles) {
+    const Vec2 p = mesh.point[a], q = mesh.point[b];
+    const bool side = (p.x == q.x && (p.x == 0.0 || p.x == 1.0)) || (p.y == q.y && (p.y == 0.0 || p.y == 1.0));
+    CHECK(triangles == (side ? 1 : 2));
+    steepest = std::max(steepest, std::abs(first.size[a] - first.size[b]) / distance(p, q));
   });
+  for (double a : mesh.area) area += a;
+  CHECK(area == Approx(1.0).epsilon(1e-12));
   CHECK(steepest <= scene.gradation - 1.0);
-  CHECK(longest <= std::sqrt(2.0));
+  // In the finest band, where the sizes are uniform, REFINE's rule holds: no edge longer than sqrt(2) of its size,
+  // up to the coarse lattice's own spread of side lengths (a triangle is split when all its sides are long; its
+  // sides differ by that ratio, and the closures' diagonals are shorter than the sides).
+  const FlatMesh coarse = uniform_flat_mesh(1.0, 1.0, scene.h0);
+  double spread = 1.0;
+  for (const TriangleVertices& t : coarse.triangle) {
+    if (on_side(coarse.point[t[0]]) || on_side(coarse.point[t[1]]) || on_side(coarse.point[t[2]])) continue;
+    double shortest = 1.0, longest = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double length = distance(coarse.point[t[k]], coarse.point[t[(k + 1) % 3]]);
+      shortest = std::min(shortest, length), longest = std::max(longest, length);
+    }
+    spread = std::max(spread, longest / shortest);
+  }
+  double longest_in_band = 0.0;
+  int band_triangles = 0;
+  for (const TriangleVertices& t : mesh.triangle) {
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) inside = inside && first.size[t[k]] == scene.min_size && !on_side(mesh.point[t[k]]);
+    if (!inside) continue;
+    ++band_triangles;
+    for (int k = 0; k < 3; ++k)
+      longest_in_band = std::max(longest_in_band, distance(mesh.point[t[k]], mesh.point[t[(k + 1) % 3]]) / scene.min_size);
+  }
+  CHECK(band_triangles > 1000);
+  CHECK(longest_in_band <= std::sqrt(2.0) * spread);
   // The speck is seen: a vertex inside it, or within the finest size of it.
   double nearest_to_speck = 1.0;
-  for (auto v = mesh.finite_vertices_begin(); v != mesh.finite_vertices_end(); ++v)
-    if (distance({v->point().x(), v->point().y()}, scene.speck) < 0.01) nearest_to_speck = std::min(nearest_to_speck, v->info().psi0);
+  for (int i = 0; i < mesh.vertex_count(); ++i)
+    if (distance(mesh.point[i], scene.speck) < 0.01) nearest_to_speck = std::min(nearest_to_speck, first.psi0[i]);
   CHECK(nearest_to_speck < scene.min_size);
   // As many vertices as the size field asks for: an equilateral mesh has 2 / (sqrt(3) h^2) per unit area, and edges
   // within [1/sqrt(2), sqrt(2)] of their size allow half to twice that (quadrature on a 1024^2 grid).
@@ -81,7 +115,7 @@ TEST_CASE("the first mesh is graded to the data in one refinement: the halving r
       const double h = std::min(scene.h0, scene.size_at(scene.psi({(i + 0.5) / n, (j + 0.5) / n})));
       expected += 2.0 / (std::sqrt(3.0) * h * h) / (static_cast<double>(n) * n);
     }
-  const double vertices = static_cast<double>(mesh.number_of_vertices());
+  const double vertices = static_cast<double>(mesh.vertex_count());
   CHECK(vertices > 0.5 * expected);
   CHECK(vertices < 2.0 * expected);
 }
@@ -89,17 +123,16 @@ TEST_CASE("the first mesh is graded to the data in one refinement: the halving r
 TEST_CASE("over the vertex budget, the first mesh's floor doubles until it fits, down to the coarse mesh",
           "[adaptive][mesh][grading][budget]") {
   const Scene scene;
-  const double full = static_cast<double>(graded_first_mesh(scene.psi, 1.0, 1.0, scene.h0, scene.rule, 1e9).triangulation.number_of_vertices());
+  const double full = graded_first_mesh(scene.psi, 1.0, 1.0, scene.h0, scene.rule, 1e9).mesh.vertex_count();
   const FirstMesh capped = graded_first_mesh(scene.psi, 1.0, 1.0, scene.h0, scene.rule, 0.5 * full);
   CHECK(capped.floor >= 2.0 * scene.min_size);
   CHECK(capped.floor < scene.h0);
   // The budget reads the sizes' estimate (2 / (sqrt(3) h^2) per unit area), which a conforming mesh meets within a
   // factor of 2 either way.
-  CHECK(static_cast<double>(capped.triangulation.number_of_vertices()) <= 2.0 * 0.5 * full);
-  for (auto v = capped.triangulation.finite_vertices_begin(); v != capped.triangulation.finite_vertices_end(); ++v)
-    CHECK(v->info().size >= capped.floor);
+  CHECK(capped.mesh.vertex_count() <= 2.0 * 0.5 * full);
+  for (double size : capped.size) CHECK(size >= capped.floor);
   const std::size_t coarse = uniform_triangulation(1.0, 1.0, scene.h0).number_of_vertices();
   const FirstMesh none = graded_first_mesh(scene.psi, 1.0, 1.0, scene.h0, scene.rule, 10.0);
   CHECK(none.floor >= scene.h0);
-  CHECK(none.triangulation.number_of_vertices() == coarse);
+  CHECK(static_cast<std::size_t>(none.mesh.vertex_count()) == coarse);
 }

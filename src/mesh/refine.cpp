@@ -24,16 +24,8 @@ double normalized(VertexHandle a, VertexHandle b) {
   return normalized_length(edge_length(a, b), a->info().size, b->info().size);
 }
 
-// Whether the edge's normalized length exceeds the threshold. The normalized length is the mean of length / size
-// along the edge, so it lies between length / (larger size) and length / (smaller size): the logarithm is taken
-// only when those bounds straddle the threshold (with a margin far above its rounding, so the answer is the
-// logarithm's).
 bool exceeds(VertexHandle a, VertexHandle b, double threshold) {
-  const double length = edge_length(a, b), sa = a->info().size, sb = b->info().size;
-  const double margin = 1.0 + 1e-9;
-  if (length > threshold * std::max(sa, sb) * margin) return true;
-  if (length * margin < threshold * std::min(sa, sb)) return false;
-  return normalized_length(length, sa, sb) > threshold;
+  return normalized_length_exceeds(edge_length(a, b), a->info().size, b->info().size, threshold);
 }
 bool is_long(VertexHandle a, VertexHandle b) { return exceeds(a, b, std::sqrt(2.0)); }
 

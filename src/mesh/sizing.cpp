@@ -66,4 +66,11 @@ double normalized_length(double length, double size_a, double size_b) {
   return length * std::log(size_b / size_a) / (size_b - size_a);
 }
 
+bool normalized_length_exceeds(double length, double size_a, double size_b, double threshold) {
+  const double margin = 1.0 + 1e-9;
+  if (length > threshold * std::max(size_a, size_b) * margin) return true;
+  if (length * margin < threshold * std::min(size_a, size_b)) return false;
+  return normalized_length(length, size_a, size_b) > threshold;
+}
+
 }  // namespace curvesmooth

@@ -24,6 +24,11 @@ void limit_gradation(const FlatMesh& mesh, std::vector<double>& size, double gra
 /// L * ln(size_b / size_a) / (size_b - size_a), and L / size_a when the sizes are equal.
 double normalized_length(double length, double size_a, double size_b);
 
+/// Whether normalized_length exceeds the threshold. The normalized length lies between length / (larger size) and
+/// length / (smaller size): the logarithm is taken only when those bounds straddle the threshold (with a margin far
+/// above its rounding, so the answer is the logarithm's).
+bool normalized_length_exceeds(double length, double size_a, double size_b, double threshold);
+
 /// The vertices an equilateral mesh of size h puts on an area: area * 2 / (sqrt(3) h^2). The vertex budget's
 /// estimate (SPEC.md section 5) sums it over the vertices' dual areas.
 inline double equilateral_vertices(double area, double h) { return area * 2.0 / (std::sqrt(3.0) * h * h); }

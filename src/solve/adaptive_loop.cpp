@@ -43,18 +43,20 @@ std::vector<double> band_distance(const FlatMesh& mesh, const std::vector<double
   return distance_to_zero_set_within(mesh, phi, data_distance);  // the minimum of the two
 }
 
-// The mesh of the adaptive loop: the CGAL triangulation that is changed, its flat copy that is solved on, and
-// phi and psi0 on the flat copy.
+// The mesh of the adaptive loop: the flat mesh that is solved on, with phi and psi0 on it, and the CGAL
+// triangulation that is changed. The first mesh is made without one (mesh/red_green.hpp); the triangulation is
+// made from its points only when a refinement asks for it, since most runs stop after the first solve.
 class AdaptiveMesh {
  public:
-  AdaptiveMesh(const SignedDistance& psi, double width, double height, Delaunay first, LevelSetSolution& solution)
-      : psi_(psi), width_(width), height_(height), triangulation_(std::move(first)), solution_(solution) {
-    solution_.mesh = flatten(triangulation_, width_, height_);
-    solution_.psi0 = exact_psi0(triangulation_, solution_.mesh, psi_);
+  AdaptiveMesh(const SignedDistance& psi, double width, double height, FirstMesh first, LevelSetSolution& solution)
+      : psi_(psi), width_(width), height_(height), first_size_(std::move(first.size)), solution_(solution) {
+    solution_.mesh = std::move(first.mesh);
+    solution_.psi0 = std::move(first.psi0);
     solution_.phi = solution_.psi0;
   }
 
   std::vector<double> sizes() const {
+    if (!made_) return first_size_;
     std::vector<double> size(solution_.mesh.vertex_count());
     for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
       size[v->info().index] = v->info().size;
@@ -75,6 +77,7 @@ class AdaptiveMesh {
     for (int i = 0; i < solution_.mesh.vertex_count(); ++i)
       expected += equilateral_vertices(solution_.mesh.dual_area[i], size[i]);
     if (expected > max_vertices) return Refined::OverBudget;
+    make_triangulation();
     for (auto v = triangulation_.finite_vertices_begin(); v != triangulation_.finite_vertices_end(); ++v)
       v->info().size = size[v->info().index];
     const RefineStats refined = refine_to_sizes(triangulation_, width_, height_);
@@ -89,8 +92,28 @@ class AdaptiveMesh {
   }
 
  private:
+  // The Delaunay triangulation of the flat mesh's points, each carrying its index, size and psi0 (its triangles
+  // may differ from the flat mesh's: REFINE's splits and contractions keep it Delaunay).
+  void make_triangulation() {
+    if (made_) return;
+    std::vector<std::pair<CgalPoint, VertexInfo>> points;
+    points.reserve(solution_.mesh.point.size());
+    for (int i = 0; i < solution_.mesh.vertex_count(); ++i) {
+      VertexInfo info;
+      info.index = i;
+      info.size = first_size_[i];
+      info.psi0 = solution_.psi0[i];
+      points.push_back({CgalPoint(solution_.mesh.point[i].x, solution_.mesh.point[i].y), info});
+    }
+    triangulation_.insert(points.begin(), points.end());
+    made_ = true;
+    first_size_ = std::vector<double>();
+  }
+
   const SignedDistance& psi_;
   double width_, height_;
+  std::vector<double> first_size_;  // the first mesh's sizes, until the triangulation holds them
+  bool made_ = false;
   Delaunay triangulation_;
   LevelSetSolution& solution_;
 };
@@ -144,7 +167,7 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
                          settings.grading_margin};
   FirstMesh first = graded_first_mesh(psi, width, height, h0, rule, max_vertices);
   const bool over_budget = first.floor > min_size;
-  AdaptiveMesh mesh(psi, width, height, std::move(first.triangulation), solution);
+  AdaptiveMesh mesh(psi, width, height, std::move(first), solution);
   double remesh_seconds = seconds_since(clock);
 
   SmoothReport& report = solution.report;

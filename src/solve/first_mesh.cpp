@@ -1,8 +1,6 @@
 #include "solve/first_mesh.hpp"
 
-#include "mesh/flat_mesh.hpp"
-#include "mesh/refine.hpp"
-#include "mesh/sizing.hpp"
+#include "mesh/red_green.hpp"
 #include "mesh/triangulation.hpp"
 
 #include <algorithm>
@@ -10,52 +8,32 @@
 
 namespace curvesmooth {
 
-namespace {
-
-// The vertex count the sizes ask for, as the loop's budget reads it (SPEC.md section 5, "Vertex budget"), with each
-// vertex's density over a third of each of its triangles.
-double vertices_asked_for(const Delaunay& triangulation) {
-  double total = 0.0;
-  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f) {
-    const double area = std::abs(triangulation.triangle(f).area());
-    for (int k = 0; k < 3; ++k) total += equilateral_vertices(area / 3.0, f->vertex(k)->info().size);
-  }
-  return total;
-}
-
-}  // namespace
-
 FirstMesh graded_first_mesh(const SignedDistance& psi, double width, double height, double h0, const GradingRule& rule,
                             double max_vertices) {
-  Delaunay coarse = uniform_triangulation(width, height, h0);
-  {
-    // A coarse vertex's own size is the mean length of its edges (SPEC.md section 5); psi0 is exact at each.
-    const FlatMesh flat = flatten(coarse, width, height);
-    const std::vector<double> size = mean_edge_length(flat);
-    const std::vector<double> psi0 = psi.evaluate(flat.point);
-    for (auto v = coarse.finite_vertices_begin(); v != coarse.finite_vertices_end(); ++v)
-      v->info().size = size[v->info().index], v->info().psi0 = psi0[v->info().index];
-  }
-  FirstMesh first{coarse, rule.min_size};
-  for (; first.floor < h0; first.floor *= 2.0) {
-    const double floor = first.floor;
+  // A coarse vertex's own size is the mean length of its edges (SPEC.md section 5); psi0 is exact at each.
+  Delaunay uniform = uniform_triangulation(width, height, h0);
+  FirstMesh coarse{flatten(uniform, width, height), {}, {}, rule.min_size};
+  coarse.size = mean_edge_length(coarse.mesh);
+  coarse.psi0 = psi.evaluate(coarse.mesh.point);
+  for (double floor = rule.min_size; floor < h0; floor *= 2.0) {
     auto size_at = [&](double psi0, double own) {
       return std::min(own, std::max(floor, rule.slope * (std::abs(psi0) - rule.margin * floor)));
     };
-    for (auto v = first.triangulation.finite_vertices_begin(); v != first.triangulation.finite_vertices_end(); ++v)
-      v->info().size = size_at(v->info().psi0, v->info().size);
-    const SizeField field = [&](const std::vector<Vec2>& point, std::vector<double>& psi0, std::vector<double>& size) {
+    std::vector<double> size(coarse.size.size());
+    for (std::size_t i = 0; i < size.size(); ++i) size[i] = size_at(coarse.psi0[i], coarse.size[i]);
+    const SizeField field = [&](const std::vector<Vec2>& point, std::vector<double>& psi0, std::vector<double>& made) {
       psi0 = psi.evaluate(point);
-      size.resize(point.size());
-      for (std::size_t k = 0; k < point.size(); ++k) size[k] = size_at(psi0[k], h0);
+      made.resize(point.size());
+      for (std::size_t k = 0; k < point.size(); ++k) made[k] = size_at(psi0[k], h0);
     };
-    // The splits make more vertices than the contractions leave: they stop at twice the budget. The pass cap is
-    // far above what a grading takes (measured 10 to 25 passes from 64 px to 0.75 px).
-    const RefineStats refined = refine_to_sizes(first.triangulation, width, height, field, 2.0 * max_vertices, 64);
-    if (!refined.over_budget && vertices_asked_for(first.triangulation) <= max_vertices) return first;
-    first.triangulation = coarse;
+    // The splits stop at twice the budget, which the sizes' estimate then reads exactly.
+    GradedMesh graded = red_green_refine(coarse.mesh, size, coarse.psi0, field, 2.0 * max_vertices);
+    if (!graded.over_budget && vertices_asked_for(graded.mesh, graded.size) <= max_vertices)
+      return FirstMesh{std::move(graded.mesh), std::move(graded.size), std::move(graded.psi0), floor};
+    coarse.floor = 2.0 * floor;
   }
-  return first;  // nothing finer fits the budget: the coarse mesh
+  coarse.floor = std::max(coarse.floor, h0);
+  return coarse;  // nothing finer fits the budget: the coarse mesh
 }
 
 }  // namespace curvesmooth

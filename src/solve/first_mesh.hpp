@@ -1,6 +1,8 @@
 #pragma once
 #include "level_set/signed_distance.hpp"
-#include "mesh/cgal_types.hpp"
+#include "mesh/flat_mesh.hpp"
+
+#include <vector>
 
 namespace curvesmooth {
 
@@ -13,14 +15,15 @@ struct GradingRule {
 
 /// The first mesh of the adaptive loop, graded to the data before any solve.
 struct FirstMesh {
-  Delaunay triangulation;  // every vertex carries its size and its exact psi0
+  FlatMesh mesh;
+  std::vector<double> size, psi0;  // per vertex of mesh: its size and its exact psi0
   double floor = 0.0;      // its finest size: rule.min_size, or a power of two above it when over the vertex budget
 };
 
-/// The near-uniform mesh of size h0 refined in one refinement to the sizes h = max(floor, slope (|psi0| -
-/// margin floor)), never above the coarse mesh's own, each new vertex's taken at its exact psi0. With floor =
-/// min_size that is a fixed point of the halving rule (no vertex with |psi0| < c h is above min_size) and, as
-/// |psi0| is 1-Lipschitz, graded already (|h_i - h_j| <= slope L_ij). When the sizes ask for more than max_vertices
+/// The near-uniform mesh of size h0 refined by red-green refinement (mesh/red_green.hpp) to the sizes
+/// h = max(floor, slope (|psi0| - margin floor)), never above the coarse mesh's own, each new vertex's taken at its
+/// exact psi0. With floor = min_size that is a fixed point of the halving rule (no vertex with |psi0| < c h is above
+/// min_size) and, as |psi0| is 1-Lipschitz, graded already (|h_i - h_j| <= slope L_ij). When the sizes ask for more than max_vertices
 /// (the loop's estimate, SPEC.md section 5) the floor doubles and the refinement starts again from the coarse
 /// mesh; at h0, the coarse mesh is returned as it is.
 FirstMesh graded_first_mesh(const SignedDistance& psi, double width, double height, double h0, const GradingRule& rule,

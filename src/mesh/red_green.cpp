@@ -1,0 +1,233 @@
+#include "mesh/red_green.hpp"
+
+#include "mesh/hilbert_order.hpp"
+#include "mesh/sizing.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace curvesmooth {
+
+namespace {
+
+// One triangle of the refinement tree, counter-clockwise. Edge i joins v[i] to v[i + 1]. A red split puts the
+// midpoints m_i of the edges in child 3 = (m0, m1, m2) and makes the corner children c0 = (v0, m0, m2),
+// c1 = (m0, v1, m1), c2 = (m2, m1, v2): the first half of edge i is edge i of child i, its second half edge i of
+// child i + 1.
+struct Node {
+  std::array<int, 3> v;
+  // Across edge i: the triangle of the same level holding it, or, while that one is not made, the coarser leaf
+  // whose edge holds it; -1 on the rectangle's sides.
+  std::array<int, 3> across{{-1, -1, -1}};
+  int child = -1;  // the first of its four children (consecutive), -1 for a leaf
+  int level = 0;
+};
+
+class Refinement {
+ public:
+  Refinement(const FlatMesh& coarse, const std::vector<double>& size, const std::vector<double>& psi0)
+      : point_(coarse.point), size_(size), psi0_(psi0) {
+    node_.reserve(4 * coarse.triangle.size());
+    std::map<std::pair<int, int>, int> edge_owner;  // (a, b) -> the triangle with edge a -> b; small: the coarse mesh
+    for (int t = 0; t < coarse.triangle_count(); ++t) {
+      Node node;
+      for (int k = 0; k < 3; ++k) node.v[k] = coarse.triangle[t][k];
+      node_.push_back(node);
+      for (int k = 0; k < 3; ++k) edge_owner[{node.v[k], node.v[(k + 1) % 3]}] = t;
+    }
+    for (int t = 0; t < coarse.triangle_count(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const auto other = edge_owner.find({node_[t].v[(k + 1) % 3], node_[t].v[k]});
+        if (other != edge_owner.end()) node_[t].across[k] = other->second;
+      }
+  }
+
+  // Splits, pass after pass, every leaf whose edges are all long, and computes the new midpoints' psi0 and size
+  // after each pass (the next one judges the children with them). False when the vertices went over vertex_cap.
+  bool refine(const SizeField& field, double vertex_cap) {
+    int judged_from = 0;
+    while (judged_from < static_cast<int>(node_.size())) {
+      const int judged_to = static_cast<int>(node_.size());
+      for (int t = judged_from; t < judged_to; ++t)
+        if (node_[t].child < 0 && splits(node_[t])) split(t);
+      judged_from = judged_to;
+      if (static_cast<double>(point_.size()) > vertex_cap) return false;
+      evaluate_new_points(field);
+    }
+    return true;
+  }
+
+  // The leaves, each closed around the midpoints on its edges (green), as triangles of the final mesh.
+  std::vector<TriangleVertices> conforming_triangles() const {
+    std::vector<TriangleVertices> triangles;
+    triangles.reserve(node_.size());
+    for (const Node& node : node_) {
+      if (node.child >= 0) continue;
+      std::array<int, 3> mid;
+      int hanging = 0;
+      for (int i = 0; i < 3; ++i) {
+        mid[i] = hanging_midpoint(node, i);
+        hanging += mid[i] >= 0;
+      }
+      if (hanging == 0) {
+        triangles.push_back({node.v[0], node.v[1], node.v[2]});
+      } else if (hanging == 3) {
+        triangles.push_back({node.v[0], mid[0], mid[2]});
+        triangles.push_back({mid[0], node.v[1], mid[1]});
+        triangles.push_back({mid[2], mid[1], node.v[2]});
+        triangles.push_back({mid[0], mid[1], mid[2]});
+      } else if (hanging == 1) {
+        const int i = mid[0] >= 0 ? 0 : mid[1] >= 0 ? 1 : 2;  // the edge v[i] -> v[i + 1] holds m
+        const int a = node.v[i], b = node.v[(i + 1) % 3], c = node.v[(i + 2) % 3];
+        triangles.push_back({a, mid[i], c});
+        triangles.push_back({mid[i], b, c});
+      } else {
+        const int plain = mid[0] < 0 ? 0 : mid[1] < 0 ? 1 : 2;  // the edge without a midpoint
+        // Rotated so that the plain edge is b -> c: midpoints on a -> b (mab) and c -> a (mca).
+        const int b = node.v[plain], c = node.v[(plain + 1) % 3], a = node.v[(plain + 2) % 3];
+        const int mab = mid[(plain + 2) % 3], mca = mid[(plain + 1) % 3];
+        triangles.push_back({a, mab, mca});
+        // The quad mab, b, c, mca by its shorter diagonal.
+        if (distance(point_[mab], point_[c]) <= distance(point_[b], point_[mca])) {
+          triangles.push_back({mab, b, c});
+          triangles.push_back({mab, c, mca});
+        } else {
+          triangles.push_back({mab, b, mca});
+          triangles.push_back({b, c, mca});
+        }
+      }
+    }
+    return triangles;
+  }
+
+  std::vector<Vec2> point_;
+  std::vector<double> size_, psi0_;
+
+ private:
+  static int edge_of(const Node& node, int a, int b) {
+    for (int k = 0; k < 3; ++k)
+      if (node.v[k] == a && node.v[(k + 1) % 3] == b) return k;
+    return -1;
+  }
+
+  // Split when even the shortest edge is longer than sqrt(2) of its sizes. Where the sizes are uniform (the
+  // finest band) that is REFINE's rule, since a triangle of the halved lattice has its three sides within 0.1 % of
+  // each other; in the graded layers around it, splitting at the first long edge also split the two short ones and
+  // made 27 % more vertices than REFINE with its contractions (BENCHMARKS.md, session 18).
+  bool splits(const Node& node) const {
+    for (int k = 0; k < 3; ++k) {
+      const int a = node.v[k], b = node.v[(k + 1) % 3];
+      if (!normalized_length_exceeds(distance(point_[a], point_[b]), size_[a], size_[b], std::sqrt(2.0))) return false;
+    }
+    return true;
+  }
+
+  // The midpoint of edge i made by the split neighbour of the same level across it, or -1.
+  int hanging_midpoint(const Node& node, int i) const {
+    const int n = node.across[i];
+    if (n < 0 || node_[n].level != node.level || node_[n].child < 0) return -1;
+    const int j = edge_of(node_[n], node.v[(i + 1) % 3], node.v[i]);
+    return node_[node_[n].child + 3].v[j];
+  }
+
+  void split(int t) {
+    if (node_[t].child >= 0) return;
+    // 1-irregular: a coarser neighbour is split first, which links its children to this triangle.
+    for (int i = 0; i < 3; ++i) {
+      const int n = node_[t].across[i];
+      if (n >= 0 && node_[n].level < node_[t].level) split(n);
+    }
+    const Node parent = node_[t];  // a copy: node_ grows below
+    std::array<int, 3> mid;
+    for (int i = 0; i < 3; ++i) {
+      mid[i] = hanging_midpoint(parent, i);
+      if (mid[i] >= 0) continue;
+      const Vec2 a = point_[parent.v[i]], b = point_[parent.v[(i + 1) % 3]];
+      mid[i] = static_cast<int>(point_.size());
+      point_.push_back({0.5 * (a.x + b.x), 0.5 * (a.y + b.y)});
+      size_.push_back(0.0);
+      psi0_.push_back(0.0);
+      new_points_.push_back(mid[i]);
+    }
+    const int c = static_cast<int>(node_.size());
+    const int level = parent.level + 1;
+    node_.push_back({{parent.v[0], mid[0], mid[2]}, {-1, c + 3, -1}, -1, level});
+    node_.push_back({{mid[0], parent.v[1], mid[1]}, {-1, -1, c + 3}, -1, level});
+    node_.push_back({{mid[2], mid[1], parent.v[2]}, {c + 3, -1, -1}, -1, level});
+    node_.push_back({{mid[0], mid[1], mid[2]}, {c + 1, c + 2, c}, -1, level});
+    node_[t].child = c;
+    for (int i = 0; i < 3; ++i) {
+      const int first = c + i, second = c + (i + 1) % 3;  // the children along edge i
+      const int n = parent.across[i];
+      if (n >= 0 && node_[n].level == parent.level && node_[n].child >= 0) {
+        // The neighbour is split too: its children along the edge are this one's neighbours.
+        const int j = edge_of(node_[n], parent.v[(i + 1) % 3], parent.v[i]);
+        const int their_first = node_[n].child + j, their_second = node_[n].child + (j + 1) % 3;
+        node_[first].across[i] = their_second, node_[their_second].across[j] = first;
+        node_[second].across[i] = their_first, node_[their_first].across[j] = second;
+      } else {
+        node_[first].across[i] = n, node_[second].across[i] = n;  // coarser until n is split
+      }
+    }
+  }
+
+  void evaluate_new_points(const SizeField& field) {
+    if (new_points_.empty()) return;
+    std::vector<Vec2> points;
+    points.reserve(new_points_.size());
+    for (int k : new_points_) points.push_back(point_[k]);
+    std::vector<double> psi0, size;
+    field(points, psi0, size);
+    for (std::size_t k = 0; k < new_points_.size(); ++k)
+      psi0_[new_points_[k]] = psi0[k], size_[new_points_[k]] = size[k];
+    new_points_.clear();
+  }
+
+  std::vector<Node> node_;
+  std::vector<int> new_points_;  // made since the last evaluation
+};
+
+}  // namespace
+
+GradedMesh red_green_refine(const FlatMesh& coarse, const std::vector<double>& size, const std::vector<double>& psi0,
+                            const SizeField& field, double vertex_cap) {
+  Refinement refinement(coarse, size, psi0);
+  GradedMesh graded;
+  if (!refinement.refine(field, vertex_cap)) {
+    graded.over_budget = true;
+    return graded;
+  }
+  std::vector<TriangleVertices> triangles = refinement.conforming_triangles();
+  // The order flatten() gives: vertices along a Hilbert curve (ties by (x, y)), triangles by their vertices, each
+  // from its smallest.
+  const std::vector<std::size_t> order = hilbert_order(refinement.point_, coarse.width, coarse.height);
+  std::vector<int> index(order.size());
+  std::vector<Vec2> point(order.size());
+  graded.size.resize(order.size());
+  graded.psi0.resize(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    index[order[i]] = static_cast<int>(i);
+    point[i] = refinement.point_[order[i]];
+    graded.size[i] = refinement.size_[order[i]];
+    graded.psi0[i] = refinement.psi0_[order[i]];
+  }
+  for (TriangleVertices& t : triangles) {
+    for (int& v : t) v = index[v];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the orientation
+  }
+  std::sort(triangles.begin(), triangles.end());
+  graded.mesh = make_flat_mesh(coarse.width, coarse.height, std::move(point), std::move(triangles));
+  return graded;
+}
+
+double vertices_asked_for(const FlatMesh& mesh, const std::vector<double>& size) {
+  double total = 0.0;
+  for (int t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) total += equilateral_vertices(mesh.area[t] / 3.0, size[mesh.triangle[t][k]]);
+  return total;
+}
+
+}  // namespace curvesmooth
