@@ -49,7 +49,8 @@ Result smooth_normalized(const std::vector<Polyline>& curves_px, int width, int 
                          const Options& options, const ModelData& data) {
   const double pixel = 1.0 / std::max(width, height);
   LevelSetSolution solution =
-      run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options, data.floor);
+      run_model(scaled(curves_px, pixel), width * pixel, height * pixel, pixel, lambda, options, data.floor,
+                PhiReadout::NearZeroSet);  // finished_result reads phi's sign, and its values where the zero set passes
   solution.report.thin_parts = data.thin_parts;
   solution.report.specks_cleared = data.cleared.components + data.cleared.holes;
   Result result = finished_result(solution, width, height, pixel, lambda);

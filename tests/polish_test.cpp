@@ -65,6 +65,39 @@ TEST_CASE("polish: the zero set ends at most max_shift from the solve's", "[poli
   CHECK(worst_off_circle(mesh, phi, c, r - shift) < 0.05 * h);
 }
 
+// With a finite reach only what a raster and a zero contour read is computed: the sign at every vertex and the
+// values on every triangle the new zero set crosses, which are then the exact ones, bit for bit. On the coarse mesh
+// the crossed triangles' corners lie beyond the first reach, which has to double.
+TEST_CASE("polish: a finite reach gives the exact signs everywhere and the exact values where the zero set passes",
+          "[polish]") {
+  for (const double h : {1.0 / 256.0, 1.0 / 32.0}) {
+    const double r = 0.25, shift = 0.25 * h;
+    const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+    const Vec2 c{0.5, 0.5 + 0.3 * h};
+    const std::vector<double> solved = circle_phi(mesh, c, r);
+    const std::vector<Polyline> rings{synthetic::circle(c, r - 0.6 * shift, 4000),
+                                      synthetic::circle({0.8, 0.2}, 0.05, 400)};  // a new ring the clamp keeps out
+    std::vector<double> exact = solved, near = solved;
+    phi_from_rings(mesh, exact, rings, shift, 1.0, 1.0, 1e-12);
+    phi_from_rings(mesh, near, rings, shift, 1.0, 1.0, 1e-12, 2.0 * shift);
+    int crossed = 0, far = 0;
+    for (int i = 0; i < mesh.vertex_count(); ++i) {
+      CHECK((exact[i] < 0.0) == (near[i] < 0.0));
+      CHECK((exact[i] > 0.0) == (near[i] > 0.0));
+      far += exact[i] != near[i];
+    }
+    for (const TriangleVertices& t : mesh.triangle) {
+      const bool negative = exact[t[0]] < 0.0 || exact[t[1]] < 0.0 || exact[t[2]] < 0.0;
+      const bool positive = exact[t[0]] > 0.0 || exact[t[1]] > 0.0 || exact[t[2]] > 0.0;
+      if (!(negative && positive)) continue;
+      ++crossed;
+      for (int k = 0; k < 3; ++k) CHECK(near[t[k]] == exact[t[k]]);
+    }
+    CHECK(crossed > 0);
+    CHECK(far > 0);  // the far vertices did take the shortcut
+  }
+}
+
 // Two disks the flow pushed into each other are their union (winding number 1 or 2), where the even-odd rule
 // would cut a hole at the overlap; a hole (negative ring) inside an outer one is outside.
 TEST_CASE("polish: overlapping rings are their union and a hole stays a hole", "[polish]") {

@@ -6,9 +6,15 @@
 
 namespace curvesmooth {
 
+/// What the caller reads of the finished phi: its sign, and its values only on the triangles its zero set crosses
+/// (smooth(): the raster, the contours and the diagonal contacts), or its values everywhere (the label path
+/// compares the labels' phi at every pixel). The polish computes only what is read (model/polish.hpp).
+enum class PhiReadout { NearZeroSet, Everywhere };
+
 /// solve_level_set, then the polish when options.model is Polished and options.polish_px > 0. Curves and
 /// lengths in normalized units, as solve_level_set takes them.
 LevelSetSolution run_model(const std::vector<Polyline>& curves, double width, double height, double pixel, double lambda,
-                           const Options& options, const PixelMap& floor = {});
+                           const Options& options, const PixelMap& floor = {},
+                           PhiReadout readout = PhiReadout::Everywhere);
 
 }  // namespace curvesmooth

@@ -28,6 +28,8 @@ struct PolishSettings {
                                      // where that is above 0.05)
   double guard_radius = 2.0;         // sigma units: the speed rises from 0 at a sharp turn to 1 this far off
   double corner_guard_radius = 3.0;  // sigma units: the same from a detected corner's peak, with corner keeping
+  double exact_reach_px = 2.0;       // px beyond max_shift: phi_from_rings' first reach when only the zero set is
+                                     // read (a speed knob: the values read are exact at any reach)
   double max_shift = 0.3;            // sigma units: the zero set ends at most this far from the solve's (and the
                                      // output's sub-critical rule allows a critical disk to have shrunk by it)
   double merge_length_px = 0.01;     // px: curve points nearer than this are merged (the flow crowds points at a

@@ -10,8 +10,26 @@
 
 namespace curvesmooth {
 
+namespace {
+
+// Whether a triangle whose corners' values differ in sign has a corner at or beyond the reach: then the values
+// there are not the exact ones.
+bool crossing_beyond_reach(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& before,
+                           double reach) {
+  for (const TriangleVertices& t : mesh.triangle) {
+    const bool negative = phi[t[0]] < 0.0 || phi[t[1]] < 0.0 || phi[t[2]] < 0.0;
+    const bool positive = phi[t[0]] > 0.0 || phi[t[1]] > 0.0 || phi[t[2]] > 0.0;
+    const bool zero = phi[t[0]] == 0.0 || phi[t[1]] == 0.0 || phi[t[2]] == 0.0;
+    if (static_cast<int>(negative) + static_cast<int>(positive) + static_cast<int>(zero) < 2) continue;
+    if (before[t[0]] >= reach || before[t[1]] >= reach || before[t[2]] >= reach) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::vector<Polyline>& rings,
-                    double max_shift, double width, double height, double side_tolerance) {
+                    double max_shift, double width, double height, double side_tolerance, double reach) {
   auto near = [&](double v, double side) { return std::abs(v - side) <= side_tolerance; };
   auto on_one_side = [&](Vec2 p, Vec2 q) {
     return (near(p.x, 0.0) && near(q.x, 0.0)) || (near(p.x, width) && near(q.x, width)) ||
@@ -26,23 +44,37 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
   const SegmentDistance to_curve(a, b);
   if (to_curve.empty()) return;
   const EvenOddRule crossings(rings);
-  const std::vector<double> before = distance_to_zero_set(mesh, phi);
   const double nudge = 2.0 * side_tolerance;
   const std::vector<int> order = query_order(mesh.point);  // the values do not depend on it, only the time
   const int n = mesh.vertex_count();
+  const std::vector<double> old_phi = phi;
+  reach = std::max(reach, 2.0 * max_shift);  // beyond the reach the clamp must keep the old sign
+  const bool finite = std::isfinite(reach);
+  for (;;) {
+    // The old distance within the reach (the search looks no further), and the new distance within the old one
+    // plus max_shift, which is all the clamp reads: the same values as the searches without a bound.
+    const std::vector<double> before = distance_to_zero_set_within(mesh, old_phi, std::vector<double>(n, reach));
 #pragma omp parallel
-  {
-    int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
+    {
+      int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
 #pragma omp for schedule(static)
-    for (int k = 0; k < n; ++k) {
-      const int i = order[k];
-      const Vec2 p = mesh.point[i];
-      const double d = to_curve(p, nearest), old = signed_distance_at(phi[i], before[i]);
-      // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say
-      // either: it is asked just inside the image instead.
-      const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
-      phi[i] = std::clamp(crossings.winding(inner) > 0 ? -d : d, old - max_shift, old + max_shift);
+      for (int k = 0; k < n; ++k) {
+        const int i = order[k];
+        const double old = signed_distance_at(old_phi[i], before[i]);
+        if (finite && before[i] >= reach) {
+          phi[i] = old;  // reach with the old sign
+          continue;
+        }
+        const Vec2 p = mesh.point[i];
+        const double d = to_curve.within(p, before[i] + max_shift, nearest);
+        // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say
+        // either: it is asked just inside the image instead.
+        const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
+        phi[i] = std::clamp(crossings.winding(inner) > 0 ? -d : d, old - max_shift, old + max_shift);
+      }
     }
+    if (!finite || !crossing_beyond_reach(mesh, phi, before, reach)) return;
+    reach *= 2.0;
   }
 }
 

@@ -11,11 +11,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace curvesmooth {
 
 void polish_solution(LevelSetSolution& solution, double width, double height, double pixel, double lambda,
-                     const Options& options) {
+                     const Options& options, bool near_zero_set_only) {
   const auto clock = std::chrono::steady_clock::now();
   const ModelSettings& settings = model_settings();
   const PolishSettings& polish = settings.polish;
@@ -50,7 +51,12 @@ void polish_solution(LevelSetSolution& solution, double width, double height, do
     const std::vector<Polyline> flowed = curve_shortening_flow(rings, weight, 0.5 * sigma * sigma, polish.steps, width,
                                                                height, side_tolerance, polish.merge_length_px * pixel,
                                                                polish.lifetime_share);
-    phi_from_rings(solution.mesh, solution.phi, flowed, polish.max_shift * sigma, width, height, side_tolerance);
+    // The reach: the shift, and a few pixels more, where the triangles the new zero set crosses lie (it doubles
+    // when one of them reaches further).
+    const double max_shift = polish.max_shift * sigma;
+    const double reach =
+        near_zero_set_only ? max_shift + polish.exact_reach_px * pixel : std::numeric_limits<double>::infinity();
+    phi_from_rings(solution.mesh, solution.phi, flowed, max_shift, width, height, side_tolerance, reach);
   }
   solution.report.polish_px = sigma / pixel;
   solution.report.polish_guard_points = static_cast<int>(guarded.size());
