@@ -62,6 +62,10 @@ std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector
 std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
                                                 const std::vector<double>& cap);
 
+/// The same at the listed vertices only: min(exact distance, cap[k]) at vertices[k].
+std::vector<double> distance_to_zero_set_at(const FlatMesh& mesh, const std::vector<double>& phi,
+                                            const std::vector<int>& vertices, const std::vector<double>& cap);
+
 /// The signed distance at a vertex from its phi and its distance d to the zero level set. A vertex
 /// with phi exactly 0 lies on the zero set: 0, whatever d says (an isolated zero vertex bounds a
 /// ring of zero area, which the distance ignores, and +d there would plant a spike of the far distance).

@@ -9,22 +9,22 @@
 namespace curvesmooth {
 
 namespace {
-// Without a cap, +infinity: the exact distance everywhere.
+// min(exact distance to phi's zero set, cap[k]) at each of `points`; without a cap, +infinity: the exact distance.
 std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<double>& phi,
-                                      const std::vector<double>* cap) {
+                                      const std::vector<Vec2>& points, const std::vector<double>* cap) {
   // Exact distance to the piecewise-linear zero level set, the same segment tree as psi0 (SPEC.md section 4).
   const ZeroSegments segments = zero_segments(mesh, phi);
   const SegmentDistance distance(segments.a, segments.b);  // +infinity everywhere when empty
-  std::vector<double> d(phi.size());
-  const std::vector<int> order = query_order(mesh.point);  // the distances do not depend on it, only the time
-  const long n = static_cast<long>(phi.size());
+  std::vector<double> d(points.size());
+  const std::vector<int> order = query_order(points);  // the distances do not depend on it, only the time
+  const long n = static_cast<long>(points.size());
 #pragma omp parallel
   {
     int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
 #pragma omp for schedule(static)
     for (long k = 0; k < n; ++k) {
       const int i = order[k];
-      d[i] = distance.within(mesh.point[i], cap ? (*cap)[i] : std::numeric_limits<double>::infinity(), nearest);
+      d[i] = distance.within(points[i], cap ? (*cap)[i] : std::numeric_limits<double>::infinity(), nearest);
     }
   }
   return d;
@@ -32,12 +32,20 @@ std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<do
 }  // namespace
 
 std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector<double>& phi) {
-  return zero_set_distance(mesh, phi, nullptr);
+  return zero_set_distance(mesh, phi, mesh.point, nullptr);
 }
 
 std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
                                                 const std::vector<double>& cap) {
-  return zero_set_distance(mesh, phi, &cap);
+  return zero_set_distance(mesh, phi, mesh.point, &cap);
+}
+
+std::vector<double> distance_to_zero_set_at(const FlatMesh& mesh, const std::vector<double>& phi,
+                                            const std::vector<int>& vertices, const std::vector<double>& cap) {
+  std::vector<Vec2> points;
+  points.reserve(vertices.size());
+  for (int i : vertices) points.push_back(mesh.point[i]);
+  return zero_set_distance(mesh, phi, points, &cap);
 }
 
 void reinitialize(const FlatMesh& mesh, std::vector<double>& phi) {

@@ -43,6 +43,29 @@ std::vector<double> band_distance(const FlatMesh& mesh, const std::vector<double
   return distance_to_zero_set_within(mesh, phi, data_distance);  // the minimum of the two
 }
 
+// The largest size of a vertex in the band (band_distance < band_factor * size, what halve_sizes_in_band halves),
+// looked for only among the vertices coarser than `finest`: a result at most `finest` says that all of the band is
+// at most that, which is all the loop's stop tests read. The distance to phi's zero set is searched only within
+// band_factor * size, and only where |psi0| does not place the vertex in the band already; the vertices at the
+// finest size, most of a graded mesh, are not searched at all.
+double coarsest_in_band_above(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0,
+                              const std::vector<double>& size, double band_factor, double finest) {
+  double coarsest = 0.0;
+  std::vector<int> vertex;
+  std::vector<double> reach;
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    if (size[i] <= finest) continue;
+    if (std::abs(psi0[i]) < band_factor * size[i])
+      coarsest = std::max(coarsest, size[i]);
+    else
+      vertex.push_back(i), reach.push_back(band_factor * size[i]);
+  }
+  const std::vector<double> distance = distance_to_zero_set_at(mesh, phi, vertex, reach);
+  for (std::size_t k = 0; k < vertex.size(); ++k)
+    if (distance[k] < reach[k]) coarsest = std::max(coarsest, size[vertex[k]]);
+  return coarsest;
+}
+
 // The mesh of the adaptive loop: the flat mesh that is solved on, with phi and psi0 on it, and the CGAL
 // triangulation that is changed. The first mesh is made without one (mesh/red_green.hpp); the triangulation is
 // made from its points only when a refinement asks for it, since most runs stop after the first solve.
@@ -200,8 +223,8 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     // SIZING on the solved mesh: the band of the data's boundary and of phi's zero set.
     clock = std::chrono::steady_clock::now();
     std::vector<double> size = mesh.sizes();
-    const double coarsest_in_band = halve_sizes_in_band(
-        size, band_distance(solution.mesh, solution.phi, solution.psi0), options.band_factor, min_size);
+    const double coarsest_in_band = coarsest_in_band_above(solution.mesh, solution.phi, solution.psi0, size,
+                                                           options.band_factor, settings.size_slack * min_size);
     // The energy test counts only once all of the band resolves the data, at a pixel or the finest size
     // allowed: two coarse meshes can give the same energy by chance (a 1024 px mask stopped at a
     // 14 px mesh that way, with a wedge across the background where one triangle spanned it).
@@ -219,6 +242,9 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
       report.stop = StopReason::MinSize;  // all of the band is already at the smallest size allowed
       break;
     }
+    // SIZING proper, now that the loop refines: the band's vertices keep half their size.
+    halve_sizes_in_band(size, band_distance(solution.mesh, solution.phi, solution.psi0), options.band_factor,
+                        min_size);
     if (!corners.empty())
       halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size, corner_settings);
     const AdaptiveMesh::Refined refined = over_budget ? AdaptiveMesh::Refined::OverBudget
