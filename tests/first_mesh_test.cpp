@@ -31,7 +31,6 @@ void for_each_edge(const FlatMesh& mesh, EdgeVisit visit) {
   for (const auto& [edge, triangles] : count) visit(edge.first, edge.second, triangles);
 }
 
-bool on_side(Vec2 p) { return p.x == 0.0 || p.y == 0.0 || p.x == 1.0 || p.y == 1.0; }
 
 // A disk and, far from it, a speck a little larger than the finest size, on the unit square; the default rule
 // (band factor 2, gradation 1.5) at a 1/512 finest size from a 1/32 coarse mesh.
@@ -75,32 +74,21 @@ TEST_CASE("the first mesh is graded to the data in one refinement: the halving r
   for (double a : mesh.area) area += a;
   CHECK(area == Approx(1.0).epsilon(1e-12));
   CHECK(steepest <= scene.gradation - 1.0);
-  // In the finest band, where the sizes are uniform, REFINE's rule holds: no edge longer than sqrt(2) of its size,
-  // up to the coarse lattice's own spread of side lengths (a triangle is split when all its sides are long; its
-  // sides differ by that ratio, and the closures' diagonals are shorter than the sides).
-  const FlatMesh coarse = uniform_flat_mesh(1.0, 1.0, scene.h0);
-  double spread = 1.0;
-  for (const TriangleVertices& t : coarse.triangle) {
-    if (on_side(coarse.point[t[0]]) || on_side(coarse.point[t[1]]) || on_side(coarse.point[t[2]])) continue;
-    double shortest = 1.0, longest = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double length = distance(coarse.point[t[k]], coarse.point[t[(k + 1) % 3]]);
-      shortest = std::min(shortest, length), longest = std::max(longest, length);
-    }
-    spread = std::max(spread, longest / shortest);
-  }
+  // In the finest band, where the sizes are uniform, REFINE's rule holds: no edge longer than sqrt(2) of its size
+  // (a leaf is split when its longest edge is, there; a closure's edges are halves of the leaf's or medians, no
+  // longer than its longest).
   double longest_in_band = 0.0;
   int band_triangles = 0;
   for (const TriangleVertices& t : mesh.triangle) {
-    bool inside = true;
-    for (int k = 0; k < 3; ++k) inside = inside && first.size[t[k]] == scene.min_size && !on_side(mesh.point[t[k]]);
-    if (!inside) continue;
+    if (first.size[t[0]] != scene.min_size || first.size[t[1]] != scene.min_size || first.size[t[2]] != scene.min_size)
+      continue;
     ++band_triangles;
     for (int k = 0; k < 3; ++k)
-      longest_in_band = std::max(longest_in_band, distance(mesh.point[t[k]], mesh.point[t[(k + 1) % 3]]) / scene.min_size);
+      longest_in_band =
+          std::max(longest_in_band, distance(mesh.point[t[k]], mesh.point[t[(k + 1) % 3]]) / scene.min_size);
   }
   CHECK(band_triangles > 1000);
-  CHECK(longest_in_band <= std::sqrt(2.0) * spread);
+  CHECK(longest_in_band <= std::sqrt(2.0) * (1.0 + 1e-9));
   // The speck is seen: a vertex inside it, or within the finest size of it.
   double nearest_to_speck = 1.0;
   for (int i = 0; i < mesh.vertex_count(); ++i)

@@ -113,14 +113,21 @@ class Refinement {
     return -1;
   }
 
-  // Split when even the shortest edge is longer than sqrt(2) of its sizes. Where the sizes are uniform (the
-  // finest band) that is REFINE's rule, since a triangle of the halved lattice has its three sides within 0.1 % of
-  // each other; in the graded layers around it, splitting at the first long edge also split the two short ones and
-  // made 27 % more vertices than REFINE with its contractions (BENCHMARKS.md, session 18).
+  // Split when every edge is longer than sqrt(2) of its sizes times the triangle's shortest-to-longest side ratio
+  // (red children have their parent's shape, so the ratio is the coarse triangle's). Where the sizes are uniform
+  // (the finest band) that is REFINE's rule, no edge left longer than sqrt(2) of its size, on any lattice: a
+  // 2048 px image's triangles have sides within 0.1 % of each other, a 1 px high strip's 2 x 1 px ones not. In
+  // the graded layers around the band the sizes differ along the triangle, and this follows the coarser edges:
+  // splitting at the first long edge also split the two short ones and made 27 % more vertices than REFINE with
+  // its contractions (BENCHMARKS.md, session 18).
   bool splits(const Node& node) const {
+    std::array<double, 3> length;
+    for (int k = 0; k < 3; ++k) length[k] = distance(point_[node.v[k]], point_[node.v[(k + 1) % 3]]);
+    const double shape =
+        *std::min_element(length.begin(), length.end()) / *std::max_element(length.begin(), length.end());
     for (int k = 0; k < 3; ++k) {
       const int a = node.v[k], b = node.v[(k + 1) % 3];
-      if (!normalized_length_exceeds(distance(point_[a], point_[b]), size_[a], size_[b], std::sqrt(2.0))) return false;
+      if (!normalized_length_exceeds(length[k], size_[a], size_[b], std::sqrt(2.0) * shape)) return false;
     }
     return true;
   }

@@ -16,13 +16,13 @@ struct GradedMesh {
 
 /// Red-green refinement of a triangle mesh to the sizes its vertices carry, without a triangulation library
 /// (docs/SPEC.md section 5, "The first mesh"): a triangle whose edges are all longer than sqrt(2) of their sizes (the
-/// normalized length REFINE splits at) is split into four by its edges' midpoints (red), pass after pass, each
-/// pass's new midpoints getting their psi0 and size from `field` at once; a triangle is split before any of its
-/// neighbours would be two levels finer than it (1-irregular), and at the end each leaf is closed around the
-/// midpoints its finer neighbours put on its edges (green: into 2 or 3 triangles, by the shorter diagonal). The
-/// points are the coarse mesh's halved 2^k times, as REFINE's midpoint splits make them, and the mesh conforms.
-/// Vertices in Hilbert order and triangles sorted, as flatten() gives them. Stops, with over_budget, once the
-/// vertices are more than vertex_cap.
+/// normalized length REFINE splits at) times its shortest-to-longest side ratio is split into four by its edges'
+/// midpoints (red), pass after pass, each pass's new midpoints getting their psi0 and size from `field` at once; a
+/// triangle is split before any of its neighbours would be two levels finer than it (1-irregular), and at the end
+/// each leaf is closed around the midpoints its finer neighbours put on its edges (green: into 2 or 3 triangles, by
+/// the shorter diagonal). The points are the coarse mesh's halved 2^k times, as REFINE's midpoint splits make them,
+/// and the mesh conforms. Vertices in Hilbert order and triangles sorted, as flatten() gives them. Stops, with
+/// over_budget, once the vertices are more than vertex_cap.
 /// \pre coarse's triangles are counter-clockwise; size and psi0 are per coarse vertex.
 GradedMesh red_green_refine(const FlatMesh& coarse, const std::vector<double>& size, const std::vector<double>& psi0,
                             const SizeField& field, double vertex_cap = std::numeric_limits<double>::infinity());
