@@ -51,10 +51,12 @@ class Refinement {
     int judged_from = 0;
     while (judged_from < static_cast<int>(node_.size())) {
       const int judged_to = static_cast<int>(node_.size());
-      for (int t = judged_from; t < judged_to; ++t)
+      for (int t = judged_from; t < judged_to; ++t) {
         if (node_[t].child < 0 && splits(node_[t])) split(t);
+        // Within the pass too: one pass can double the vertices (and the tree four times over).
+        if (static_cast<double>(point_.size()) > vertex_cap) return false;
+      }
       judged_from = judged_to;
-      if (static_cast<double>(point_.size()) > vertex_cap) return false;
       evaluate_new_points(field);
     }
     return true;
