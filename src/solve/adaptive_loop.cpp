@@ -126,6 +126,10 @@ class AdaptiveMesh {
       info.index = i;
       info.size = first_size_[i];
       info.psi0 = solution_.psi0[i];
+      // Settled at these sizes, as a refinement leaves its vertices: the next REFINE looks only at what SIZING
+      // changed. Flagging every vertex instead had REFINE redo the first mesh's graded layers to its own rule
+      // and move 3 % of its triangles, and the warm start lost: 5 cycles instead of 2 (scene-2048 at R 8 px).
+      info.refined_size = first_size_[i];
       points.push_back({CgalPoint(solution_.mesh.point[i].x, solution_.mesh.point[i].y), info});
     }
     triangulation_.insert(points.begin(), points.end());
