@@ -1,7 +1,7 @@
 #include "mesh/red_green.hpp"
 
-#include "mesh/hilbert_order.hpp"
 #include "mesh/sizing.hpp"
+#include "mesh/triangulation.hpp"
 
 #include <algorithm>
 #include <array>
@@ -209,26 +209,13 @@ GradedMesh red_green_refine(const FlatMesh& coarse, const std::vector<double>& s
     graded.over_budget = true;
     return graded;
   }
-  std::vector<TriangleVertices> triangles = refinement.conforming_triangles();
-  // The order flatten() gives: vertices along a Hilbert curve (ties by (x, y)), triangles by their vertices, each
-  // from its smallest.
-  const std::vector<std::size_t> order = hilbert_order(refinement.point_, coarse.width, coarse.height);
-  std::vector<int> index(order.size());
-  std::vector<Vec2> point(order.size());
+  std::vector<std::size_t> order;
+  graded.mesh = canonical_flat_mesh(coarse.width, coarse.height, refinement.point_,
+                                    refinement.conforming_triangles(), order);
   graded.size.resize(order.size());
   graded.psi0.resize(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    index[order[i]] = static_cast<int>(i);
-    point[i] = refinement.point_[order[i]];
-    graded.size[i] = refinement.size_[order[i]];
-    graded.psi0[i] = refinement.psi0_[order[i]];
-  }
-  for (TriangleVertices& t : triangles) {
-    for (int& v : t) v = index[v];
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the orientation
-  }
-  std::sort(triangles.begin(), triangles.end());
-  graded.mesh = make_flat_mesh(coarse.width, coarse.height, std::move(point), std::move(triangles));
+  for (std::size_t i = 0; i < order.size(); ++i)
+    graded.size[i] = refinement.size_[order[i]], graded.psi0[i] = refinement.psi0_[order[i]];
   return graded;
 }
 

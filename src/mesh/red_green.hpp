@@ -21,7 +21,7 @@ struct GradedMesh {
 /// triangle is split before any of its neighbours would be two levels finer than it (1-irregular), and at the end
 /// each leaf is closed around the midpoints its finer neighbours put on its edges (green: into 2 or 3 triangles, by
 /// the shorter diagonal). The points are the coarse mesh's halved 2^k times, as REFINE's midpoint splits make them,
-/// and the mesh conforms. Vertices in Hilbert order and triangles sorted, as flatten() gives them. Stops, with
+/// and the mesh conforms. In canonical_flat_mesh's order (mesh/triangulation.hpp), as flatten() gives it. Stops, with
 /// over_budget, once the vertices are more than vertex_cap.
 /// \pre coarse's triangles are counter-clockwise; size and psi0 are per coarse vertex.
 GradedMesh red_green_refine(const FlatMesh& coarse, const std::vector<double>& size, const std::vector<double>& psi0,

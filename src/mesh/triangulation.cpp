@@ -43,33 +43,41 @@ Delaunay uniform_triangulation(double width, double height, double h) {
 }
 
 FlatMesh flatten(Delaunay& triangulation, double width, double height) {
-  // CGAL's storage order is not a function of the triangulation: the same refinement gave the same
-  // triangles in another order on a process's first call. So the arrays get a canonical order: vertices along a
-  // Hilbert curve (ties, within a cell of 2^-24 of a side, by CGAL's point order, lexicographic in (x, y)) and
-  // triangles by their vertex indices, so the same mesh always gives the same floating-point sums, and a vertex's
-  // neighbours and triangles are near it in memory (the solver's loops are bound by memory).
+  // CGAL's storage order is not a function of the triangulation: the same refinement gave the same triangles in
+  // another order on a process's first call. So the arrays get the canonical order.
   std::vector<Delaunay::Vertex_handle> handle;
   std::vector<Vec2> stored;  // in CGAL's storage order
   handle.reserve(triangulation.number_of_vertices());
   stored.reserve(triangulation.number_of_vertices());
-  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
+    v->info().index = static_cast<int>(handle.size());
     handle.push_back(v), stored.push_back({v->point().x(), v->point().y()});
-  const std::vector<std::size_t> order = hilbert_order(stored, width, height);
-  std::vector<Vec2> point;
-  point.reserve(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    handle[order[i]]->info().index = static_cast<int>(i);
-    point.push_back(stored[order[i]]);
   }
   std::vector<TriangleVertices> triangle;
   triangle.reserve(triangulation.number_of_faces());
-  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f) {
-    TriangleVertices t{f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index};
+  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f)
+    triangle.push_back({f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index});
+  std::vector<std::size_t> order;
+  FlatMesh mesh = canonical_flat_mesh(width, height, stored, std::move(triangle), order);
+  for (std::size_t i = 0; i < order.size(); ++i) handle[order[i]]->info().index = static_cast<int>(i);
+  return mesh;
+}
+
+FlatMesh canonical_flat_mesh(double width, double height, const std::vector<Vec2>& point,
+                             std::vector<TriangleVertices> triangle, std::vector<std::size_t>& order) {
+  order = hilbert_order(point, width, height);
+  std::vector<int> index(order.size());
+  std::vector<Vec2> ordered(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    index[order[i]] = static_cast<int>(i);
+    ordered[i] = point[order[i]];
+  }
+  for (TriangleVertices& t : triangle) {
+    for (int& v : t) v = index[v];
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the orientation
-    triangle.push_back(t);
   }
   std::sort(triangle.begin(), triangle.end());
-  return make_flat_mesh(width, height, std::move(point), std::move(triangle));
+  return make_flat_mesh(width, height, std::move(ordered), std::move(triangle));
 }
 
 FlatMesh uniform_flat_mesh(double width, double height, double h) {

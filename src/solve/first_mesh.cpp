@@ -11,11 +11,11 @@ namespace curvesmooth {
 FirstMesh graded_first_mesh(const SignedDistance& psi, double width, double height, double h0, const GradingRule& rule,
                             double max_vertices) {
   // A coarse vertex's own size is the mean length of its edges (SPEC.md section 5); psi0 is exact at each.
-  Delaunay uniform = uniform_triangulation(width, height, h0);
-  FirstMesh coarse{flatten(uniform, width, height), {}, {}, rule.min_size};
+  FirstMesh coarse{uniform_flat_mesh(width, height, h0), {}, {}, 0.0};
   coarse.size = mean_edge_length(coarse.mesh);
   coarse.psi0 = psi.evaluate(coarse.mesh.point);
-  for (double floor = rule.min_size; floor < h0; floor *= 2.0) {
+  double floor = rule.min_size;
+  for (; floor < h0; floor *= 2.0) {
     auto size_at = [&](double psi0, double own) {
       return std::min(own, std::max(floor, rule.slope * (std::abs(psi0) - rule.margin * floor)));
     };
@@ -30,9 +30,8 @@ FirstMesh graded_first_mesh(const SignedDistance& psi, double width, double heig
     GradedMesh graded = red_green_refine(coarse.mesh, size, coarse.psi0, field, 2.0 * max_vertices);
     if (!graded.over_budget && vertices_asked_for(graded.mesh, graded.size) <= max_vertices)
       return FirstMesh{std::move(graded.mesh), std::move(graded.size), std::move(graded.psi0), floor};
-    coarse.floor = 2.0 * floor;
   }
-  coarse.floor = std::max(coarse.floor, h0);
+  coarse.floor = floor;
   return coarse;  // nothing finer fits the budget: the coarse mesh
 }
 
