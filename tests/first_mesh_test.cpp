@@ -124,3 +124,26 @@ TEST_CASE("over the vertex budget, the first mesh's floor doubles until it fits,
   CHECK(none.floor >= scene.h0);
   CHECK(static_cast<std::size_t>(none.mesh.vertex_count()) == coarse);
 }
+
+// A strip 1/64 high: its coarse triangles (h0 1/32) are 1/32 wide and 1/64 high, far from equilateral. A triangle
+// splitting only once all three of its edges were long (without the side ratio) left the band at twice the finest
+// size there; REFINE's rule, no edge above sqrt(2) of its size where the sizes are uniform, holds on this lattice
+// too.
+TEST_CASE("the first mesh holds REFINE's edge rule in the band on a lattice far from equilateral",
+          "[adaptive][mesh][grading]") {
+  const double height = 1.0 / 64.0, min_size = height / 4.0, h0 = 1.0 / 32.0;
+  const SignedDistance psi{{{{0.5, -1.0}, {0.6, -1.0}, {0.6, 1.0}, {0.5, 1.0}}}};  // a band across the strip
+  const GradingRule rule{min_size, 0.5 * (1.0 - 1e-12), 0.5};
+  const FirstMesh first = graded_first_mesh(psi, 1.0, height, h0, rule, 1e9);
+  const FlatMesh& mesh = first.mesh;
+  double longest = 0.0;
+  int band_triangles = 0;
+  for (const TriangleVertices& t : mesh.triangle) {
+    if (first.size[t[0]] != min_size || first.size[t[1]] != min_size || first.size[t[2]] != min_size) continue;
+    ++band_triangles;
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, distance(mesh.point[t[k]], mesh.point[t[(k + 1) % 3]]) / min_size);
+  }
+  CHECK(band_triangles > 10);
+  CHECK(longest <= std::sqrt(2.0) * (1.0 + 1e-9));
+}
