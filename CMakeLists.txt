@@ -41,6 +41,7 @@ add_library(curvesmooth
   src/solve/uniform_solve.cpp
   src/solve/solve_level_set.cpp
   src/solve/lambda_field.cpp
+  src/solve/raised_rings.cpp
   src/model/polish_solution.cpp
   src/model/curve_flow.cpp
   src/model/model.cpp
@@ -65,6 +66,7 @@ add_library(curvesmooth
   src/mesh/triangulation.cpp
   src/mesh/hilbert_order.cpp
   src/mesh/sizing.cpp
+  src/mesh/finest_size.cpp
   src/mesh/red_green.cpp
   src/mesh/refine.cpp
   src/mesh/triangle_locator.cpp

@@ -11,6 +11,7 @@ add_executable(curvesmooth_tests
   mask_boundary_test.cpp
   adaptive_test.cpp
   first_mesh_test.cpp
+  finest_size_test.cpp
   energy_test.cpp
   zero_contour_test.cpp
   flow_test.cpp

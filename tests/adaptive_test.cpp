@@ -311,3 +311,35 @@ TEST_CASE("the finest size is half the radius under the polish, a quarter where 
   floor.value = cv::Mat(4, 4, CV_32FC1, cv::Scalar(static_cast<float>(4.0 * lambda)));
   CHECK(finest_edge_px(polished, floor) <= 0.5 * std::sqrt(2.0));
 }
+
+TEST_CASE("the finer finest size follows the rings lambda is raised on, the coarser one the rest", "[adaptive][loop]") {
+  // R = 3 px on a 256 px image: R / 4 = 0.75 px on the raised ring, R / 2 = 1.5 px capped by min_size_px (1 px)
+  // elsewhere; 0.75 and 1 are no power of two apart, and the raised ring is short: the lattice (0.5, 1).
+  const double pixel = 1.0 / 256.0, lambda = 2.0 / (3.0 * pixel);
+  const Vec2 small_centre{0.1, 0.1};
+  const std::vector<Polyline> rings{synthetic::circle({0.5, 0.5}, 0.3, 600), synthetic::circle(small_centre, 0.02, 200)};
+  const SignedDistance psi(rings);
+  PixelMap floor;  // a thin part's floor over pixels 20..31, around the small circle only
+  floor.pixel = pixel;
+  floor.image = cv::Size(256, 256);
+  floor.origin = cv::Point(20, 20);
+  floor.value = cv::Mat(12, 12, CV_32FC1, cv::Scalar(static_cast<float>(4.0 * lambda)));
+  const LevelSetSolution solution =
+      solve_adaptive(psi, 1.0, 1.0, pixel, lambda, Options{}, floor, {}, {}, raised_rings(rings, floor, lambda));
+  const std::vector<double> edge = mean_edge_length(solution.mesh);
+  double small_coarsest = 0.0, large_finest = 1.0;
+  int small_count = 0, large_count = 0;
+  for (int i = 0; i < solution.mesh.vertex_count(); ++i) {
+    if (std::abs(solution.psi0[i]) >= pixel) continue;  // well inside the band, 2 sizes wide
+    if (distance(solution.mesh.point[i], small_centre) < 0.05)
+      small_coarsest = std::max(small_coarsest, edge[i] / pixel), ++small_count;
+    else
+      large_finest = std::min(large_finest, edge[i] / pixel), ++large_count;
+  }
+  REQUIRE(small_count > 100);
+  REQUIRE(large_count > 1000);
+  // A vertex's mean edge length is within sqrt(2) of its level's size: at most 0.71 px on the raised ring. The large
+  // ring's are all at the 1 px level (0.999 px here); at 0.75 px, the rule before, the same lattice reads 0.75.
+  CHECK(small_coarsest <= 0.5 * std::sqrt(2.0));
+  CHECK(large_finest >= 0.9);
+}

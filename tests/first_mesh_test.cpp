@@ -39,7 +39,7 @@ struct Scene {
   const Vec2 speck{0.8137, 0.1291};
   const std::vector<Polyline> rings{circle({0.5, 0.5}, 0.25, 400), circle(speck, 0.0015, 8)};
   const SignedDistance psi{rings};
-  const GradingRule rule{min_size, (1.0 / band_factor) * (1.0 - 1e-12), 0.5};
+  const GradingRule rule{FinestSize::uniform(min_size), (1.0 / band_factor) * (1.0 - 1e-12), 0.5};
   double size_at(double psi0) const { return std::max(min_size, rule.slope * (std::abs(psi0) - rule.margin * min_size)); }
 };
 
@@ -60,7 +60,7 @@ TEST_CASE("the first mesh is graded to the data in one refinement: the halving r
   }
   // A fixed point of SIZING's halving rule on the data's band: nothing in it is left above the finest size.
   std::vector<double> size = first.size;
-  CHECK(halve_sizes_in_band(size, data_distance, scene.band_factor, scene.min_size) <= scene.min_size);
+  CHECK(halve_sizes_in_band(size, data_distance, scene.band_factor, scene.rule.finest, mesh.point) <= scene.min_size);
   // Conforming: every edge inside the square has two triangles, every edge on a side one; the triangles tile the
   // square. Graded: the sizes grow by at most gradation - 1 per unit length along every edge (|psi0| is
   // 1-Lipschitz), so the loop's H-correction has nothing to do.
@@ -133,7 +133,7 @@ TEST_CASE("the first mesh holds REFINE's edge rule in the band on a lattice far 
           "[adaptive][mesh][grading]") {
   const double height = 1.0 / 64.0, min_size = height / 4.0, h0 = 1.0 / 32.0;
   const SignedDistance psi{{{{0.5, -1.0}, {0.6, -1.0}, {0.6, 1.0}, {0.5, 1.0}}}};  // a band across the strip
-  const GradingRule rule{min_size, 0.5 * (1.0 - 1e-12), 0.5};
+  const GradingRule rule{FinestSize::uniform(min_size), 0.5 * (1.0 - 1e-12), 0.5};
   const FirstMesh first = graded_first_mesh(psi, 1.0, height, h0, rule, 1e9);
   const FlatMesh& mesh = first.mesh;
   double longest = 0.0;

@@ -6,12 +6,12 @@
 namespace curvesmooth {
 
 double halve_sizes_in_band(std::vector<double>& size, const std::vector<double>& phi, double band_factor,
-                           double min_size) {
+                           const FinestSize& finest, const std::vector<Vec2>& point) {
   double coarsest = 0.0;
   for (std::size_t i = 0; i < size.size(); ++i) {
     if (std::abs(phi[i]) >= band_factor * size[i]) continue;
     coarsest = std::max(coarsest, size[i]);
-    size[i] = std::min(size[i], std::max(0.5 * size[i], min_size));
+    size[i] = std::min(size[i], std::max(0.5 * size[i], finest.at(point[i])));
   }
   return coarsest;
 }

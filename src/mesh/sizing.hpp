@@ -1,4 +1,5 @@
 #pragma once
+#include "mesh/finest_size.hpp"
 #include "mesh/flat_mesh.hpp"
 
 #include <cmath>
@@ -7,13 +8,13 @@
 namespace curvesmooth {
 
 /// SIZING (SPEC.md section 5): vertices with |phi| < band_factor * h keep half their size h, but
-/// never less than min_size. Pass for phi the distance to the zero level set: the paper's phi is a
+/// never less than the finest size at their point. Pass for phi the distance to the zero level set: the paper's phi is a
 /// signed distance (it re-initializes), while the TV-L1 minimizer flattens towards 0 where blobs
 /// vanish, and |phi| there would mark large areas with no curve in them. Returns the largest size found in the
 /// band before halving (0 when the band is empty), so the caller can tell when all of the band is at the floor.
-/// \pre size and phi are per vertex.
+/// \pre size, phi and point are per vertex.
 double halve_sizes_in_band(std::vector<double>& size, const std::vector<double>& phi, double band_factor,
-                        double min_size);
+                           const FinestSize& finest, const std::vector<Vec2>& point);
 
 /// MODIFY: H-correction (Borouchaki, Hecht, Frey 1998). Along every edge of length L the size may
 /// grow at most linearly, h_j <= h_i + (gradation - 1) * L, so neighbours' sizes differ by at most

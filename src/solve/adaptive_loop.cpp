@@ -43,27 +43,25 @@ std::vector<double> band_distance(const FlatMesh& mesh, const std::vector<double
   return distance_to_zero_set_within(mesh, phi, data_distance);  // the minimum of the two
 }
 
-// The largest size of a vertex in the band (band_distance < band_factor * size, what halve_sizes_in_band halves),
-// looked for only among the vertices coarser than `finest`: a result at most `finest` says that all of the band is
-// at most that, which is all the loop's stop tests read. The distance to phi's zero set is searched only within
-// band_factor * size, and only where |psi0| does not place the vertex in the band already; the vertices at the
-// finest size, most of a graded mesh, are not searched at all.
-double coarsest_in_band_above(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0,
-                              const std::vector<double>& size, double band_factor, double finest) {
-  double coarsest = 0.0;
+// Whether a vertex of the band (band_distance < band_factor * size, what halve_sizes_in_band halves) is coarser than
+// slack times the larger of `at_least` and its finest size: all the loop's stop tests read. Only the vertices above
+// that are looked at; the distance to phi's zero set is searched only within band_factor * size, and only where
+// |psi0| does not place the vertex in the band already. The vertices at the finest size, most of a graded mesh, are
+// not searched at all.
+bool band_coarser_than_finest(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0,
+                              const std::vector<double>& size, double band_factor, const FinestSize& finest,
+                              double slack, double at_least) {
   std::vector<int> vertex;
   std::vector<double> reach;
   for (int i = 0; i < mesh.vertex_count(); ++i) {
-    if (size[i] <= finest) continue;
-    if (std::abs(psi0[i]) < band_factor * size[i])
-      coarsest = std::max(coarsest, size[i]);
-    else
-      vertex.push_back(i), reach.push_back(band_factor * size[i]);
+    if (size[i] <= slack * std::max(at_least, finest.at(mesh.point[i]))) continue;
+    if (std::abs(psi0[i]) < band_factor * size[i]) return true;
+    vertex.push_back(i), reach.push_back(band_factor * size[i]);
   }
   const std::vector<double> distance = distance_to_zero_set_at(mesh, phi, vertex, reach);
   for (std::size_t k = 0; k < vertex.size(); ++k)
-    if (distance[k] < reach[k]) coarsest = std::max(coarsest, size[vertex[k]]);
-  return coarsest;
+    if (distance[k] < reach[k]) return true;
+  return false;
 }
 
 // The mesh of the adaptive loop: the flat mesh that is solved on, with phi and psi0 on it, and the CGAL
@@ -163,19 +161,30 @@ double automatic_vertex_budget(double boundary_length, double width, double heig
 
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
                                 const Options& options, const PixelMap& floor, const AdaptiveSettings& settings,
-                                const CornerSettings& corner_settings) {
+                                const CornerSettings& corner_settings, const RaisedRings& raised) {
   auto clock = std::chrono::steady_clock::now();
   // Never coarser than a quarter of the model's radius R = 2 / lambda (the arcs TV-L1 draws have radius R / 2), nor
   // than half of it when the polish redraws the curve (it smooths over polish_px, 4 px at the default) and lambda is
-  // raised nowhere (thin parts, issue 14, and corner keeping, issue 6, have smaller radii of their own); though
+  // raised nowhere: corner keeping (issue 6) raises it anywhere the first solve finds a corner, thin parts (issue
+  // 14) on the rings they belong to, which keep the quarter (docs/SPEC.md section 5, "The finest size"); though
   // never finer for it than a quarter pixel, nor coarser than a quarter of the shorter side (a band one pixel high
   // needs a mesh finer than a pixel).
   const bool polished = options.model == Model::Polished && options.polish_px > 0.0;
-  const bool raised = options.corners || !floor.empty();
-  const double radius_share = polished && !raised ? settings.min_size_radius : settings.raised_min_size_radius;
-  const double resolves_radius = std::max(radius_share * 2.0 / lambda, settings.min_size_pixel * pixel);
-  const double min_size =
-      std::min({options.min_size_px * pixel, resolves_radius, settings.min_size_side * std::min(width, height)});
+  const double radius = 2.0 / lambda;
+  auto finest_bound = [&](double radius_share) {
+    return std::min({options.min_size_px * pixel, std::max(radius_share * radius, settings.min_size_pixel * pixel),
+                     settings.min_size_side * std::min(width, height)});
+  };
+  const double fine_bound = finest_bound(settings.raised_min_size_radius);
+  const double coarse_bound = finest_bound(settings.min_size_radius);
+  // The raised rings' region reaches as far as their minimizer's zero set may lie (R, SPEC.md section 3, "The box")
+  // and the first mesh's finest band around it, with room for the grading to the coarser size.
+  const double reach = radius + 2.0 * (options.band_factor + settings.grading_margin + 1.0) * coarse_bound;
+  const FinestSize finest =
+      !polished || options.corners ? FinestSize::uniform(fine_bound)
+      : floor.empty()              ? FinestSize::uniform(coarse_bound)
+                                   : finest_size_for(raised, psi.length(), fine_bound, coarse_bound, reach, width, height);
+  const double min_size = finest.fine;
   // Start at min_size times a power of two (the largest not above h0), so that halving in the band
   // lands on min_size exactly instead of stalling within sqrt(2) of it.
   const double h0 = min_size * std::exp2(std::floor(std::log2(std::max(options.h0, min_size) / min_size)));
@@ -190,7 +199,7 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   // the data is then seen by the first solve, wherever it sits and however small (issue 13), and the loop skips
   // the coarse cycles. The slope is a hair under 1 / band_factor, so that band_factor h <= |psi0| holds in
   // floating point too.
-  const GradingRule rule{min_size, std::min(1.0 / options.band_factor, options.gradation - 1.0) * (1.0 - 1e-12),
+  const GradingRule rule{finest, std::min(1.0 / options.band_factor, options.gradation - 1.0) * (1.0 - 1e-12),
                          settings.grading_margin};
   FirstMesh first = graded_first_mesh(psi, width, height, h0, rule, max_vertices);
   const bool over_budget = first.floor > min_size;
@@ -227,13 +236,14 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     // SIZING on the solved mesh: the band of the data's boundary and of phi's zero set.
     clock = std::chrono::steady_clock::now();
     std::vector<double> size = mesh.sizes();
-    const double coarsest_in_band = coarsest_in_band_above(solution.mesh, solution.phi, solution.psi0, size,
-                                                           options.band_factor, settings.size_slack * min_size);
+    const bool at_finest = !band_coarser_than_finest(solution.mesh, solution.phi, solution.psi0, size,
+                                                     options.band_factor, finest, settings.size_slack, 0.0);
     // The energy test counts only once all of the band resolves the data, at a pixel or the finest size
     // allowed: two coarse meshes can give the same energy by chance (a 1024 px mask stopped at a
     // 14 px mesh that way, with a wedge across the background where one triangle spanned it).
-    const bool resolved = coarsest_in_band <= settings.size_slack * std::max(pixel, min_size);
-    if (cycle > phase_start && resolved) {
+    if (cycle > phase_start && (at_finest || !band_coarser_than_finest(solution.mesh, solution.phi, solution.psi0, size,
+                                                                       options.band_factor, finest,
+                                                                       settings.size_slack, pixel))) {
       const double previous = report.cycles[cycle - 1].energy;
       if (std::abs(stats.energy - previous) < options.energy_rel_tol * std::abs(previous)) {
         report.stop = StopReason::Converged;
@@ -241,14 +251,14 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
       }
     }
     if (cycle + 1 == phase_end() && !start_corner_phase(cycle)) break;
-    if (coarsest_in_band <= settings.size_slack * min_size && corners.empty() &&
+    if (at_finest && corners.empty() &&
         !start_corner_phase(cycle)) {  // issue 6: the corner phase has its own cycle cap
       report.stop = StopReason::MinSize;  // all of the band is already at the smallest size allowed
       break;
     }
     // SIZING proper, now that the loop refines: the band's vertices keep half their size.
-    halve_sizes_in_band(size, band_distance(solution.mesh, solution.phi, solution.psi0), options.band_factor,
-                        min_size);
+    halve_sizes_in_band(size, band_distance(solution.mesh, solution.phi, solution.psi0), options.band_factor, finest,
+                        solution.mesh.point);
     if (!corners.empty())
       halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size, corner_settings);
     const AdaptiveMesh::Refined refined = over_budget ? AdaptiveMesh::Refined::OverBudget

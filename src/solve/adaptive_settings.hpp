@@ -11,9 +11,10 @@ struct AdaptiveSettings {
                                   // default's accuracy tables the same within 0.01 px; BENCHMARKS.md, "Speed and
                                   // memory, session 16"; docs/SPEC.md section 5), ...
   double raised_min_size_radius = 0.25;  // ... else at most this many: the paper model, whose curve is the output
-                                         // (R / 2 moved its p95 by 0.3 px and doubled its wrong components), thin
-                                         // parts and corner keeping (R / 2 outside the parts: thin-part p95s up
-                                         // 0.01 to 0.04 px, the comb's above potrace's) ...
+                                         // (R / 2 moved its p95 by 0.3 px and doubled its wrong components), corner
+                                         // keeping, and the rings thin parts raise lambda on (R / 2 on their rings
+                                         // outside the parts: thin-part p95s up 0.01 to 0.04 px, the comb's above
+                                         // potrace's; docs/SPEC.md section 5, "Smallest size") ...
   double min_size_pixel = 0.25;   // ... which needs no finer than this many pixels (the output is read at pixel
                                   // centres; R 0.5 px made 1/8 px meshes, 73000 vertices on 32 x 32 px), ...
   double min_size_side = 0.25;    // ... and this fraction of the shorter side (a band 1 px high needs < 1 px)

@@ -1,6 +1,7 @@
 #pragma once
 #include "level_set/flow.hpp"
 #include "solve/level_set_solver.hpp"
+#include "solve/raised_rings.hpp"
 
 namespace curvesmooth {
 
@@ -17,9 +18,11 @@ CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, 
 LevelSetSolution solve_uniform(const SignedDistance& psi, double width, double height, double h, double lambda,
                                const Options& options, const PixelMap& floor = {});
 
-/// The adaptive loop SOLVE -> SIZING -> MODIFY -> REFINE (SPEC.md section 5).
+/// The adaptive loop SOLVE -> SIZING -> MODIFY -> REFINE (SPEC.md section 5). `raised`: the data's rings on which
+/// `floor` raises lambda (the finer finest size follows them); by default all of the domain counts as raised.
 LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double height, double pixel, double lambda,
                                 const Options& options, const PixelMap& floor = {},
-                                const AdaptiveSettings& settings = {}, const CornerSettings& corner_settings = {});
+                                const AdaptiveSettings& settings = {}, const CornerSettings& corner_settings = {},
+                                const RaisedRings& raised = {});
 
 }  // namespace curvesmooth
