@@ -111,6 +111,39 @@ TEST_CASE("the tiled blur gives the whole image's blur, bit for bit", "[data][id
         INFO(size.width << " x " << size.height << ", sigma " << sigma << ", border " << border);
         CHECK(cv::countNonZero(gaussian_threshold(mask, sigma, border) != whole_image(mask, sigma, border)) == 0);
         CHECK(cv::countNonZero(gaussian_threshold(~mask, sigma, border) != whole_image(~mask, sigma, border)) == 0);
+        // On a box only: the whole image's values there, boxes at the sides, the corners and inside, down to 1 px.
+        for (int k = 0; k < 12; ++k) {
+          const int x = random.uniform(0, size.width), y = random.uniform(0, size.height);
+          const cv::Rect box(x, y, random.uniform(1, size.width - x + 1), random.uniform(1, size.height - y + 1));
+          INFO("box " << box);
+          const cv::Mat reference = whole_image(mask, sigma, border)(box);
+          CHECK(cv::countNonZero(gaussian_threshold_in(mask, sigma, border, box) != reference) == 0);
+        }
       }
   }
+}
+
+TEST_CASE("the data blur at the thin parts' scale reads the floor's box only: the same mask as a whole-image floor",
+          "[data][identity]") {
+  // A disk and a 1 px line (a kept part's floor, 2 / 1 px, on the line and around it) in a 200 x 120 mask; the floor held
+  // on its box and the same floor held as a whole image give the same data mask.
+  cv::Mat mask(120, 200, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {50, 60}, 30, cv::Scalar(255), cv::FILLED);
+  mask(cv::Rect(80, 60, 100, 1)).setTo(255);
+  PixelMap box_floor;
+  box_floor.value = cv::Mat(8, 104, CV_32FC1, cv::Scalar(0.0f));
+  box_floor.value(cv::Rect(2, 2, 100, 4)).setTo(2.0f);
+  box_floor.origin = cv::Point(78, 56);
+  box_floor.image = mask.size();
+  box_floor.pixel = 1.0;
+  PixelMap whole_floor;
+  whole_floor.value = cv::Mat(mask.size(), CV_32FC1, cv::Scalar(0.0f));
+  box_floor.value.copyTo(whole_floor.value(box_floor.box()));
+  whole_floor.pixel = 1.0;
+  const cv::Mat by_box = data_mask(mask, 1.0, box_floor);
+  CHECK(cv::countNonZero(by_box != data_mask(mask, 1.0, whole_floor)) == 0);
+  // And the floor does its work: the line, blurred away at sigma 1 (its peak 0.38), stays at its own scale (R / 4 =
+  // 0.25 px).
+  CHECK(cv::countNonZero(data_mask(mask, 1.0)(cv::Rect(120, 60, 20, 1))) == 0);
+  CHECK(cv::countNonZero(by_box(cv::Rect(120, 60, 20, 1))) == 20);
 }

@@ -30,34 +30,37 @@ int pixels_in(const cv::Mat& mask, const cv::Rect& box) { return cv::countNonZer
 TEST_CASE("an isolated speck below the critical disk is cleared, a larger or a nearer one is not", "[specks]") {
   // The critical disk's area is pi R^2 = 50.3 px^2: a 7 x 7 speck (49 px) goes, an 8 x 8 one (64 px) stays.
   cv::Mat small = disk_and_speck(7, 150, 56);
-  CHECK(clear_isolated_specks(small, kRadius, cv::Mat()).components == 1);
+  CHECK(clear_isolated_specks(small, kRadius, PixelMap()).components == 1);
   CHECK(pixels_in(small, cv::Rect(140, 40, 30, 40)) == 0);
   CHECK(pixels_in(small, cv::Rect(30, 30, 61, 61)) > 2800);  // the disk is kept
   cv::Mat large = disk_and_speck(8, 150, 56);
-  CHECK(clear_isolated_specks(large, kRadius, cv::Mat()).components == 0);
+  CHECK(clear_isolated_specks(large, kRadius, PixelMap()).components == 0);
   // Within 2 R of the disk (its edge at x = 90, the speck from x = 96: 5 px between the squares): a minimizer may
   // join them, so the speck is not certified.
   cv::Mat near = disk_and_speck(7, 96, 56);
-  CHECK(clear_isolated_specks(near, kRadius, cv::Mat()).components == 0);
+  CHECK(clear_isolated_specks(near, kRadius, PixelMap()).components == 0);
   // 10 px apart (more than 2 R = 8 px): isolated.
   cv::Mat apart = disk_and_speck(7, 101, 56);
-  CHECK(clear_isolated_specks(apart, kRadius, cv::Mat()).components == 1);
+  CHECK(clear_isolated_specks(apart, kRadius, PixelMap()).components == 1);
 }
 
 TEST_CASE("near the border a speck is cleared only below a quarter of the critical disk", "[specks]") {
   // Perimeter along the image's side is free: a quarter disk at a corner has Per = sqrt(pi A), so only
   // A < pi R^2 / 4 = 12.6 px^2 is certified there.
   cv::Mat corner = disk_and_speck(4, 196, 0);  // 16 px: kept
-  CHECK(clear_isolated_specks(corner, kRadius, cv::Mat()).components == 0);
+  CHECK(clear_isolated_specks(corner, kRadius, PixelMap()).components == 0);
   cv::Mat tiny = disk_and_speck(3, 197, 0);  // 9 px: cleared
-  CHECK(clear_isolated_specks(tiny, kRadius, cv::Mat()).components == 1);
+  CHECK(clear_isolated_specks(tiny, kRadius, PixelMap()).components == 1);
 }
 
 TEST_CASE("a lambda floor near a speck shrinks its critical disk", "[specks]") {
   // A floor of lambda 2 / 2 px (a thin part kept at R 2 px) near the speck: critical area pi 2^2 = 12.6 px^2.
   cv::Mat mask = disk_and_speck(7, 150, 56);
-  cv::Mat floor(mask.size(), CV_32FC1, cv::Scalar(0.0f));
-  floor(cv::Rect(140, 50, 4, 4)).setTo(1.0f);
+  PixelMap floor;  // over the pixels (140, 50) to (143, 53) only
+  floor.value = cv::Mat(4, 4, CV_32FC1, cv::Scalar(1.0f));
+  floor.origin = cv::Point(140, 50);
+  floor.image = mask.size();
+  floor.pixel = 1.0;
   CHECK(clear_isolated_specks(mask, kRadius, floor).components == 0);
 }
 
@@ -67,7 +70,7 @@ TEST_CASE("a small hole deep inside is filled, one near the outside is not", "[s
   mask(cv::Rect(60, 55, 6, 6)).setTo(0);   // 36 px, 35 px from the outside: filled
   mask(cv::Rect(24, 55, 6, 6)).setTo(0);   // 4 px from the outside: kept
   mask(cv::Rect(120, 50, 9, 9)).setTo(0);  // 81 px: above the critical disk, kept
-  const ClearedSpecks cleared = clear_isolated_specks(mask, kRadius, cv::Mat());
+  const ClearedSpecks cleared = clear_isolated_specks(mask, kRadius, PixelMap());
   CHECK(cleared.holes == 1);
   CHECK(cleared.components == 0);
   CHECK(pixels_in(mask, cv::Rect(60, 55, 6, 6)) == 36);
@@ -81,7 +84,7 @@ TEST_CASE("the paper's model, solved on the mask with the speck, removes what th
   // a speck at the critical disk's edge (7 x 7 = 49 px against 50.3) and 10 px from the disk.
   const cv::Mat mask = disk_and_speck(7, 101, 56);
   cv::Mat cleared = mask.clone();
-  REQUIRE(clear_isolated_specks(cleared, kRadius, cv::Mat()).components == 1);
+  REQUIRE(clear_isolated_specks(cleared, kRadius, PixelMap()).components == 1);
   Options options;
   options.model = Model::Paper;
   options.radius_px = kRadius;
@@ -97,13 +100,13 @@ TEST_CASE("near the border a strip across a narrow image, or most of a small one
   // rectangle the bound is min(pi r^2 / 4, r h / 2) = min(201, 160).
   cv::Mat strip(20, 200, CV_8UC1, cv::Scalar(0));
   strip(cv::Rect(0, 0, 10, 20)).setTo(255);
-  CHECK(clear_isolated_specks(strip, 16.0, cv::Mat()).components == 0);
+  CHECK(clear_isolated_specks(strip, 16.0, PixelMap()).components == 0);
   CHECK(cv::countNonZero(strip) == 200);
   // A 90 x 90 square in a 100 x 100 image at R 200 px: filling the whole image costs 19 (lambda times the
   // background), clearing 81: a minimizer may hold more than half the image, where no perimeter bound holds.
   cv::Mat square(100, 100, CV_8UC1, cv::Scalar(0));
   square(cv::Rect(5, 5, 90, 90)).setTo(255);
-  CHECK(clear_isolated_specks(square, 200.0, cv::Mat()).components == 0);
+  CHECK(clear_isolated_specks(square, 200.0, PixelMap()).components == 0);
 }
 
 TEST_CASE("smooth() reports the specks it cleared; the paper's model and corner keeping clear none", "[specks][stats]") {

@@ -25,7 +25,15 @@ cv::Mat disk_with_band(int width) {
 }
 
 float floor_at(const ThinParts& parts, int x, int y) {
-  return parts.lambda_px.empty() ? 0.0f : parts.lambda_px.at<float>(y, x);
+  return static_cast<float>(parts.lambda_px.at(x + 0.5, y + 0.5));  // 0 outside its box or when empty
+}
+
+// The floor as a whole image (0 outside its box); empty when there is none.
+cv::Mat whole_floor(const ThinParts& parts) {
+  if (parts.lambda_px.empty()) return cv::Mat();
+  cv::Mat whole(parts.lambda_px.image, CV_32FC1, cv::Scalar(0.0f));
+  parts.lambda_px.value.copyTo(whole(parts.lambda_px.box()));
+  return whole;
 }
 
 }  // namespace
@@ -90,7 +98,7 @@ TEST_CASE("pixel noise is a network, not a thin part", "[thin]") {
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x) mask.at<unsigned char>(y, x) = random() % 2 ? 255 : 0;
   const ThinParts parts = find_thin_parts(mask, 4.0);
-  const double covered = parts.lambda_px.empty() ? 0.0 : cv::countNonZero(parts.lambda_px > 0.0f);
+  const double covered = parts.lambda_px.empty() ? 0.0 : cv::countNonZero(parts.lambda_px.value > 0.0f);
   CHECK(covered < 0.05 * mask.total());
 }
 
@@ -278,7 +286,7 @@ TEST_CASE("the thin parts of a mask's transpose are the transpose of its thin pa
     INFO("seed " << seed);
     CHECK(parts.foreground == of_transpose.foreground);
     CHECK(parts.background == of_transpose.background);
-    CHECK(same(parts.lambda_px, transposed(of_transpose.lambda_px)));
+    CHECK(same(whole_floor(parts), transposed(whole_floor(of_transpose))));
     CHECK(same(parts.joined, transposed(of_transpose.joined)));
     CHECK(same(parts.cut, transposed(of_transpose.cut)));
     with_parts += parts.foreground + parts.background > 0;

@@ -32,10 +32,11 @@ cv::Mat data_mask(const cv::Mat& binary, double sigma_px) {
   return gaussian_threshold(binary, sigma_px, cv::BORDER_REFLECT);
 }
 
-cv::Mat data_mask(const cv::Mat& binary, double sigma_px, const cv::Mat& lambda_px) {
+cv::Mat data_mask(const cv::Mat& binary, double sigma_px, const PixelMap& lambda_px) {
   const cv::Mat global = data_mask(binary, sigma_px);
   if (lambda_px.empty() || !(sigma_px > 0.0)) return global;
-  // sigma(x) = min(sigma, R(x) / 4) with R(x) = 2 / lambda(x), rounded down to a level of 1/8 px: one blur a level.
+  // sigma(x) = min(sigma, R(x) / 4) with R(x) = 2 / lambda(x), rounded down to a level of 1/8 px: one blur a level,
+  // on the floor's box only (the floor is 0 outside it).
   constexpr double kLevel = 0.125;
   const int global_level = static_cast<int>(std::floor(sigma_px / kLevel));
   const auto level_at = [&](float lambda) {
@@ -44,32 +45,58 @@ cv::Mat data_mask(const cv::Mat& binary, double sigma_px, const cv::Mat& lambda_
                           global_level)
                : -1;
   };
-  std::map<int, cv::Mat> blurred;  // level -> the mask at that scale
+  const cv::Rect box = lambda_px.box();
+  std::map<int, cv::Mat> blurred;  // level -> the mask at that scale, on the box
   cv::Mat out = global.clone();
-  for (int y = 0; y < binary.rows; ++y) {
-    const float* lambda = lambda_px.ptr<float>(y);
-    for (int x = 0; x < binary.cols; ++x) {
+  for (int y = 0; y < box.height; ++y) {
+    const float* lambda = lambda_px.value.ptr<float>(y);
+    for (int x = 0; x < box.width; ++x) {
       const int level = level_at(lambda[x]);
       if (level < 0 || level * kLevel >= sigma_px) continue;
       auto at = blurred.find(level);
-      if (at == blurred.end()) at = blurred.emplace(level, data_mask(binary, level * kLevel)).first;
-      out.at<std::uint8_t>(y, x) = at->second.at<std::uint8_t>(y, x) ? 255 : 0;
+      if (at == blurred.end()) {
+        const double sigma = level * kLevel;
+        at = blurred.emplace(level, sigma > 0.0 ? gaussian_threshold_in(binary, sigma, cv::BORDER_REFLECT, box)
+                                                : cv::Mat(binary(box)))
+                 .first;
+      }
+      out.at<std::uint8_t>(box.y + y, box.x + x) = at->second.at<std::uint8_t>(y, x) ? 255 : 0;
     }
   }
   return out;
 }
 
+namespace {
+
+// {G_sigma * window > 1/2} on `inner` (window coordinates): the window's own blur, with `border` beyond its sides.
+cv::Mat blurred_above_half(const cv::Mat& foreground_window, double sigma_px, int half, int border,
+                           const cv::Rect& inner) {
+  cv::Mat unit, blurred, above;
+  foreground_window.convertTo(unit, CV_32F, 1.0 / 255.0);
+  cv::GaussianBlur(unit, blurred, cv::Size(2 * half + 1, 2 * half + 1), sigma_px, sigma_px, border);
+  cv::compare(blurred(inner), 0.5f, above, cv::CMP_GT);
+  return above;
+}
+
+int kernel_half(double sigma_px) { return static_cast<int>(std::ceil(4.0 * sigma_px)); }
+
+}  // namespace
+
+cv::Mat gaussian_threshold_in(const cv::Mat& binary, double sigma_px, int border, const cv::Rect& box) {
+  // As a tile of gaussian_threshold: within the box's window (grown by the kernel's reach), the same sums of the
+  // same pixels as the whole image's blur, and at the image's sides the same border.
+  const int half = kernel_half(sigma_px);
+  const cv::Rect window =
+      cv::Rect(box.x - half, box.y - half, box.width + 2 * half, box.height + 2 * half) & cv::Rect(0, 0, binary.cols, binary.rows);
+  cv::Mat foreground;
+  cv::compare(binary(window), 0, foreground, cv::CMP_NE);
+  return blurred_above_half(foreground, sigma_px, half, border, box - window.tl());
+}
+
 cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
   cv::Mat foreground;
   cv::compare(binary, 0, foreground, cv::CMP_NE);
-  const int half = static_cast<int>(std::ceil(4.0 * sigma_px));
-  const cv::Size kernel(2 * half + 1, 2 * half + 1);
-  const auto blurred_above_half = [&](const cv::Rect& window, const cv::Rect& inner, cv::Mat& above) {
-    cv::Mat unit, blurred;
-    foreground(window).convertTo(unit, CV_32F, 1.0 / 255.0);
-    cv::GaussianBlur(unit, blurred, kernel, sigma_px, sigma_px, border);
-    cv::compare(blurred(inner), 0.5f, above, cv::CMP_GT);
-  };
+  const int half = kernel_half(sigma_px);
   // Tile by tile. Where a tile's window (the tile grown by the kernel's reach) is all foreground or all background,
   // the blur there is that value and the threshold gives the mask back; a constant border of 0 beyond a side
   // makes a window reaching past it mixed. Elsewhere the window is blurred on its own: the same sums of the same
@@ -109,9 +136,9 @@ cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
 #pragma omp parallel for schedule(dynamic, 1)
   for (int k = 0; k < count; ++k) {
     const auto& [tile, window] = mixed[k];
-    cv::Mat above;
-    blurred_above_half(window, cv::Rect(tile.x - window.x, tile.y - window.y, tile.width, tile.height), above);
-    above.copyTo(out(tile));
+    blurred_above_half(foreground(window), sigma_px, half, border,
+                       cv::Rect(tile.x - window.x, tile.y - window.y, tile.width, tile.height))
+        .copyTo(out(tile));
   }
   return out;
 }

@@ -1,4 +1,6 @@
 #pragma once
+#include "front/pixel_map.hpp"
+
 #include <curvesmooth/options.hpp>
 
 #include <opencv2/core.hpp>
@@ -22,12 +24,16 @@ cv::Mat data_mask(const cv::Mat& binary, double sigma_px);
 
 /// data_mask with its scale following the local radius where a floor keeps a thin part (docs/SPEC.md, "Thin
 /// parts"): sigma(x) = min(sigma, R(x) / 4), R(x) = 2 / lambda_px(x) pixels where lambda_px > 0, rounded down to
-/// 1/8 px. A global blur erased the 1 to 2 px tips the floor was there to keep. lambda_px: CV_32FC1 or empty.
-cv::Mat data_mask(const cv::Mat& binary, double sigma_px, const cv::Mat& lambda_px);
+/// 1/8 px. A global blur erased the 1 to 2 px tips the floor was there to keep. lambda_px: over image pixels (a box
+/// of them), or empty; each level's blur is made on that box only.
+cv::Mat data_mask(const cv::Mat& binary, double sigma_px, const PixelMap& lambda_px);
 
 /// {G_sigma * mask > 1/2} with the kernel out to 4 sigma and OpenCV's `border` outside the image (data_mask
 /// mirrors; the blur + threshold baseline counts outside as background, cv::BORDER_CONSTANT).
 /// \pre binary is CV_8UC1, non-zero = foreground; sigma_px > 0. The result is 255 / 0.
 cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border);
+
+/// gaussian_threshold(binary, sigma_px, border)(box), the same bits, blurring only the box grown by the kernel.
+cv::Mat gaussian_threshold_in(const cv::Mat& binary, double sigma_px, int border, const cv::Rect& box);
 
 }  // namespace curvesmooth

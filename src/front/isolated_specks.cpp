@@ -14,7 +14,7 @@ namespace {
 // Whether component `label` (of `labels`, 8-connected components of `inside`) is cleared by the rule of
 // clear_isolated_specks; `box` and `area` are its bounding box and pixel count.
 bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, int area, double radius_px,
-                       const cv::Mat& lambda_floor_px) {
+                       const PixelMap& lambda_floor_px) {
   // Nothing at or above the critical disk of the base lambda can qualify (a floor only lowers the bound).
   if (!(area < M_PI * radius_px * radius_px)) return false;
   const cv::Rect image(0, 0, labels.cols, labels.rows);
@@ -27,12 +27,7 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
   const cv::Rect near = grown & image;
   if (2.0 * near.area() > static_cast<double>(image.area())) return false;
   // The critical radius: 2 / the largest lambda (pixel units) near K.
-  double lambda_px = 2.0 / radius_px;
-  if (!lambda_floor_px.empty()) {
-    double largest = 0.0;
-    cv::minMaxLoc(lambda_floor_px(window), nullptr, &largest);
-    lambda_px = std::max(lambda_px, largest);
-  }
+  const double lambda_px = std::max(2.0 / radius_px, lambda_floor_px.largest_in(window));
   const double critical = 2.0 / lambda_px;
   // Near a side perimeter along it is free. In a rectangle a set of at most half its area has perimeter at least
   // min(sqrt(pi A), the shorter side) (a quarter disk at a corner, or a strip across the image), so a kept part
@@ -59,7 +54,7 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
 // Clears (sets to `fill`) the isolated sub-critical components of `inside` (255 / 0); with `skip_border`, those
 // that touch the image's border are never cleared (the background around the objects). Returns how many.
 int clear_components(const cv::Mat& inside, cv::Mat& mask, std::uint8_t fill, bool skip_border, double radius_px,
-                     const cv::Mat& lambda_floor_px) {
+                     const PixelMap& lambda_floor_px) {
   const PixelComponents parts = pixel_components(inside, 8);
   const cv::Mat& labels = parts.labels;
   int cleared = 0;
@@ -77,7 +72,7 @@ int clear_components(const cv::Mat& inside, cv::Mat& mask, std::uint8_t fill, bo
 
 }  // namespace
 
-ClearedSpecks clear_isolated_specks(cv::Mat& mask, double radius_px, const cv::Mat& lambda_floor_px) {
+ClearedSpecks clear_isolated_specks(cv::Mat& mask, double radius_px, const PixelMap& lambda_floor_px) {
   ClearedSpecks cleared;
   // Holes first, then the components of the mask with those holes filled: each pass certifies on the data it
   // changes, so the minimizers stay the same sets through both.

@@ -1,4 +1,6 @@
 #pragma once
+#include "front/pixel_map.hpp"
+
 #include <opencv2/core.hpp>
 
 namespace curvesmooth {
@@ -20,8 +22,8 @@ struct ClearedSpecks {
 ///   the image (the same bounds as the sub-critical rule, geometry/subcritical_rings.hpp).
 /// Then keeping any part of K costs more perimeter than its fidelity gains, and the minimizers with and without K
 /// in the data are the same sets. Holes: the same for the background's components that do not touch the border.
-/// \param lambda_floor_px CV_32FC1 lambda floor in pixel units (2 / the radius kept), or empty.
+/// \param lambda_floor_px lambda floor in pixel units (2 / the radius kept) over image pixels, or empty.
 /// \pre mask is CV_8UC1, 255 / 0; radius_px > 0.
-ClearedSpecks clear_isolated_specks(cv::Mat& mask, double radius_px, const cv::Mat& lambda_floor_px);
+ClearedSpecks clear_isolated_specks(cv::Mat& mask, double radius_px, const PixelMap& lambda_floor_px);
 
 }  // namespace curvesmooth

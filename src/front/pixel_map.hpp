@@ -3,6 +3,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+
 namespace curvesmooth {
 
 /// A value per pixel of the image (a lambda floor, a thickness), read at a point (normalized coordinates) from the
@@ -16,6 +18,18 @@ struct PixelMap {
   double pixel = 0.0;
 
   bool empty() const { return value.empty(); }
+
+  /// The box the values cover, in image pixels.
+  cv::Rect box() const { return cv::Rect(origin, value.size()); }
+
+  /// The largest value over `window` (image pixels), 0 where no value is held.
+  double largest_in(const cv::Rect& window) const {
+    const cv::Rect overlap = window & box();
+    if (overlap.empty()) return 0.0;
+    double largest = 0.0;
+    cv::minMaxLoc(value(overlap - origin), nullptr, &largest);
+    return std::max(largest, 0.0);
+  }
 
   double at(double x, double y) const {
     if (value.empty()) return 0.0;

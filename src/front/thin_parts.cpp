@@ -203,10 +203,16 @@ cv::Mat body_of(const cv::Mat& opened, double body_area) {
   return body;
 }
 
-// The thin, long parts of `inside` (255 / 0): paints each one's lambda floor (pixel units) into lambda_px (made,
-// all zero, at the first part) and its gap pixels into `gaps` (the same), and returns how many there were.
-int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings, cv::Mat& lambda_px,
-                     cv::Mat& gaps) {
+// A thin part's lambda floor (pixel units) on its box, to be painted where `raise` is set.
+struct PartFloor {
+  cv::Rect box;
+  cv::Mat floor, raise;
+};
+
+// The thin, long parts of `inside` (255 / 0): appends each one's floor to `floors` and paints its gap pixels into
+// `gaps` (made, all zero, at the first part), and returns how many there were.
+int find_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& settings,
+               std::vector<PartFloor>& floors, cv::Mat& gaps) {
   // Opening by a disk of diameter R removes every part narrower than R, which is what TV-L1 at radius R removes
   // from a band (docs/SPEC.md section 2); the smallest odd kernel at least R + 1 px wide (R 4: 5 px; R 3.3: 5 px,
   // where flooring took 3 px and left the bands of 3 to 3.3 px that TV-L1 removes out of the candidates).
@@ -273,10 +279,7 @@ int paint_thin_parts(const cv::Mat& inside, double radius_px, const ThinPartSett
       if (gaps.empty()) gaps = cv::Mat(inside.size(), CV_8UC1, cv::Scalar(0));
       gaps(piece.box).setTo(255, part_gaps);
     }
-    if (lambda_px.empty()) lambda_px = cv::Mat(inside.size(), CV_32FC1, cv::Scalar(0.0f));
-    cv::Mat region = lambda_px(piece.box);
-    cv::max(region, floor, floor);  // parts do not overlap; keeps what a wider neighbour's reach already painted
-    floor.copyTo(region, raise);
+    floors.push_back(PartFloor{piece.box, floor, raise});
     ++thin;
   }
   return thin;
@@ -289,15 +292,31 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   ThinParts parts;
   cv::Mat inside;
   cv::compare(binary, 0, inside, cv::CMP_NE);
-  cv::Mat lambda_px;  // made by the first thin part: a mask with none costs no float image
-  parts.foreground = paint_thin_parts(inside, radius_px, settings, lambda_px, parts.joined);
+  std::vector<PartFloor> floors;
+  parts.foreground = find_parts(inside, radius_px, settings, floors, parts.joined);
   cv::bitwise_not(inside, inside);  // the background's turn, in the same pixels
-  parts.background = paint_thin_parts(inside, radius_px, settings, lambda_px, parts.cut);
-  if (parts.foreground + parts.background == 0) return parts;
+  parts.background = find_parts(inside, radius_px, settings, floors, parts.cut);
+  if (floors.empty()) return parts;
   // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
-  // may move, and the part's own pixels are only its inside.
+  // may move, and the part's own pixels are only its inside. Painted and spread on the parts' box grown by the
+  // spread only: outside it the floor is 0, and the dilation ignores what lies beyond its image, where the whole
+  // image's would read zeros below the values (>= 0) it takes the largest of: the same bits.
   const int reach = 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1;
-  cv::dilate(lambda_px, parts.lambda_px, symmetric_disk(reach));
+  cv::Rect box = floors.front().box;
+  for (const PartFloor& part : floors) box |= part.box;
+  const int spread = reach / 2;
+  box = cv::Rect(box.x - spread, box.y - spread, box.width + 2 * spread, box.height + 2 * spread) &
+        cv::Rect(0, 0, binary.cols, binary.rows);
+  cv::Mat canvas(box.size(), CV_32FC1, cv::Scalar(0.0f));
+  for (PartFloor& part : floors) {
+    cv::Mat region = canvas(part.box - box.tl());
+    cv::max(region, part.floor, part.floor);  // parts do not overlap; keeps what a wider neighbour's reach painted
+    part.floor.copyTo(region, part.raise);
+  }
+  cv::dilate(canvas, parts.lambda_px.value, symmetric_disk(reach));
+  parts.lambda_px.origin = box.tl();
+  parts.lambda_px.image = binary.size();
+  parts.lambda_px.pixel = 1.0;
   return parts;
 }
 

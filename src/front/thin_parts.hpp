@@ -1,4 +1,6 @@
 #pragma once
+#include "front/pixel_map.hpp"
+
 #include <opencv2/core.hpp>
 
 namespace curvesmooth {
@@ -22,8 +24,9 @@ struct ThinPartSettings {
 
 /// The thin, long parts of a mask and the lambda that keeps them.
 struct ThinParts {
-  cv::Mat lambda_px;  // CV_32FC1 per pixel: the lambda floor in pixel units (2 / the radius kept), 0 elsewhere;
-                      // empty when there is no thin part
+  PixelMap lambda_px;  // per pixel (pixel = 1: at(x + 0.5, y + 0.5) reads pixel (x, y)): the lambda floor in pixel
+                       // units (2 / the radius kept), held over the parts' box grown by its spread, 0 elsewhere;
+                       // empty when there is no thin part
   cv::Mat joined;  // CV_8UC1, 255 at the gaps of the foreground's thin parts, which the data gains; empty when none
   cv::Mat cut;     // the same for the background's (bridges across a crack), which the data loses
   int foreground = 0;  // thin parts of the foreground (bands, tentacles, twigs) ...
