@@ -248,8 +248,12 @@ int find_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& 
   int thin = 0;
   for (int label = 1; label < pieces.count(); ++label) {
     const Piece piece{pieces.components[label].box, label, pieces.components[label].area};
-    // A path through the piece is at most area * sqrt(2) long: the cheap test first.
+    // A path through the piece is at most area * sqrt(2) long: the cheap test first. Then the length, which needs
+    // only the labels: most pieces are specks shorter than min_length or than elongation widths of at least 1 px, and
+    // skip the width map (a distance transform and a dilation of the box grown by `reach`).
     if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
+    const double length = geodesic_diameter(labels, piece) + 1.0;
+    if (length < min_length || length < settings.elongation) continue;
     const cv::Mat whole = labels(piece.box) == label;  // the part and its gaps
     const cv::Mat part = whole & candidates(piece.box);
     // The piece's width is its narrow pixels' median (the beads are wider than the band that threads them).
@@ -263,7 +267,6 @@ int find_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& 
     if (widths.empty()) continue;
     std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
     const double width = widths[widths.size() / 2];
-    const double length = geodesic_diameter(labels, piece) + 1.0;
     const int attached = cv::countNonZero(part & touching_body(piece.box));
     if (length < settings.elongation * width || length < min_length) continue;
     if (piece.area > settings.max_fill * length * width) continue;
