@@ -53,6 +53,7 @@ add_library(curvesmooth
   src/front/thin_parts.cpp
   src/front/isolated_specks.cpp
   src/front/noise_scale.cpp
+  src/front/inscribed_radius.cpp
   src/front/mask_boundary.cpp
   src/render/diagonal_contacts.cpp
   src/render/raster_only_holes.cpp

@@ -12,6 +12,7 @@ add_executable(curvesmooth_tests
   adaptive_test.cpp
   first_mesh_test.cpp
   finest_size_test.cpp
+  inscribed_radius_test.cpp
   energy_test.cpp
   zero_contour_test.cpp
   flow_test.cpp

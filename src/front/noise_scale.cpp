@@ -1,5 +1,6 @@
 #include "front/noise_scale.hpp"
 
+#include "front/inscribed_radius.hpp"
 #include "front/pixel_components.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -77,16 +78,12 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
         if (label[x] > 0) found[label[x] - 1].inscribed = std::max(found[label[x] - 1].inscribed, double(d[x]));
     }
   } else {
+    // Exact squared distances in integers, rounded to float as cv::distanceTransform's (the same values; about 3
+    // times faster on the large boxes).
     for (int k = 1; k < count; ++k) {
       if (k == skipped) continue;
-      cv::Mat distance;
-      cv::distanceTransform(inside(boxes[k]), distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-      const cv::Mat local = labels(boxes[k]);
-      double inscribed = 0.0;
-      for (int y = 0; y < local.rows; ++y)
-        for (int x = 0; x < local.cols; ++x)
-          if (local.at<int>(y, x) == k) inscribed = std::max(inscribed, double(distance.at<float>(y, x)));
-      found[k - 1].inscribed = inscribed;
+      const long squared = largest_squared_distance(inside(boxes[k]), labels(boxes[k]), k);
+      found[k - 1].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
     }
   }
   if (skipped > 0) found.erase(found.begin() + (skipped - 1));

@@ -1,0 +1,82 @@
+#include "front/inscribed_radius.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace curvesmooth {
+
+long largest_squared_distance(const cv::Mat& inside, const cv::Mat& labels, int label) {
+  CV_Assert(inside.type() == CV_8UC1 && labels.type() == CV_32SC1 && inside.size() == labels.size());
+  const int w = inside.cols, h = inside.rows;
+  // Column pass, row by row: g = the distance along the column to its nearest zero pixel, `far` (beyond any
+  // distance in the image) when the column has none.
+  const int far = w + h + 1;
+  thread_local std::vector<int> g;
+  g.resize(static_cast<std::size_t>(w) * h);
+  bool any_zero = false;
+  for (int y = 0; y < h; ++y) {
+    const unsigned char* in = inside.ptr<unsigned char>(y);
+    int* here = &g[static_cast<std::size_t>(y) * w];
+    const int* above = y > 0 ? here - w : nullptr;
+    for (int x = 0; x < w; ++x) {
+      here[x] = in[x] == 0 ? 0 : above ? std::min(far, above[x] + 1) : far;
+      any_zero = any_zero || in[x] == 0;
+    }
+  }
+  if (!any_zero) return -1;
+  for (int y = h - 2; y >= 0; --y) {
+    int* here = &g[static_cast<std::size_t>(y) * w];
+    const int* below = here + w;
+    for (int x = 0; x < w; ++x) here[x] = std::min(here[x], below[x] + 1);
+  }
+  // Row pass: the lower envelope of the parabolas (x - u)^2 + g(u)^2 over the columns u, read at this label's
+  // pixels only. The intersections are floors of quotients of integers below 2^31 by at most 2^15 when the sides are
+  // below 2^14: in doubles the quotient is then within 2^-22 of the true one, never across an integer from it (at
+  // least 2^-15 away, or on one). Longer sides (a strip) take the integer division.
+  const bool in_doubles = w < (1 << 14) && h < (1 << 14);
+  thread_local std::vector<int> site, start;
+  site.resize(w);
+  start.resize(w);
+  long largest = -1;
+  for (int y = 0; y < h; ++y) {
+    const int* row_label = labels.ptr<int>(y);
+    if (std::find(row_label, row_label + w, label) == row_label + w) continue;
+    const int* gy = &g[static_cast<std::size_t>(y) * w];
+    const auto f = [&](long x, int u) { return (x - u) * (x - u) + static_cast<long>(gy[u]) * gy[u]; };
+    const auto separation = [&](int i, int u) {  // the last x at which i's parabola is below u's
+      if (in_doubles) {
+        const double numerator = double(u) * u - double(i) * i + double(gy[u]) * gy[u] - double(gy[i]) * gy[i];
+        return static_cast<long>(std::floor(numerator / (2.0 * (u - i))));
+      }
+      const long numerator = static_cast<long>(u) * u - static_cast<long>(i) * i + static_cast<long>(gy[u]) * gy[u] -
+                             static_cast<long>(gy[i]) * gy[i];
+      const long denominator = 2L * (u - i);  // > 0
+      return numerator / denominator - (numerator % denominator < 0);
+    };
+    int q = 0;
+    site[0] = 0;
+    start[0] = 0;
+    for (int u = 1; u < w; ++u) {
+      while (q >= 0 && f(start[q], site[q]) > f(start[q], u)) --q;
+      if (q < 0) {
+        q = 0;
+        site[0] = u;
+      } else {
+        const long next = 1 + separation(site[q], u);
+        if (next < w) {
+          ++q;
+          site[q] = u;
+          start[q] = static_cast<int>(next);
+        }
+      }
+    }
+    for (int x = w - 1; x >= 0; --x) {
+      if (row_label[x] == label) largest = std::max(largest, f(x, site[q]));
+      if (x == start[q]) --q;
+    }
+  }
+  return largest;
+}
+
+}  // namespace curvesmooth
