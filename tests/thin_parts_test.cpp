@@ -197,6 +197,22 @@ TEST_CASE("a band noise cut into beads one pixel apart is one thin part, and its
   CHECK(cv::countNonZero(inverted.cut != parts.joined) == 0);
 }
 
+TEST_CASE("beads join the same inside nested rings, whose pieces' boxes add up to more than the image", "[thin]") {
+  // 21 nested rectangular rings 1 px wide (thin parts themselves) around the beaded tooth: the pieces' boxes cover
+  // the image many times, so the beads are found in one scan of the image instead of box by box.
+  const cv::Mat tooth = beaded_tooth(1);
+  cv::Mat nested(600, 600, CV_8UC1, cv::Scalar(0));
+  for (int k = 0; k <= 20; ++k)
+    cv::rectangle(nested, cv::Rect(4 * k + 2, 4 * k + 2, 596 - 8 * k - 4, 596 - 8 * k - 4), cv::Scalar(255), 1);
+  const cv::Rect at(220, 185, tooth.cols, tooth.rows);
+  tooth.copyTo(nested(at));
+  const ThinParts alone = find_thin_parts(tooth, 8.0), within = find_thin_parts(nested, 8.0);
+  CHECK(within.foreground == alone.foreground + 21);
+  REQUIRE_FALSE(within.joined.empty());
+  CHECK(cv::countNonZero(within.joined(at) != alone.joined) == 0);
+  CHECK(cv::countNonZero(within.joined) == cv::countNonZero(alone.joined));  // the rings have no gaps
+}
+
 TEST_CASE("smooth() keeps a beaded band as one band joined to its body", "[thin][model]") {
   Options options;
   options.radius_px = 8.0;

@@ -150,34 +150,52 @@ std::vector<cv::Point> bead_gaps(const cv::Mat& inside, const cv::Mat& opened, c
         if (in_image(x + dx, y + dy) && !set_at(m, x + dx, y + dy)) return false;
     return true;
   };
-  // Per piece: 1 once a pixel touches what the opening kept (8-neighbours), 2 once one holds the square.
-  std::vector<unsigned char> seen(static_cast<std::size_t>(pieces.count()), 0);
-  for (int y = 0; y < h; ++y) {
-    const int* label = pieces.labels.ptr<int>(y);
-    for (int x = 0; x < w; ++x) {
-      if (label[x] <= 0 || seen[label[x]] & 1) continue;
-      if (meets(opened, x, y, 1)) seen[label[x]] |= 1;
-      else if (!(seen[label[x]] & 2) && within(narrow, x, y, gap)) seen[label[x]] |= 2;
-    }
-  }
-  for (int y = 0; y < h; ++y) {
-    const int* label = pieces.labels.ptr<int>(y);
-    for (int x = 0; x < w; ++x) {
-      if (label[x] <= 0 || seen[label[x]] != 2) continue;
-      for (int dy = -gap; dy <= gap; ++dy)
-        for (int dx = -gap; dx <= gap; ++dx) {
-          const int px = x + dx, py = y + dy;
-          if (!in_image(px, py) || set_at(inside, px, py)) continue;
-          // The closing at p: every square of radius gap around p's neighbours q meets the narrow pixels (a q outside
-          // the image is left out of the erosion).
-          bool closed = true;
-          for (int qy = py - gap; closed && qy <= py + gap; ++qy)
-            for (int qx = px - gap; closed && qx <= px + gap; ++qx)
-              if (in_image(qx, qy) && !meets(narrow, qx, qy, gap)) closed = false;
-          if (closed) gaps.push_back({px, py});
+  // Per piece: 1 once a pixel touches what the opening kept (8-neighbours), 2 once one holds the square. Whatever the
+  // order of its pixels, a piece ends at 2 exactly when none touches and one holds the square, so each piece may be
+  // read on its own box (noise specks' boxes are a small part of the image), or, when the boxes add up to more than
+  // the image (nested rings), the image once.
+  long boxes_area = 0;
+  for (int label = 1; label < pieces.count(); ++label) boxes_area += pieces.components[label].box.area();
+  const bool by_box = boxes_area <= static_cast<long>(w) * h;
+  const auto each_pixel = [&](auto&& wanted, auto&& visit) {  // visit(label, x, y) at each pixel of a wanted label
+    if (by_box) {
+      for (int label = 1; label < pieces.count(); ++label) {
+        if (!wanted(label)) continue;
+        const cv::Rect& box = pieces.components[label].box;
+        for (int y = box.y; y < box.y + box.height; ++y) {
+          const int* row = pieces.labels.ptr<int>(y);
+          for (int x = box.x; x < box.x + box.width; ++x)
+            if (row[x] == label) visit(label, x, y);
         }
+      }
+      return;
     }
-  }
+    for (int y = 0; y < h; ++y) {
+      const int* row = pieces.labels.ptr<int>(y);
+      for (int x = 0; x < w; ++x)
+        if (row[x] > 0 && wanted(row[x])) visit(row[x], x, y);
+    }
+  };
+  std::vector<unsigned char> seen(static_cast<std::size_t>(pieces.count()), 0);
+  each_pixel([&](int label) { return !(seen[label] & 1); }, [&](int label, int x, int y) {
+    if (seen[label] & 1) return;
+    if (meets(opened, x, y, 1)) seen[label] |= 1;
+    else if (!(seen[label] & 2) && within(narrow, x, y, gap)) seen[label] |= 2;
+  });
+  each_pixel([&](int label) { return seen[label] == 2; }, [&](int, int x, int y) {
+    for (int dy = -gap; dy <= gap; ++dy)
+      for (int dx = -gap; dx <= gap; ++dx) {
+        const int px = x + dx, py = y + dy;
+        if (!in_image(px, py) || set_at(inside, px, py)) continue;
+        // The closing at p: every square of radius gap around p's neighbours q meets the narrow pixels (a q outside
+        // the image is left out of the erosion).
+        bool closed = true;
+        for (int qy = py - gap; closed && qy <= py + gap; ++qy)
+          for (int qx = px - gap; closed && qx <= px + gap; ++qx)
+            if (in_image(qx, qy) && !meets(narrow, qx, qy, gap)) closed = false;
+        if (closed) gaps.push_back({px, py});
+      }
+  });
   std::sort(gaps.begin(), gaps.end(), [](const cv::Point& a, const cv::Point& b) {
     return a.y != b.y ? a.y < b.y : a.x < b.x;
   });
