@@ -38,10 +38,13 @@ int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
     ++candidates;
   }
   if (candidates == 0) return 0;
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (first[row[c]] == -2) first[row[c]] = r * labels.cols + c;
+  // A region's first pixel in row-major order is in its box's top row: read there only.
+  for (int label = 1; label < count; ++label) {
+    if (first[label] != -2) continue;
+    const cv::Rect& box = parts.components[label].box;
+    const int* row = labels.ptr<int>(box.y);
+    for (int c = box.x; c < box.x + box.width && first[label] == -2; ++c)
+      if (row[c] == label) first[label] = box.y * labels.cols + c;
   }
   std::vector<Polyline> rings;
   std::vector<Box> boxes;
@@ -66,11 +69,15 @@ int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
     if (!in_a_ring) fill[label] = true, ++filled;
   }
   if (filled == 0) return 0;
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    unsigned char* out = mask.ptr<unsigned char>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (fill[row[c]]) out[c] = 255;
+  for (int label = 1; label < count; ++label) {  // each filled region on its box (enclosed: small ones)
+    if (!fill[label]) continue;
+    const cv::Rect& box = parts.components[label].box;
+    for (int r = box.y; r < box.y + box.height; ++r) {
+      const int* row = labels.ptr<int>(r);
+      unsigned char* out = mask.ptr<unsigned char>(r);
+      for (int c = box.x; c < box.x + box.width; ++c)
+        if (row[c] == label) out[c] = 255;
+    }
   }
   return filled;
 }
