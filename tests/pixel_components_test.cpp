@@ -27,7 +27,41 @@ void check_against_opencv(const cv::Mat& image, int connectivity) {
   }
 }
 
+// components_at_least against OpenCV's labels and areas: 255 exactly at the components of at least min_area.
+void check_large_against_opencv(const cv::Mat& image, int connectivity, double min_area) {
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(image, labels, stats, centroids, connectivity, CV_32S);
+  cv::Mat expected(image.size(), CV_8UC1, cv::Scalar(0));
+  for (int label = 1; label < count; ++label)
+    if (stats.at<int>(label, cv::CC_STAT_AREA) >= min_area) expected.setTo(255, labels == label);
+  expected.setTo(0, image == 0);  // label 0 is the zero pixels
+  CHECK(cv::countNonZero(components_at_least(image, connectivity, min_area) != expected) == 0);
+}
+
 }  // namespace
+
+TEST_CASE("components_at_least keeps exactly the components of at least an area, by runs", "[front][components]") {
+  cv::RNG rng(20261224);
+  for (const int connectivity : {4, 8})
+    for (const double density : {0.05, 0.3, 0.5, 0.7, 0.97})
+      for (const cv::Size size : {cv::Size(1, 1), cv::Size(7, 1), cv::Size(1, 9), cv::Size(64, 48), cv::Size(301, 203)})
+        for (const double min_area : {0.0, 1.0, 2.5, 7.0, 40.0}) {
+          cv::Mat noise(size, CV_32FC1);
+          rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
+          const cv::Mat image = noise < density;
+          INFO("connectivity " << connectivity << ", density " << density << ", " << size.width << " x "
+                               << size.height << ", min area " << min_area);
+          check_large_against_opencv(image, connectivity, min_area);
+        }
+  // Shapes whose runs join only through rows below them (a U and a W), and corner contacts.
+  cv::Mat shapes(60, 80, CV_8UC1, cv::Scalar(0));
+  cv::rectangle(shapes, {5, 5}, {8, 40}, cv::Scalar(255), cv::FILLED);
+  cv::rectangle(shapes, {20, 5}, {23, 40}, cv::Scalar(255), cv::FILLED);
+  cv::rectangle(shapes, {5, 41}, {23, 44}, cv::Scalar(255), cv::FILLED);  // the U's base joins its arms at the end
+  for (int k = 0; k < 10; ++k) shapes.at<unsigned char>(10 + k, 40 + k) = 255;  // a diagonal line: 8-connected only
+  for (const int connectivity : {4, 8})
+    for (const double min_area : {1.0, 2.0, 10.0, 200.0}) check_large_against_opencv(shapes, connectivity, min_area);
+}
 
 TEST_CASE("pixel components match OpenCV's labels, areas and boxes", "[front][components]") {
   cv::RNG rng(20261223);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <vector>
 
 namespace curvesmooth {
 
@@ -45,6 +46,56 @@ PixelComponents pixel_components(const cv::Mat& image, int connectivity) {
     if (e.area > 0) component.box = cv::Rect(e.left, e.top, e.right - e.left + 1, e.bottom - e.top + 1);
   }
   return found;
+}
+
+cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_area) {
+  CV_Assert(image.type() == CV_8UC1 && (connectivity == 4 || connectivity == 8));
+  struct Run {
+    int y, x0, x1;  // [x0, x1) on row y
+  };
+  std::vector<Run> runs;
+  std::vector<int> row_first(static_cast<std::size_t>(image.rows) + 1, 0);
+  for (int y = 0; y < image.rows; ++y) {
+    row_first[y] = static_cast<int>(runs.size());
+    const unsigned char* row = image.ptr<unsigned char>(y);
+    for (int x = 0; x < image.cols;) {
+      while (x < image.cols && row[x] == 0) ++x;
+      if (x == image.cols) break;
+      const int start = x;
+      while (x < image.cols && row[x] != 0) ++x;
+      runs.push_back({y, start, x});
+    }
+  }
+  row_first[image.rows] = static_cast<int>(runs.size());
+  // Union-find over the runs, each joined to the runs of the row above it touches (8-connectivity: diagonal
+  // neighbours too, so a run reaches one column further each way).
+  std::vector<int> parent(runs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) parent[k] = static_cast<int>(k);
+  const auto root = [&](int k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  const int reach = connectivity == 8 ? 1 : 0;
+  for (int y = 1; y < image.rows; ++y) {
+    int above = row_first[y - 1];
+    const int above_end = row_first[y];
+    for (int k = row_first[y]; k < row_first[y + 1]; ++k) {
+      // The runs above that end before this one's reach are behind every later run of this row too.
+      while (above < above_end && runs[above].x1 + reach <= runs[k].x0) ++above;
+      for (int a = above; a < above_end && runs[a].x0 < runs[k].x1 + reach; ++a) {
+        const int ra = root(a), rk = root(k);
+        if (ra != rk) parent[std::max(ra, rk)] = std::min(ra, rk);
+      }
+    }
+  }
+  std::vector<long> area(runs.size(), 0);
+  for (std::size_t k = 0; k < runs.size(); ++k) area[root(static_cast<int>(k))] += runs[k].x1 - runs[k].x0;
+  cv::Mat kept(image.size(), CV_8UC1, cv::Scalar(0));
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (static_cast<double>(area[root(static_cast<int>(k))]) >= min_area)
+      std::fill(kept.ptr<unsigned char>(runs[k].y) + runs[k].x0, kept.ptr<unsigned char>(runs[k].y) + runs[k].x1,
+                static_cast<unsigned char>(255));
+  return kept;
 }
 
 }  // namespace curvesmooth

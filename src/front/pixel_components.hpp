@@ -24,4 +24,9 @@ struct PixelComponents {
 /// \pre image is CV_8UC1; connectivity is 4 or 8.
 PixelComponents pixel_components(const cv::Mat& image, int connectivity);
 
+/// 255 at the pixels of the connected components of image's non-zero pixels with at least min_area pixels, 0
+/// elsewhere: the components as runs of each row joined by a union-find, with no label image (4 bytes a pixel).
+/// \pre image is CV_8UC1; connectivity is 4 or 8.
+cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_area);
+
 }  // namespace curvesmooth

@@ -205,21 +205,8 @@ std::vector<cv::Point> bead_gaps(const cv::Mat& inside, const cv::Mat& opened, c
 
 // The body: what the opening kept, less its pieces smaller than body_area. A band cut by noise into beads a little
 // wider than R leaves those beads in the opening, and the band is the beads and what joins them; a speck that wide
-// is a small piece too, and with no narrow pixels it is not a candidate. Its own function, so that the label image
-// (16 MB at 2048 px) is gone before the candidates are labelled.
-cv::Mat body_of(const cv::Mat& opened, double body_area) {
-  const PixelComponents opened_parts = pixel_components(opened, 8);
-  std::vector<unsigned char> is_body(static_cast<std::size_t>(opened_parts.count()), 0);  // one pass over the image
-  for (int label = 1; label < opened_parts.count(); ++label)
-    is_body[label] = opened_parts.components[label].area >= body_area ? 255 : 0;
-  cv::Mat body(opened.size(), CV_8UC1);
-  for (int y = 0; y < body.rows; ++y) {
-    const int* label = opened_parts.labels.ptr<int>(y);
-    unsigned char* out = body.ptr<unsigned char>(y);
-    for (int x = 0; x < body.cols; ++x) out[x] = is_body[label[x]];
-  }
-  return body;
-}
+// is a small piece too, and with no narrow pixels it is not a candidate. By runs, with no label image.
+cv::Mat body_of(const cv::Mat& opened, double body_area) { return components_at_least(opened, 8, body_area); }
 
 // A thin part's lambda floor (pixel units) on its box, to be painted where `raise` is set.
 struct PartFloor {
