@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <string>
+#include <vector>
 
 using namespace curvesmooth;
 
@@ -27,6 +28,34 @@ void check_against_opencv(const cv::Mat& image, int connectivity) {
   }
 }
 
+// run_components against OpenCV's labels: the same partition of the non-zero pixels (each component's runs carry one
+// label, a different one for each component), the runs cover the non-zero pixels exactly, and the components are
+// numbered in the order of their first runs (OpenCV's 8-connected labels go by 2 x 2 blocks instead).
+void check_runs_against_opencv(const cv::Mat& image, int connectivity) {
+  cv::Mat labels;
+  const int count = cv::connectedComponents(image, labels, connectivity, CV_32S);
+  const RunComponents found = run_components(image, connectivity);
+  REQUIRE(found.count == count - 1);
+  std::vector<int> label_of(found.count, -1), component_of(count, -1);
+  long covered = 0;
+  bool same = true;
+  int next = 0;
+  for (std::size_t k = 0; k < found.runs.size(); ++k) {
+    const RunComponents::Run& run = found.runs[k];
+    const int c = found.component[k];
+    if (c == next) ++next;
+    same = same && c < next;  // a new component is the next number
+    covered += run.x1 - run.x0;
+    for (int x = run.x0; x < run.x1; ++x) {
+      const int label = labels.at<int>(run.y, x);
+      if (label_of[c] < 0 && component_of[label] < 0) label_of[c] = label, component_of[label] = c;
+      same = same && label_of[c] == label && component_of[label] == c;
+    }
+  }
+  CHECK(same);
+  CHECK(covered == cv::countNonZero(image));
+}
+
 // components_at_least against OpenCV's labels and areas: 255 exactly at the components of at least min_area.
 void check_large_against_opencv(const cv::Mat& image, int connectivity, double min_area) {
   cv::Mat labels, stats, centroids;
@@ -40,7 +69,7 @@ void check_large_against_opencv(const cv::Mat& image, int connectivity, double m
 
 }  // namespace
 
-TEST_CASE("components_at_least keeps exactly the components of at least an area, by runs", "[front][components]") {
+TEST_CASE("run_components are OpenCV's components; components_at_least keeps exactly those of at least an area", "[front][components]") {
   cv::RNG rng(20261224);
   for (const int connectivity : {4, 8})
     for (const double density : {0.05, 0.3, 0.5, 0.7, 0.97})
@@ -52,6 +81,7 @@ TEST_CASE("components_at_least keeps exactly the components of at least an area,
           INFO("connectivity " << connectivity << ", density " << density << ", " << size.width << " x "
                                << size.height << ", min area " << min_area);
           check_large_against_opencv(image, connectivity, min_area);
+          if (min_area == 0.0) check_runs_against_opencv(image, connectivity);
         }
   // Shapes whose runs join only through rows below them (a U and a W), and corner contacts.
   cv::Mat shapes(60, 80, CV_8UC1, cv::Scalar(0));
@@ -61,6 +91,7 @@ TEST_CASE("components_at_least keeps exactly the components of at least an area,
   for (int k = 0; k < 10; ++k) shapes.at<unsigned char>(10 + k, 40 + k) = 255;  // a diagonal line: 8-connected only
   for (const int connectivity : {4, 8})
     for (const double min_area : {1.0, 2.0, 10.0, 200.0}) check_large_against_opencv(shapes, connectivity, min_area);
+  for (const int connectivity : {4, 8}) check_runs_against_opencv(shapes, connectivity);
 }
 
 TEST_CASE("pixel components match OpenCV's labels, areas and boxes", "[front][components]") {

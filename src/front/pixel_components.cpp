@@ -48,12 +48,10 @@ PixelComponents pixel_components(const cv::Mat& image, int connectivity) {
   return found;
 }
 
-cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_area) {
+RunComponents run_components(const cv::Mat& image, int connectivity) {
   CV_Assert(image.type() == CV_8UC1 && (connectivity == 4 || connectivity == 8));
-  struct Run {
-    int y, x0, x1;  // [x0, x1) on row y
-  };
-  std::vector<Run> runs;
+  RunComponents found;
+  std::vector<RunComponents::Run>& runs = found.runs;
   std::vector<int> row_first(static_cast<std::size_t>(image.rows) + 1, 0);
   for (int y = 0; y < image.rows; ++y) {
     row_first[y] = static_cast<int>(runs.size());
@@ -67,8 +65,8 @@ cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_a
     }
   }
   row_first[image.rows] = static_cast<int>(runs.size());
-  // Union-find over the runs, each joined to the runs of the row above it touches (8-connectivity: diagonal
-  // neighbours too, so a run reaches one column further each way).
+  // Union-find over the runs, each joined to the runs of the row above that it touches (8-connectivity: diagonal
+  // neighbours too, so a run reaches one column further each way). A root is its component's first run.
   std::vector<int> parent(runs.size());
   for (std::size_t k = 0; k < runs.size(); ++k) parent[k] = static_cast<int>(k);
   const auto root = [&](int k) {
@@ -88,13 +86,28 @@ cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_a
       }
     }
   }
-  std::vector<long> area(runs.size(), 0);
-  for (std::size_t k = 0; k < runs.size(); ++k) area[root(static_cast<int>(k))] += runs[k].x1 - runs[k].x0;
+  // Roots to component numbers, in run order: a root is the first run of its component.
+  found.component.resize(runs.size());
+  std::vector<int> number(runs.size(), -1);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const int r = root(static_cast<int>(k));
+    if (number[r] < 0) number[r] = found.count++;
+    found.component[k] = number[r];
+  }
+  return found;
+}
+
+cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_area) {
+  const RunComponents found = run_components(image, connectivity);
+  std::vector<long> area(static_cast<std::size_t>(found.count), 0);
+  for (std::size_t k = 0; k < found.runs.size(); ++k) area[found.component[k]] += found.runs[k].x1 - found.runs[k].x0;
   cv::Mat kept(image.size(), CV_8UC1, cv::Scalar(0));
-  for (std::size_t k = 0; k < runs.size(); ++k)
-    if (static_cast<double>(area[root(static_cast<int>(k))]) >= min_area)
-      std::fill(kept.ptr<unsigned char>(runs[k].y) + runs[k].x0, kept.ptr<unsigned char>(runs[k].y) + runs[k].x1,
+  for (std::size_t k = 0; k < found.runs.size(); ++k) {
+    const RunComponents::Run& run = found.runs[k];
+    if (static_cast<double>(area[found.component[k]]) >= min_area)
+      std::fill(kept.ptr<unsigned char>(run.y) + run.x0, kept.ptr<unsigned char>(run.y) + run.x1,
                 static_cast<unsigned char>(255));
+  }
   return kept;
 }
 

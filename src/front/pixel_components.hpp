@@ -24,8 +24,22 @@ struct PixelComponents {
 /// \pre image is CV_8UC1; connectivity is 4 or 8.
 PixelComponents pixel_components(const cv::Mat& image, int connectivity);
 
+/// The connected components of an 8-bit image's non-zero pixels as runs, with no label image (4 bytes a pixel):
+/// each row's runs, row after row, joined by a union-find over the runs of consecutive rows.
+struct RunComponents {
+  struct Run {
+    int y = 0, x0 = 0, x1 = 0;  // the pixels [x0, x1) of row y
+  };
+  std::vector<Run> runs;
+  std::vector<int> component;  // per run: its component, 0 .. count - 1, numbered in the order of their first runs
+  int count = 0;
+};
+
+/// \pre image is CV_8UC1; connectivity is 4 or 8.
+RunComponents run_components(const cv::Mat& image, int connectivity);
+
 /// 255 at the pixels of the connected components of image's non-zero pixels with at least min_area pixels, 0
-/// elsewhere: the components as runs of each row joined by a union-find, with no label image (4 bytes a pixel).
+/// elsewhere (by run_components).
 /// \pre image is CV_8UC1; connectivity is 4 or 8.
 cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_area);
 
