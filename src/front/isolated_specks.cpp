@@ -5,19 +5,48 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <vector>
 
 namespace curvesmooth {
 
 namespace {
 
-// Whether component `label` (of `labels`, 8-connected components of `inside`) is cleared by the rule of
-// clear_isolated_specks; `box` and `area` are its bounding box and pixel count.
-bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, int area, double radius_px,
-                       const PixelMap& lambda_floor_px) {
+using Run = RunComponents::Run;
+
+// One component of `inside`: its runs, its bounding box and its pixel count.
+struct Piece {
+  std::vector<Run> runs;
+  cv::Rect box;
+  long area = 0;
+};
+
+// The 8-connected components of `inside` as pieces, with no label image.
+std::vector<Piece> pieces_of(const cv::Mat& inside) {
+  const RunComponents found = run_components(inside, 8);
+  std::vector<Piece> pieces(static_cast<std::size_t>(found.count));
+  std::vector<cv::Point> low(pieces.size(), cv::Point(INT_MAX, INT_MAX)), high(pieces.size(), cv::Point(-1, -1));
+  for (std::size_t k = 0; k < found.runs.size(); ++k) {
+    const Run& run = found.runs[k];
+    const int c = found.component[k];
+    pieces[c].runs.push_back(run);
+    pieces[c].area += run.x1 - run.x0;
+    low[c] = cv::Point(std::min(low[c].x, run.x0), std::min(low[c].y, run.y));
+    high[c] = cv::Point(std::max(high[c].x, run.x1 - 1), std::max(high[c].y, run.y));
+  }
+  for (std::size_t c = 0; c < pieces.size(); ++c)
+    pieces[c].box = cv::Rect(low[c].x, low[c].y, high[c].x - low[c].x + 1, high[c].y - low[c].y + 1);
+  return pieces;
+}
+
+// Whether component K (8-connected, of `inside`) is cleared by the rule of clear_isolated_specks.
+bool is_isolated_speck(const cv::Mat& inside, const Piece& k, double radius_px, const PixelMap& lambda_floor_px) {
+  const cv::Rect& box = k.box;
+  const long area = k.area;
   // Nothing at or above the critical disk of the base lambda can qualify (a floor only lowers the bound).
   if (!(area < M_PI * radius_px * radius_px)) return false;
-  const cv::Rect image(0, 0, labels.cols, labels.rows);
+  const cv::Rect image(0, 0, inside.cols, inside.rows);
   const int grow = static_cast<int>(std::ceil(2.0 * radius_px)) + 2;
   const cv::Rect window = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) & image;
   // What a minimizer could hold here lies within R of K: if that can be more than half the image, the
@@ -33,21 +62,23 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
   // min(sqrt(pi A), the shorter side) (a quarter disk at a corner, or a strip across the image), so a kept part
   // pays off only if lambda |C ∩ K| exceeds that: never when |K| < min(pi c^2 / 4, c h / 2), c = 2 / lambda.
   const bool near_border = near != grown;
-  const double shorter_side = std::min(labels.cols, labels.rows);
+  const double shorter_side = std::min(inside.cols, inside.rows);
   const double bound = near_border ? std::min(0.25 * M_PI * critical * critical, 0.5 * critical * shorter_side)
                                    : M_PI * critical * critical;
   if (!(area < bound)) return false;
   // Isolation: the distance from every other component's pixel centre to K's nearest one, less sqrt 2 (two unit
   // squares are at least their centres' distance less sqrt 2 apart), exceeds 2 R. Farther pixels are outside the
-  // window.
-  const cv::Mat local = labels(window);
-  cv::Mat not_k = local != label, distance;
+  // window. The other components' pixels are those of `inside` that are not K's.
+  cv::Mat not_k(window.size(), CV_8UC1, cv::Scalar(255)), distance;
+  for (const Run& run : k.runs)
+    not_k(cv::Rect(run.x0 - window.x, run.y - window.y, run.x1 - run.x0, 1)).setTo(0);
   cv::distanceTransform(not_k, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Mat local = inside(window);
   for (int r = 0; r < local.rows; ++r)
-    for (int c = 0; c < local.cols; ++c) {
-      const int other = local.at<int>(r, c);
-      if (other != 0 && other != label && distance.at<float>(r, c) - std::sqrt(2.0) <= 2.0 * radius_px) return false;
-    }
+    for (int c = 0; c < local.cols; ++c)
+      if (local.at<unsigned char>(r, c) != 0 && not_k.at<unsigned char>(r, c) != 0 &&
+          distance.at<float>(r, c) - std::sqrt(2.0) <= 2.0 * radius_px)
+        return false;
   return true;
 }
 
@@ -55,16 +86,13 @@ bool is_isolated_speck(const cv::Mat& labels, int label, const cv::Rect& box, in
 // that touch the image's border are never cleared (the background around the objects). Returns how many.
 int clear_components(const cv::Mat& inside, cv::Mat& mask, std::uint8_t fill, bool skip_border, double radius_px,
                      const PixelMap& lambda_floor_px) {
-  const PixelComponents parts = pixel_components(inside, 8);
-  const cv::Mat& labels = parts.labels;
   int cleared = 0;
-  for (int label = 1; label < parts.count(); ++label) {
-    const cv::Rect& box = parts.components[label].box;
+  for (const Piece& piece : pieces_of(inside)) {
+    const cv::Rect& box = piece.box;
     if (skip_border && (box.x == 0 || box.y == 0 || box.x + box.width == mask.cols || box.y + box.height == mask.rows))
       continue;
-    if (!is_isolated_speck(labels, label, box, parts.components[label].area, radius_px, lambda_floor_px))
-      continue;
-    mask(box).setTo(fill, labels(box) == label);
+    if (!is_isolated_speck(inside, piece, radius_px, lambda_floor_px)) continue;
+    for (const Run& run : piece.runs) mask(cv::Rect(run.x0, run.y, run.x1 - run.x0, 1)).setTo(fill);
     ++cleared;
   }
   return cleared;
