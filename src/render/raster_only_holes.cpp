@@ -25,27 +25,21 @@ struct Box {
 
 int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
                            const std::function<double(double x, double y)>& critical_radius_px) {
-  const PixelComponents parts = pixel_components(mask == 0, 4);
-  const cv::Mat& labels = parts.labels;
-  const int count = parts.count();
-  std::vector<int> first(count, -1);  // first pixel (row-major index) of each enclosed region below its disk
-  int candidates = 0;
-  for (int label = 1; label < count; ++label) {
-    const cv::Rect& box = parts.components[label].box;
-    const int x = box.x, y = box.y, w = box.width, h = box.height;
-    if (x == 0 || y == 0 || x + w == mask.cols || y + h == mask.rows) continue;  // open to the border
-    first[label] = -2;
-    ++candidates;
+  // The 4-connected regions of the background as runs (no label image): per region its area, its first pixel in
+  // row-major order (its first run's first) and whether it touches the border (then it is open, not a hole).
+  const RunComponents regions = run_components(mask == 0, 4);
+  const int count = regions.count;
+  std::vector<long> area(count, 0);
+  std::vector<int> first(count, -1);  // row-major index of the first pixel
+  std::vector<char> open(count, 0);
+  for (std::size_t k = 0; k < regions.runs.size(); ++k) {
+    const RunComponents::Run& run = regions.runs[k];
+    const int c = regions.component[k];
+    area[c] += run.x1 - run.x0;
+    if (first[c] < 0) first[c] = run.y * mask.cols + run.x0;
+    if (run.y == 0 || run.y == mask.rows - 1 || run.x0 == 0 || run.x1 == mask.cols) open[c] = 1;
   }
-  if (candidates == 0) return 0;
-  // A region's first pixel in row-major order is in its box's top row: read there only.
-  for (int label = 1; label < count; ++label) {
-    if (first[label] != -2) continue;
-    const cv::Rect& box = parts.components[label].box;
-    const int* row = labels.ptr<int>(box.y);
-    for (int c = box.x; c < box.x + box.width && first[label] == -2; ++c)
-      if (row[c] == label) first[label] = box.y * labels.cols + c;
-  }
+  if (std::all_of(open.begin(), open.end(), [](char o) { return o != 0; })) return 0;
   std::vector<Polyline> rings;
   std::vector<Box> boxes;
   for (const Contour& contour : contours) {
@@ -56,28 +50,22 @@ int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
       box.y1 = std::max(box.y1, p.y);
     boxes.push_back(box);
   }
-  std::vector<bool> fill(count, false);
+  std::vector<char> fill(count, 0);
   int filled = 0;
-  for (int label = 1; label < count; ++label) {
-    if (first[label] < 0) continue;
-    const Vec2 centre{first[label] % labels.cols + 0.5, first[label] / labels.cols + 0.5};
+  for (int c = 0; c < count; ++c) {
+    if (open[c]) continue;
+    const Vec2 centre{first[c] % mask.cols + 0.5, first[c] / mask.cols + 0.5};
     const double radius = critical_radius_px(centre.x, centre.y);
-    if (parts.components[label].area >= kPi * radius * radius) continue;
+    if (area[c] >= kPi * radius * radius) continue;
     bool in_a_ring = false;
     for (std::size_t k = 0; k < rings.size() && !in_a_ring; ++k)
       in_a_ring = boxes[k].holds(centre) && point_in_ring(centre, rings[k]);
-    if (!in_a_ring) fill[label] = true, ++filled;
+    if (!in_a_ring) fill[c] = 1, ++filled;
   }
   if (filled == 0) return 0;
-  for (int label = 1; label < count; ++label) {  // each filled region on its box (enclosed: small ones)
-    if (!fill[label]) continue;
-    const cv::Rect& box = parts.components[label].box;
-    for (int r = box.y; r < box.y + box.height; ++r) {
-      const int* row = labels.ptr<int>(r);
-      unsigned char* out = mask.ptr<unsigned char>(r);
-      for (int c = box.x; c < box.x + box.width; ++c)
-        if (row[c] == label) out[c] = 255;
-    }
+  for (std::size_t k = 0; k < regions.runs.size(); ++k) {
+    const RunComponents::Run& run = regions.runs[k];
+    if (fill[regions.component[k]]) mask(cv::Rect(run.x0, run.y, run.x1 - run.x0, 1)).setTo(255);
   }
   return filled;
 }
