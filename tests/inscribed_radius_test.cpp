@@ -38,7 +38,7 @@ TEST_CASE("largest_squared_distance is OpenCV's precise distance transform's lar
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
           if (parts.labels.at<int>(y, x) == label) expected = std::max(expected, distance.at<float>(y, x));
-      const long squared = largest_squared_distance(inside, parts.labels, label);
+      const long squared = largest_squared_distance(inside, parts.labels == label);
       INFO("seed " << seed << ", " << w << " x " << h << ", label " << label);
       if (!has_zero) {
         CHECK(squared == -1);
@@ -47,7 +47,7 @@ TEST_CASE("largest_squared_distance is OpenCV's precise distance transform's lar
       CHECK(float(std::sqrt(double(squared))) == expected);
       ++compared;
     }
-    CHECK(largest_squared_distance(inside, parts.labels, parts.count()) == -1);  // no pixel has that label
+    CHECK(largest_squared_distance(inside, parts.labels == parts.count()) == -1);  // no pixel has that label
   }
   CHECK(compared > 200);
 }
@@ -76,10 +76,10 @@ TEST_CASE("largest_squared_distance: by brute force on a disk and a band, nothin
     return largest;
   };
   const int disk = parts.labels.at<int>(20, 20), band = parts.labels.at<int>(0, 50);
-  CHECK(largest_squared_distance(inside, parts.labels, disk) == brute_force(disk));
-  CHECK(largest_squared_distance(inside, parts.labels, disk) >= 100);
+  CHECK(largest_squared_distance(inside, parts.labels == disk) == brute_force(disk));
+  CHECK(largest_squared_distance(inside, parts.labels == disk) >= 100);
   // The band's farthest pixels are on the image's right side, 21 px from column 39: the outside is no zero pixel.
-  CHECK(largest_squared_distance(inside, parts.labels, band) == 21 * 21);
+  CHECK(largest_squared_distance(inside, parts.labels == band) == 21 * 21);
   CHECK(brute_force(band) == 21 * 21);
 }
 
@@ -94,7 +94,7 @@ TEST_CASE("largest_squared_distance on a strip longer than 2^14 px (integer inte
   double expected = 0.0;
   cv::minMaxLoc(distance, nullptr, &expected);
   REQUIRE(parts.count() == 2);  // one 8-connected label around the zeros
-  CHECK(float(std::sqrt(double(largest_squared_distance(inside, parts.labels, 1)))) == float(expected));
+  CHECK(float(std::sqrt(double(largest_squared_distance(inside, parts.labels == 1)))) == float(expected));
   // The widest gap, 701 to 9000: its middle column 4850 is 4149 from both ends, one row off the zeros.
-  CHECK(largest_squared_distance(inside, parts.labels, 1) == 4149L * 4149L + 1);
+  CHECK(largest_squared_distance(inside, parts.labels == 1) == 4149L * 4149L + 1);
 }

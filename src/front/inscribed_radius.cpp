@@ -6,8 +6,8 @@
 
 namespace curvesmooth {
 
-long largest_squared_distance(const cv::Mat& inside, const cv::Mat& labels, int label) {
-  CV_Assert(inside.type() == CV_8UC1 && labels.type() == CV_32SC1 && inside.size() == labels.size());
+long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
+  CV_Assert(inside.type() == CV_8UC1 && region.type() == CV_8UC1 && inside.size() == region.size());
   const int w = inside.cols, h = inside.rows;
   // Column pass, row by row: g = the distance along the column to its nearest zero pixel, `far` (beyond any
   // distance in the image) when the column has none.
@@ -30,7 +30,7 @@ long largest_squared_distance(const cv::Mat& inside, const cv::Mat& labels, int 
     const int* below = here + w;
     for (int x = 0; x < w; ++x) here[x] = std::min(here[x], below[x] + 1);
   }
-  // Row pass: the lower envelope of the parabolas (x - u)^2 + g(u)^2 over the columns u, read at this label's
+  // Row pass: the lower envelope of the parabolas (x - u)^2 + g(u)^2 over the columns u, read at the region's
   // pixels only. The intersections are floors of quotients of integers below 2^31 by at most 2^15 when the sides are
   // below 2^14: in doubles the quotient is then within 2^-22 of the true one, never across an integer from it (at
   // least 2^-15 away, or on one). Longer sides (a strip) take the integer division.
@@ -40,8 +40,8 @@ long largest_squared_distance(const cv::Mat& inside, const cv::Mat& labels, int 
   start.resize(w);
   long largest = -1;
   for (int y = 0; y < h; ++y) {
-    const int* row_label = labels.ptr<int>(y);
-    if (std::find(row_label, row_label + w, label) == row_label + w) continue;
+    const unsigned char* in_region = region.ptr<unsigned char>(y);
+    if (std::all_of(in_region, in_region + w, [](unsigned char v) { return v == 0; })) continue;
     const int* gy = &g[static_cast<std::size_t>(y) * w];
     const auto f = [&](long x, int u) { return (x - u) * (x - u) + static_cast<long>(gy[u]) * gy[u]; };
     const auto separation = [&](int i, int u) {  // the last x at which i's parabola is below u's
@@ -72,7 +72,7 @@ long largest_squared_distance(const cv::Mat& inside, const cv::Mat& labels, int 
       }
     }
     for (int x = w - 1; x >= 0; --x) {
-      if (row_label[x] == label) largest = std::max(largest, f(x, site[q]));
+      if (in_region[x] != 0) largest = std::max(largest, f(x, site[q]));
       if (x == start[q]) --q;
     }
   }

@@ -3,12 +3,11 @@
 
 namespace curvesmooth {
 
-/// The largest squared Euclidean distance (pixel centres, pixels^2) from a pixel whose `labels` value is `label` to
+/// The largest squared Euclidean distance (pixel centres, pixels^2) from a pixel of `region` (its non-zero pixels) to
 /// the nearest zero pixel of `inside`, nothing beyond the image counting as one (as cv::distanceTransform takes
 /// it). Exact, in integers: a column pass, then the lower envelope of parabolas along each row (Meijster, Roerdink
-/// and Hesselink 2000), the pixels of other labels skipped in the maximum only. -1 when `inside` has no zero pixel
-/// or no pixel has the label.
-/// \pre inside is CV_8UC1, labels CV_32SC1 of the same size.
-long largest_squared_distance(const cv::Mat& inside, const cv::Mat& labels, int label);
+/// and Hesselink 2000), read at the region's pixels only. -1 when `inside` has no zero pixel or region is empty.
+/// \pre inside and region are CV_8UC1 of the same size.
+long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region);
 
 }  // namespace curvesmooth

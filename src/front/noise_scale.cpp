@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <vector>
 
@@ -44,49 +45,70 @@ struct Region {
   int area = 0;
 };
 
-// The 8-connected regions of `inside` with their inscribed radius and area; with `drop_largest`, the largest
-// region (the background around the objects) is left out, and its inscribed radius is not measured.
+// The 8-connected regions of `inside` with their inscribed radius and area, in the order of their first pixels; with
+// `drop_largest`, the largest region (the background around the objects; of equal ones the first) is left out, and
+// its inscribed radius is not measured. As runs, with no label image.
 std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
-  const PixelComponents parts = pixel_components(inside, 8);
-  const cv::Mat& labels = parts.labels;
-  const int count = parts.count();
-  std::vector<Region> found(static_cast<std::size_t>(std::max(count - 1, 0)));
-  for (int k = 1; k < count; ++k) found[k - 1].area = parts.components[k].area;
+  const RunComponents parts = run_components(inside, 8);
+  const int count = parts.count;
+  std::vector<Region> found(static_cast<std::size_t>(count));
+  std::vector<cv::Point> low(found.size(), cv::Point(INT_MAX, INT_MAX)), high(found.size(), cv::Point(-1, -1));
+  std::vector<int> run_count(found.size() + 1, 0);
+  for (std::size_t k = 0; k < parts.runs.size(); ++k) {
+    const RunComponents::Run& run = parts.runs[k];
+    const int c = parts.component[k];
+    found[c].area += run.x1 - run.x0;
+    low[c] = cv::Point(std::min(low[c].x, run.x0), std::min(low[c].y, run.y));
+    high[c] = cv::Point(std::max(high[c].x, run.x1 - 1), std::max(high[c].y, run.y));
+    ++run_count[c + 1];
+  }
   if (found.empty()) return found;
   const auto by_area = [](const Region& a, const Region& b) { return a.area < b.area; };
   const int skipped =
-      drop_largest ? static_cast<int>(std::max_element(found.begin(), found.end(), by_area) - found.begin()) + 1 : 0;
+      drop_largest ? static_cast<int>(std::max_element(found.begin(), found.end(), by_area) - found.begin()) : -1;
   // Each region's inscribed radius on its box grown by one pixel: the nearest pixel of the other phase to any of
   // its pixels is next to the region (the segment to it runs inside the region), so inside that box. When the
   // boxes add up to more than the image (nested rings), one distance transform of the whole image instead.
   const cv::Rect image(0, 0, inside.cols, inside.rows);
-  std::vector<cv::Rect> boxes(static_cast<std::size_t>(count));
+  std::vector<cv::Rect> boxes(found.size());
   long covered = 0;
-  for (int k = 1; k < count; ++k) {
-    if (k == skipped) continue;
-    const cv::Rect& box = parts.components[k].box;
-    boxes[k] = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & image;
-    covered += boxes[k].area();
+  for (int c = 0; c < count; ++c) {
+    if (c == skipped) continue;
+    boxes[c] = cv::Rect(low[c].x - 1, low[c].y - 1, high[c].x - low[c].x + 3, high[c].y - low[c].y + 3) & image;
+    covered += boxes[c].area();
   }
   if (covered > image.area()) {
     cv::Mat distance;
     cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    for (int y = 0; y < labels.rows; ++y) {
-      const int* label = labels.ptr<int>(y);
-      const float* d = distance.ptr<float>(y);
-      for (int x = 0; x < labels.cols; ++x)
-        if (label[x] > 0) found[label[x] - 1].inscribed = std::max(found[label[x] - 1].inscribed, double(d[x]));
+    for (std::size_t k = 0; k < parts.runs.size(); ++k) {
+      const RunComponents::Run& run = parts.runs[k];
+      const float* d = distance.ptr<float>(run.y);
+      double& inscribed = found[parts.component[k]].inscribed;
+      for (int x = run.x0; x < run.x1; ++x) inscribed = std::max(inscribed, double(d[x]));
     }
   } else {
-    // Exact squared distances in integers, rounded to float as cv::distanceTransform's (the same values; about 3
-    // times faster on the large boxes).
-    for (int k = 1; k < count; ++k) {
-      if (k == skipped) continue;
-      const long squared = largest_squared_distance(inside(boxes[k]), labels(boxes[k]), k);
-      found[k - 1].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
+    // Each region's runs, grouped (a counting sort by region), painted on its box as the region's mask. Exact
+    // squared distances in integers, rounded to float as cv::distanceTransform's (the same values; about 3 times
+    // faster on the large boxes).
+    for (int c = 0; c < count; ++c) run_count[c + 1] += run_count[c];
+    std::vector<int> by_region(parts.runs.size());
+    {
+      std::vector<int> next(run_count.begin(), run_count.end() - 1);
+      for (std::size_t k = 0; k < parts.runs.size(); ++k) by_region[next[parts.component[k]]++] = static_cast<int>(k);
+    }
+    for (int c = 0; c < count; ++c) {
+      if (c == skipped) continue;
+      const cv::Rect& box = boxes[c];
+      cv::Mat region(box.size(), CV_8UC1, cv::Scalar(0));
+      for (int e = run_count[c]; e < run_count[c + 1]; ++e) {
+        const RunComponents::Run& run = parts.runs[by_region[e]];
+        region(cv::Rect(run.x0 - box.x, run.y - box.y, run.x1 - run.x0, 1)).setTo(255);
+      }
+      const long squared = largest_squared_distance(inside(box), region);
+      found[c].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
     }
   }
-  if (skipped > 0) found.erase(found.begin() + (skipped - 1));
+  if (skipped >= 0) found.erase(found.begin() + skipped);
   return found;
 }
 
@@ -111,8 +133,13 @@ double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& s
   for (const Region& region : all)
     if (is_compact(region, settings)) sorted.push_back(region);
   std::sort(sorted.begin(), sorted.end(), by_area);
-  const Region largest = *std::max_element(all.begin(), all.end(), by_area);
-  if (!is_compact(largest, settings)) sorted.push_back(largest);
+  // The largest region, when it is not compact (of several of the largest area, one that is not: the list does not
+  // depend on the regions' order).
+  const int largest_area = std::max_element(all.begin(), all.end(), by_area)->area;
+  const auto largest = std::find_if(all.begin(), all.end(), [&](const Region& region) {
+    return region.area == largest_area && !is_compact(region, settings);
+  });
+  if (largest != all.end()) sorted.push_back(*largest);
   const auto equivalent_radius = [](const Region& region) { return std::sqrt(region.area / M_PI); };
   // Gap ratios compare sizes with half a pixel added, so that 1- and 2-pixel specks are not a gap of 1.4.
   const auto size = [&](const Region& region) { return equivalent_radius(region) + 0.5; };
