@@ -199,7 +199,7 @@ TEST_CASE("a band noise cut into beads one pixel apart is one thin part, and its
 
 TEST_CASE("beads join the same inside nested rings, whose pieces' boxes add up to more than the image", "[thin]") {
   // 21 nested rectangular rings 1 px wide (thin parts themselves) around the beaded tooth: the pieces' boxes cover
-  // the image many times, so the beads are found in one scan of the image instead of box by box.
+  // the image many times over (the pieces are read run by run, and each one's mask is made on its box only).
   const cv::Mat tooth = beaded_tooth(1);
   cv::Mat nested(600, 600, CV_8UC1, cv::Scalar(0));
   for (int k = 0; k <= 20; ++k)

@@ -5,7 +5,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <vector>
 
@@ -13,37 +12,11 @@ namespace curvesmooth {
 
 namespace {
 
-using Run = RunComponents::Run;
-
-// One component of `inside`: its runs, its bounding box and its pixel count.
-struct Piece {
-  std::vector<Run> runs;
-  cv::Rect box;
-  long area = 0;
-};
-
-// The 8-connected components of `inside` as pieces, with no label image.
-std::vector<Piece> pieces_of(const cv::Mat& inside) {
-  const RunComponents found = run_components(inside, 8);
-  std::vector<Piece> pieces(static_cast<std::size_t>(found.count));
-  std::vector<cv::Point> low(pieces.size(), cv::Point(INT_MAX, INT_MAX)), high(pieces.size(), cv::Point(-1, -1));
-  for (std::size_t k = 0; k < found.runs.size(); ++k) {
-    const Run& run = found.runs[k];
-    const int c = found.component[k];
-    pieces[c].runs.push_back(run);
-    pieces[c].area += run.x1 - run.x0;
-    low[c] = cv::Point(std::min(low[c].x, run.x0), std::min(low[c].y, run.y));
-    high[c] = cv::Point(std::max(high[c].x, run.x1 - 1), std::max(high[c].y, run.y));
-  }
-  for (std::size_t c = 0; c < pieces.size(); ++c)
-    pieces[c].box = cv::Rect(low[c].x, low[c].y, high[c].x - low[c].x + 1, high[c].y - low[c].y + 1);
-  return pieces;
-}
-
 // Whether component K (8-connected, of `inside`) is cleared by the rule of clear_isolated_specks.
-bool is_isolated_speck(const cv::Mat& inside, const Piece& k, double radius_px, const PixelMap& lambda_floor_px) {
-  const cv::Rect& box = k.box;
-  const long area = k.area;
+bool is_isolated_speck(const cv::Mat& inside, const RunComponents& components, const ComponentRuns& grouped, int k,
+                       double radius_px, const PixelMap& lambda_floor_px) {
+  const cv::Rect& box = grouped.box[k];
+  const long area = grouped.area[k];
   // Nothing at or above the critical disk of the base lambda can qualify (a floor only lowers the bound).
   if (!(area < M_PI * radius_px * radius_px)) return false;
   const cv::Rect image(0, 0, inside.cols, inside.rows);
@@ -69,9 +42,8 @@ bool is_isolated_speck(const cv::Mat& inside, const Piece& k, double radius_px, 
   // Isolation: the distance from every other component's pixel centre to K's nearest one, less sqrt 2 (two unit
   // squares are at least their centres' distance less sqrt 2 apart), exceeds 2 R. Farther pixels are outside the
   // window. The other components' pixels are those of `inside` that are not K's.
-  cv::Mat not_k(window.size(), CV_8UC1, cv::Scalar(255)), distance;
-  for (const Run& run : k.runs)
-    not_k(cv::Rect(run.x0 - window.x, run.y - window.y, run.x1 - run.x0, 1)).setTo(0);
+  const cv::Mat not_k = ~grouped.mask(components, k, window);
+  cv::Mat distance;
   cv::distanceTransform(not_k, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const cv::Mat local = inside(window);
   for (int r = 0; r < local.rows; ++r)
@@ -86,13 +58,18 @@ bool is_isolated_speck(const cv::Mat& inside, const Piece& k, double radius_px, 
 // that touch the image's border are never cleared (the background around the objects). Returns how many.
 int clear_components(const cv::Mat& inside, cv::Mat& mask, std::uint8_t fill, bool skip_border, double radius_px,
                      const PixelMap& lambda_floor_px) {
+  const RunComponents components = run_components(inside, 8);
+  const ComponentRuns grouped = component_runs(components);
   int cleared = 0;
-  for (const Piece& piece : pieces_of(inside)) {
-    const cv::Rect& box = piece.box;
+  for (int k = 0; k < components.count; ++k) {
+    const cv::Rect& box = grouped.box[k];
     if (skip_border && (box.x == 0 || box.y == 0 || box.x + box.width == mask.cols || box.y + box.height == mask.rows))
       continue;
-    if (!is_isolated_speck(inside, piece, radius_px, lambda_floor_px)) continue;
-    for (const Run& run : piece.runs) mask(cv::Rect(run.x0, run.y, run.x1 - run.x0, 1)).setTo(fill);
+    if (!is_isolated_speck(inside, components, grouped, k, radius_px, lambda_floor_px)) continue;
+    for (int e = grouped.begin[k]; e < grouped.begin[k + 1]; ++e) {
+      const RunComponents::Run& run = components.runs[grouped.order[e]];
+      mask(cv::Rect(run.x0, run.y, run.x1 - run.x0, 1)).setTo(fill);
+    }
     ++cleared;
   }
   return cleared;

@@ -6,7 +6,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <vector>
 
@@ -50,18 +49,10 @@ struct Region {
 // its inscribed radius is not measured. As runs, with no label image.
 std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
   const RunComponents parts = run_components(inside, 8);
+  const ComponentRuns grouped = component_runs(parts);
   const int count = parts.count;
   std::vector<Region> found(static_cast<std::size_t>(count));
-  std::vector<cv::Point> low(found.size(), cv::Point(INT_MAX, INT_MAX)), high(found.size(), cv::Point(-1, -1));
-  std::vector<int> run_count(found.size() + 1, 0);
-  for (std::size_t k = 0; k < parts.runs.size(); ++k) {
-    const RunComponents::Run& run = parts.runs[k];
-    const int c = parts.component[k];
-    found[c].area += run.x1 - run.x0;
-    low[c] = cv::Point(std::min(low[c].x, run.x0), std::min(low[c].y, run.y));
-    high[c] = cv::Point(std::max(high[c].x, run.x1 - 1), std::max(high[c].y, run.y));
-    ++run_count[c + 1];
-  }
+  for (int c = 0; c < count; ++c) found[c].area = static_cast<int>(grouped.area[c]);
   if (found.empty()) return found;
   const auto by_area = [](const Region& a, const Region& b) { return a.area < b.area; };
   const int skipped =
@@ -74,7 +65,8 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
   long covered = 0;
   for (int c = 0; c < count; ++c) {
     if (c == skipped) continue;
-    boxes[c] = cv::Rect(low[c].x - 1, low[c].y - 1, high[c].x - low[c].x + 3, high[c].y - low[c].y + 3) & image;
+    const cv::Rect& box = grouped.box[c];
+    boxes[c] = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & image;
     covered += boxes[c].area();
   }
   if (covered > image.area()) {
@@ -87,24 +79,11 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
       for (int x = run.x0; x < run.x1; ++x) inscribed = std::max(inscribed, double(d[x]));
     }
   } else {
-    // Each region's runs, grouped (a counting sort by region), painted on its box as the region's mask. Exact
-    // squared distances in integers, rounded to float as cv::distanceTransform's (the same values; about 3 times
-    // faster on the large boxes).
-    for (int c = 0; c < count; ++c) run_count[c + 1] += run_count[c];
-    std::vector<int> by_region(parts.runs.size());
-    {
-      std::vector<int> next(run_count.begin(), run_count.end() - 1);
-      for (std::size_t k = 0; k < parts.runs.size(); ++k) by_region[next[parts.component[k]]++] = static_cast<int>(k);
-    }
+    // Each region's mask on its box. Exact squared distances in integers, rounded to float as
+    // cv::distanceTransform's (the same values; about 3 times faster on the large boxes).
     for (int c = 0; c < count; ++c) {
       if (c == skipped) continue;
-      const cv::Rect& box = boxes[c];
-      cv::Mat region(box.size(), CV_8UC1, cv::Scalar(0));
-      for (int e = run_count[c]; e < run_count[c + 1]; ++e) {
-        const RunComponents::Run& run = parts.runs[by_region[e]];
-        region(cv::Rect(run.x0 - box.x, run.y - box.y, run.x1 - run.x0, 1)).setTo(255);
-      }
-      const long squared = largest_squared_distance(inside(box), region);
+      const long squared = largest_squared_distance(inside(boxes[c]), grouped.mask(parts, c, boxes[c]));
       found[c].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
     }
   }

@@ -97,6 +97,42 @@ RunComponents run_components(const cv::Mat& image, int connectivity) {
   return found;
 }
 
+ComponentRuns component_runs(const RunComponents& components) {
+  ComponentRuns grouped;
+  const int count = components.count;
+  grouped.area.assign(count, 0);
+  grouped.begin.assign(static_cast<std::size_t>(count) + 1, 0);
+  std::vector<cv::Point> low(count, cv::Point(INT_MAX, INT_MAX)), high(count, cv::Point(-1, -1));
+  for (std::size_t k = 0; k < components.runs.size(); ++k) {
+    const RunComponents::Run& run = components.runs[k];
+    const int c = components.component[k];
+    grouped.area[c] += run.x1 - run.x0;
+    low[c] = cv::Point(std::min(low[c].x, run.x0), std::min(low[c].y, run.y));
+    high[c] = cv::Point(std::max(high[c].x, run.x1 - 1), std::max(high[c].y, run.y));
+    ++grouped.begin[c + 1];
+  }
+  grouped.box.resize(count);
+  for (int c = 0; c < count; ++c) {
+    grouped.box[c] = cv::Rect(low[c].x, low[c].y, high[c].x - low[c].x + 1, high[c].y - low[c].y + 1);
+    grouped.begin[c + 1] += grouped.begin[c];
+  }
+  grouped.order.resize(components.runs.size());
+  std::vector<int> next(grouped.begin.begin(), grouped.begin.end() - 1);
+  for (std::size_t k = 0; k < components.runs.size(); ++k)
+    grouped.order[next[components.component[k]]++] = static_cast<int>(k);
+  return grouped;
+}
+
+cv::Mat ComponentRuns::mask(const RunComponents& components, int c, const cv::Rect& window) const {
+  cv::Mat out(window.size(), CV_8UC1, cv::Scalar(0));
+  for (int e = begin[c]; e < begin[c + 1]; ++e) {
+    const RunComponents::Run& run = components.runs[order[e]];
+    std::fill(out.ptr<unsigned char>(run.y - window.y) + (run.x0 - window.x),
+              out.ptr<unsigned char>(run.y - window.y) + (run.x1 - window.x), static_cast<unsigned char>(255));
+  }
+  return out;
+}
+
 cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_area) {
   const RunComponents found = run_components(image, connectivity);
   std::vector<long> area(static_cast<std::size_t>(found.count), 0);

@@ -38,6 +38,19 @@ struct RunComponents {
 /// \pre image is CV_8UC1; connectivity is 4 or 8.
 RunComponents run_components(const cv::Mat& image, int connectivity);
 
+/// The runs of each component of a RunComponents together, with its bounding box and pixel count.
+struct ComponentRuns {
+  std::vector<cv::Rect> box;
+  std::vector<long> area;
+  std::vector<int> begin;  // component c's runs: runs[order[e]] for e in [begin[c], begin[c + 1]), in row order
+  std::vector<int> order;
+
+  /// 255 at component c's pixels on `window` (image coordinates, holding c's box), 0 elsewhere.
+  cv::Mat mask(const RunComponents& components, int c, const cv::Rect& window) const;
+};
+
+ComponentRuns component_runs(const RunComponents& components);
+
 /// 255 at the pixels of the connected components of image's non-zero pixels with at least min_area pixels, 0
 /// elsewhere (by run_components).
 /// \pre image is CV_8UC1; connectivity is 4 or 8.

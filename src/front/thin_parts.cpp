@@ -25,16 +25,16 @@ cv::Mat symmetric_disk(int diameter) {
   return ellipse | ellipse.t();
 }
 
-// One component of what the opening removed, in its bounding box.
+// One component of what the opening removed, in its bounding box: 255 at its pixels in `mask` (box-sized).
 struct Piece {
   cv::Rect box;
-  int label = 0;
-  int area = 0;
+  long area = 0;
+  cv::Mat mask;
 };
 
 // Geodesic distances (8-neighbour steps of 1 and sqrt 2) inside the piece from one pixel (box coordinates) into
 // `distance` (infinity outside the piece); returns the largest.
-double farthest_from(const cv::Mat& labels, const Piece& piece, int start, std::vector<double>& distance) {
+double farthest_from(const Piece& piece, int start, std::vector<double>& distance) {
   const int w = piece.box.width, h = piece.box.height;
   std::fill(distance.begin(), distance.end(), std::numeric_limits<double>::infinity());
   using Entry = std::pair<double, int>;
@@ -52,7 +52,7 @@ double farthest_from(const cv::Mat& labels, const Piece& piece, int start, std::
       for (int dx = -1; dx <= 1; ++dx) {
         const int nx = x + dx, ny = y + dy;
         if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-        if (labels.at<int>(piece.box.y + ny, piece.box.x + nx) != piece.label) continue;
+        if (piece.mask.at<unsigned char>(ny, nx) == 0) continue;
         const double next = d + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
         const int neighbour = ny * w + nx;
         if (next < distance[neighbour]) distance[neighbour] = next, queue.push({next, neighbour});
@@ -67,9 +67,9 @@ double farthest_from(const cv::Mat& labels, const Piece& piece, int start, std::
 // first pixel in row order and from its first in column order (the transpose's first in row order), the second
 // from every pixel at the first's largest distance (a tie that the queue's order would break by index), and the
 // longest is kept. The distances themselves are the same bits either way: the same sums in the same order.
-double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
+double geodesic_diameter(const Piece& piece) {
   const int w = piece.box.width, h = piece.box.height;
-  const auto in_piece = [&](int x, int y) { return labels.at<int>(piece.box.y + y, piece.box.x + x) == piece.label; };
+  const auto in_piece = [&](int x, int y) { return piece.mask.at<unsigned char>(y, x) != 0; };
   int by_rows = -1, by_columns = -1;
   for (int i = 0; i < w * h && by_rows < 0; ++i)
     if (in_piece(i % w, i / w)) by_rows = i;
@@ -79,14 +79,14 @@ double geodesic_diameter(const cv::Mat& labels, const Piece& piece) {
   std::vector<int> starts{by_rows}, ends;
   if (by_columns != by_rows) starts.push_back(by_columns);
   for (const int start : starts) {
-    const double farthest = farthest_from(labels, piece, start, distance);
+    const double farthest = farthest_from(piece, start, distance);
     for (int i = 0; i < w * h; ++i)
       if (distance[i] == farthest) ends.push_back(i);
   }
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   double longest = 0.0;
-  for (const int end : ends) longest = std::max(longest, farthest_from(labels, piece, end, distance));
+  for (const int end : ends) longest = std::max(longest, farthest_from(piece, end, distance));
   return longest;
 }
 
@@ -131,7 +131,7 @@ cv::Mat width_map_in(const cv::Mat& inside, const cv::Mat& candidates, int diame
 // are not narrow. The tests are OpenCV's dilate, erode and closing at each pixel, borders included (outside the
 // image nothing is set for a dilation, everything for an erosion), read only around beads.
 std::vector<cv::Point> bead_gaps(const cv::Mat& inside, const cv::Mat& opened, const cv::Mat& narrow,
-                                 const PixelComponents& pieces, int gap) {
+                                 const RunComponents& pieces, int gap) {
   std::vector<cv::Point> gaps;
   if (gap <= 0) return gaps;
   const int w = inside.cols, h = inside.rows;
@@ -151,32 +151,17 @@ std::vector<cv::Point> bead_gaps(const cv::Mat& inside, const cv::Mat& opened, c
     return true;
   };
   // Per piece: 1 once a pixel touches what the opening kept (8-neighbours), 2 once one holds the square. Whatever the
-  // order of its pixels, a piece ends at 2 exactly when none touches and one holds the square, so each piece may be
-  // read on its own box (noise specks' boxes are a small part of the image), or, when the boxes add up to more than
-  // the image (nested rings), the image once.
-  long boxes_area = 0;
-  for (int label = 1; label < pieces.count(); ++label) boxes_area += pieces.components[label].box.area();
-  const bool by_box = boxes_area <= static_cast<long>(w) * h;
-  const auto each_pixel = [&](auto&& wanted, auto&& visit) {  // visit(label, x, y) at each pixel of a wanted label
-    if (by_box) {
-      for (int label = 1; label < pieces.count(); ++label) {
-        if (!wanted(label)) continue;
-        const cv::Rect& box = pieces.components[label].box;
-        for (int y = box.y; y < box.y + box.height; ++y) {
-          const int* row = pieces.labels.ptr<int>(y);
-          for (int x = box.x; x < box.x + box.width; ++x)
-            if (row[x] == label) visit(label, x, y);
-        }
-      }
-      return;
-    }
-    for (int y = 0; y < h; ++y) {
-      const int* row = pieces.labels.ptr<int>(y);
-      for (int x = 0; x < w; ++x)
-        if (row[x] > 0 && wanted(row[x])) visit(row[x], x, y);
+  // order of its pixels, a piece ends at 2 exactly when none touches and one holds the square: the pieces are read
+  // run by run.
+  const auto each_pixel = [&](auto&& wanted, auto&& visit) {  // visit(piece, x, y) at each pixel of a wanted piece
+    for (std::size_t k = 0; k < pieces.runs.size(); ++k) {
+      const int piece = pieces.component[k];
+      if (!wanted(piece)) continue;
+      const RunComponents::Run& run = pieces.runs[k];
+      for (int x = run.x0; x < run.x1; ++x) visit(piece, x, run.y);
     }
   };
-  std::vector<unsigned char> seen(static_cast<std::size_t>(pieces.count()), 0);
+  std::vector<unsigned char> seen(static_cast<std::size_t>(pieces.count), 0);
   each_pixel([&](int label) { return !(seen[label] & 1); }, [&](int label, int x, int y) {
     if (seen[label] & 1) return;
     if (meets(opened, x, y, 1)) seen[label] |= 1;
@@ -232,17 +217,16 @@ int find_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& 
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
   // Beads join across gaps up to join_gap_px wide: noise that cuts a band where its two sides cross leaves beads a
   // pixel apart, and the band is the beads and the gaps between them (bead_gaps). The gaps are few: only then are
-  // the pieces labelled again, so that no second label image is held (16 MB at 2048 px).
-  PixelComponents pieces = pixel_components(candidates, 8);
+  // the pieces found again.
+  RunComponents pieces = run_components(candidates, 8);
   const std::vector<cv::Point> gap_pixels = bead_gaps(inside, opened, narrow, pieces, settings.join_gap_px);
   opened.release();
   if (!gap_pixels.empty()) {
     cv::Mat joined = candidates.clone();
     for (const cv::Point& p : gap_pixels) joined.at<unsigned char>(p) = 255;
-    pieces = PixelComponents();
-    pieces = pixel_components(joined, 8);
+    pieces = run_components(joined, 8);
   }
-  const cv::Mat& labels = pieces.labels;
+  const ComponentRuns grouped = component_runs(pieces);
   // Each pixel's width: 2 max(distance to the other side) - 1 within a disk of radius R / 2 among the candidates
   // (no band narrower than R is wider than that disk), so a twig that tapers gets the floor of its own width
   // where it is thin, not of its widest point. Made per piece on its own box (width_map_in).
@@ -251,15 +235,15 @@ int find_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& 
   const int reach = diameter / 2 + static_cast<int>(std::ceil(settings.body_radii * radius_px)) + 2;
   const double min_length = settings.min_length_radii * radius_px;
   int thin = 0;
-  for (int label = 1; label < pieces.count(); ++label) {
-    const Piece piece{pieces.components[label].box, label, pieces.components[label].area};
+  for (int c = 0; c < pieces.count; ++c) {
     // A path through the piece is at most area * sqrt(2) long: the cheap test first. Then the length, which needs
-    // only the labels: most pieces are specks shorter than min_length or than elongation widths of at least 1 px, and
+    // only the piece: most pieces are specks shorter than min_length or than elongation widths of at least 1 px, and
     // skip the width map (a distance transform and a dilation of the box grown by `reach`).
-    if (piece.area * std::sqrt(2.0) + 1.0 < min_length) continue;
-    const double length = geodesic_diameter(labels, piece) + 1.0;
+    if (grouped.area[c] * std::sqrt(2.0) + 1.0 < min_length) continue;
+    const Piece piece{grouped.box[c], grouped.area[c], grouped.mask(pieces, c, grouped.box[c])};
+    const double length = geodesic_diameter(piece) + 1.0;
     if (length < min_length || length < settings.elongation) continue;
-    const cv::Mat whole = labels(piece.box) == label;  // the part and its gaps
+    const cv::Mat& whole = piece.mask;  // the part and its gaps
     const cv::Mat part = whole & candidates(piece.box);
     // The piece's width is its narrow pixels' median (the beads are wider than the band that threads them).
     const cv::Mat part_narrow = part & narrow(piece.box);
