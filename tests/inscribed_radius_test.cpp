@@ -1,7 +1,6 @@
 // The exact inscribed radius of the radius estimate (src/front/inscribed_radius.cpp) against OpenCV's exact
 // Euclidean distance transform, a second independent scheme: the same values at every label.
 #include "front/inscribed_radius.hpp"
-#include "front/pixel_components.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -29,16 +28,17 @@ TEST_CASE("largest_squared_distance is OpenCV's precise distance transform's lar
       const int x = next(w), y = next(h);
       inside.at<unsigned char>(y, x) ^= 255;
     }
-    const PixelComponents parts = pixel_components(inside, 8);
+    cv::Mat labels;
+    const int count = cv::connectedComponents(inside, labels, 8, CV_32S);
     cv::Mat distance;
     cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     const bool has_zero = cv::countNonZero(inside) < inside.rows * inside.cols;
-    for (int label = 1; label < parts.count(); ++label) {
+    for (int label = 1; label < count; ++label) {
       float expected = 0.0f;
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-          if (parts.labels.at<int>(y, x) == label) expected = std::max(expected, distance.at<float>(y, x));
-      const long squared = largest_squared_distance(inside, parts.labels == label);
+          if (labels.at<int>(y, x) == label) expected = std::max(expected, distance.at<float>(y, x));
+      const long squared = largest_squared_distance(inside, labels == label);
       INFO("seed " << seed << ", " << w << " x " << h << ", label " << label);
       if (!has_zero) {
         CHECK(squared == -1);
@@ -47,7 +47,7 @@ TEST_CASE("largest_squared_distance is OpenCV's precise distance transform's lar
       CHECK(float(std::sqrt(double(squared))) == expected);
       ++compared;
     }
-    CHECK(largest_squared_distance(inside, parts.labels == parts.count()) == -1);  // no pixel has that label
+    CHECK(largest_squared_distance(inside, labels == count) == -1);  // no pixel has that label
   }
   CHECK(compared > 200);
 }
@@ -57,13 +57,13 @@ TEST_CASE("largest_squared_distance: by brute force on a disk and a band, nothin
   cv::Mat inside(41, 61, CV_8UC1, cv::Scalar(0));
   cv::circle(inside, {20, 20}, 10, cv::Scalar(255), cv::FILLED);
   inside(cv::Rect(40, 0, 21, 41)).setTo(255);  // a band against the right side, 21 px wide
-  const PixelComponents parts = pixel_components(inside, 8);
-  REQUIRE(parts.count() == 3);
+  cv::Mat labels;
+  REQUIRE(cv::connectedComponents(inside, labels, 8, CV_32S) == 3);
   const auto brute_force = [&](int label) {
     long largest = -1;
     for (int y = 0; y < inside.rows; ++y)
       for (int x = 0; x < inside.cols; ++x) {
-        if (parts.labels.at<int>(y, x) != label) continue;
+        if (labels.at<int>(y, x) != label) continue;
         long nearest = -1;
         for (int v = 0; v < inside.rows; ++v)
           for (int u = 0; u < inside.cols; ++u)
@@ -75,11 +75,11 @@ TEST_CASE("largest_squared_distance: by brute force on a disk and a band, nothin
       }
     return largest;
   };
-  const int disk = parts.labels.at<int>(20, 20), band = parts.labels.at<int>(0, 50);
-  CHECK(largest_squared_distance(inside, parts.labels == disk) == brute_force(disk));
-  CHECK(largest_squared_distance(inside, parts.labels == disk) >= 100);
+  const int disk = labels.at<int>(20, 20), band = labels.at<int>(0, 50);
+  CHECK(largest_squared_distance(inside, labels == disk) == brute_force(disk));
+  CHECK(largest_squared_distance(inside, labels == disk) >= 100);
   // The band's farthest pixels are on the image's right side, 21 px from column 39: the outside is no zero pixel.
-  CHECK(largest_squared_distance(inside, parts.labels == band) == 21 * 21);
+  CHECK(largest_squared_distance(inside, labels == band) == 21 * 21);
   CHECK(brute_force(band) == 21 * 21);
 }
 
@@ -88,13 +88,13 @@ TEST_CASE("largest_squared_distance on a strip longer than 2^14 px (integer inte
   cv::Mat inside(3, 20000, CV_8UC1, cv::Scalar(255));
   for (const int x : {5, 700, 701, 9000, 16500, 19999}) inside.at<unsigned char>(1, x) = 0;
   inside.at<unsigned char>(0, 12000) = 0;
-  const PixelComponents parts = pixel_components(inside, 8);
-  cv::Mat distance;
+  cv::Mat labels, distance;
+  const int count = cv::connectedComponents(inside, labels, 8, CV_32S);
   cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   double expected = 0.0;
   cv::minMaxLoc(distance, nullptr, &expected);
-  REQUIRE(parts.count() == 2);  // one 8-connected label around the zeros
-  CHECK(float(std::sqrt(double(largest_squared_distance(inside, parts.labels == 1)))) == float(expected));
+  REQUIRE(count == 2);  // one 8-connected label around the zeros
+  CHECK(float(std::sqrt(double(largest_squared_distance(inside, labels == 1)))) == float(expected));
   // The widest gap, 701 to 9000: its middle column 4850 is 4149 from both ends, one row off the zeros.
-  CHECK(largest_squared_distance(inside, parts.labels == 1) == 4149L * 4149L + 1);
+  CHECK(largest_squared_distance(inside, labels == 1) == 4149L * 4149L + 1);
 }

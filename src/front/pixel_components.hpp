@@ -5,25 +5,6 @@
 
 namespace curvesmooth {
 
-/// One connected component of a binary image: how many pixels, and the smallest rectangle that holds them.
-struct PixelComponent {
-  int area = 0;
-  cv::Rect box;
-};
-
-/// The connected components of the non-zero pixels of an 8-bit image, labelled as cv::connectedComponents labels
-/// them (0 = a zero pixel, components 1 .. count - 1 in order of their first pixel in raster order).
-struct PixelComponents {
-  cv::Mat labels;                          // CV_32SC1, the image's size
-  std::vector<PixelComponent> components;  // per label; [0] describes the zero pixels
-  int count() const { return static_cast<int>(components.size()); }
-};
-
-/// cv::connectedComponentsWithStats without its centroids, which it sums per pixel in doubles: on a 4 Mpx mask
-/// 28 ms against 4 ms for the labels alone. The areas and boxes are summed here over each row's runs of one label.
-/// \pre image is CV_8UC1; connectivity is 4 or 8.
-PixelComponents pixel_components(const cv::Mat& image, int connectivity);
-
 /// The connected components of an 8-bit image's non-zero pixels as runs, with no label image (4 bytes a pixel):
 /// each row's runs, row after row, joined by a union-find over the runs of consecutive rows.
 struct RunComponents {
