@@ -1,7 +1,5 @@
 #include "front/pixel_components.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <climits>
 #include <vector>
