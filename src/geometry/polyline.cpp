@@ -35,10 +35,15 @@ std::vector<Polyline> contour_polylines(const std::vector<Contour>& contours, do
   return out;
 }
 
+double ring_length(const Polyline& ring) {
+  double length = 0.0;
+  for (std::size_t k = 0; k < ring.size(); ++k) length += distance(ring[k], ring[(k + 1) % ring.size()]);
+  return length;
+}
+
 double total_length(const std::vector<Polyline>& rings) {
   double length = 0.0;
-  for (const Polyline& ring : rings)
-    for (std::size_t k = 0; k < ring.size(); ++k) length += distance(ring[k], ring[(k + 1) % ring.size()]);
+  for (const Polyline& ring : rings) length += ring_length(ring);
   return length;
 }
 

@@ -20,6 +20,9 @@ Ring to_ring(const Polyline& ring, double factor = 1.0);
 /// Every contour's points as a Polyline, in the contours' order.
 std::vector<Polyline> contour_polylines(const std::vector<Contour>& contours, double factor = 1.0);
 
+/// Length of a closed polyline, its closing edge included.
+double ring_length(const Polyline& ring);
+
 /// Total length of closed polylines, closing edges included.
 double total_length(const std::vector<Polyline>& rings);
 

@@ -7,16 +7,15 @@ namespace curvesmooth {
 RaisedRings raised_rings(const std::vector<Polyline>& rings, const PixelMap& floor, double lambda) {
   RaisedRings raised;
   raised.everywhere = false;
+  if (floor.empty()) return raised;  // no floor raises anything
   for (const Polyline& ring : rings) {
     if (ring.empty() || std::none_of(ring.begin(), ring.end(), [&](Vec2 p) { return floor.at(p.x, p.y) > lambda; }))
       continue;
     Box box{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-      const Vec2 p = ring[k];
+    for (const Vec2 p : ring)
       box = Box{std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x), std::max(box.y1, p.y)};
-      raised.length += distance(p, ring[(k + 1) % ring.size()]);
-    }
     raised.box.push_back(box);
+    raised.length += ring_length(ring);
   }
   return raised;
 }
