@@ -66,10 +66,7 @@ int clear_components(const cv::Mat& inside, cv::Mat& mask, std::uint8_t fill, bo
     if (skip_border && (box.x == 0 || box.y == 0 || box.x + box.width == mask.cols || box.y + box.height == mask.rows))
       continue;
     if (!is_isolated_speck(inside, components, grouped, k, radius_px, lambda_floor_px)) continue;
-    for (int e = grouped.begin[k]; e < grouped.begin[k + 1]; ++e) {
-      const RunComponents::Run& run = components.runs[grouped.order[e]];
-      mask(cv::Rect(run.x0, run.y, run.x1 - run.x0, 1)).setTo(fill);
-    }
+    for (int e = grouped.begin[k]; e < grouped.begin[k + 1]; ++e) components.runs[grouped.order[e]].fill(mask, fill);
     ++cleared;
   }
   return cleared;

@@ -83,11 +83,7 @@ ComponentRuns component_runs(const RunComponents& components) {
 
 cv::Mat ComponentRuns::mask(const RunComponents& components, int c, const cv::Rect& window) const {
   cv::Mat out(window.size(), CV_8UC1, cv::Scalar(0));
-  for (int e = begin[c]; e < begin[c + 1]; ++e) {
-    const RunComponents::Run& run = components.runs[order[e]];
-    std::fill(out.ptr<unsigned char>(run.y - window.y) + (run.x0 - window.x),
-              out.ptr<unsigned char>(run.y - window.y) + (run.x1 - window.x), static_cast<unsigned char>(255));
-  }
+  for (int e = begin[c]; e < begin[c + 1]; ++e) components.runs[order[e]].fill(out, 255, window.tl());
   return out;
 }
 
@@ -96,12 +92,8 @@ cv::Mat components_at_least(const cv::Mat& image, int connectivity, double min_a
   std::vector<long> area(static_cast<std::size_t>(found.count), 0);
   for (std::size_t k = 0; k < found.runs.size(); ++k) area[found.component[k]] += found.runs[k].x1 - found.runs[k].x0;
   cv::Mat kept(image.size(), CV_8UC1, cv::Scalar(0));
-  for (std::size_t k = 0; k < found.runs.size(); ++k) {
-    const RunComponents::Run& run = found.runs[k];
-    if (static_cast<double>(area[found.component[k]]) >= min_area)
-      std::fill(kept.ptr<unsigned char>(run.y) + run.x0, kept.ptr<unsigned char>(run.y) + run.x1,
-                static_cast<unsigned char>(255));
-  }
+  for (std::size_t k = 0; k < found.runs.size(); ++k)
+    if (static_cast<double>(area[found.component[k]]) >= min_area) found.runs[k].fill(kept, 255);
   return kept;
 }
 

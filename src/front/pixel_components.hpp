@@ -1,6 +1,7 @@
 #pragma once
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <vector>
 
 namespace curvesmooth {
@@ -10,6 +11,12 @@ namespace curvesmooth {
 struct RunComponents {
   struct Run {
     int y = 0, x0 = 0, x1 = 0;  // the pixels [x0, x1) of row y
+
+    /// Sets the run's pixels of an 8-bit `image` whose pixel (0, 0) is the image's `origin` to `value`.
+    void fill(cv::Mat& image, unsigned char value, cv::Point origin = {}) const {
+      unsigned char* row = image.ptr<unsigned char>(y - origin.y);
+      std::fill(row + (x0 - origin.x), row + (x1 - origin.x), value);
+    }
   };
   std::vector<Run> runs;
   std::vector<int> component;  // per run: its component, 0 .. count - 1, numbered in the order of their first runs

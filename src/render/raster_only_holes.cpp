@@ -25,21 +25,18 @@ struct Box {
 
 int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
                            const std::function<double(double x, double y)>& critical_radius_px) {
-  // The 4-connected regions of the background as runs (no label image): per region its area, its first pixel in
-  // row-major order (its first run's first) and whether it touches the border (then it is open, not a hole).
+  // The 4-connected regions of the background as runs (no label image), each with its box and area; a region whose
+  // box reaches the border is open to it, not a hole.
   const RunComponents regions = run_components(mask == 0, 4);
+  const ComponentRuns grouped = component_runs(regions);
   const int count = regions.count;
-  std::vector<long> area(count, 0);
-  std::vector<int> first(count, -1);  // row-major index of the first pixel
-  std::vector<char> open(count, 0);
-  for (std::size_t k = 0; k < regions.runs.size(); ++k) {
-    const RunComponents::Run& run = regions.runs[k];
-    const int c = regions.component[k];
-    area[c] += run.x1 - run.x0;
-    if (first[c] < 0) first[c] = run.y * mask.cols + run.x0;
-    if (run.y == 0 || run.y == mask.rows - 1 || run.x0 == 0 || run.x1 == mask.cols) open[c] = 1;
-  }
-  if (std::all_of(open.begin(), open.end(), [](char o) { return o != 0; })) return 0;
+  const auto open = [&](int c) {
+    const cv::Rect& box = grouped.box[c];
+    return box.x == 0 || box.y == 0 || box.x + box.width == mask.cols || box.y + box.height == mask.rows;
+  };
+  int candidates = 0;
+  for (int c = 0; c < count; ++c) candidates += !open(c);
+  if (candidates == 0) return 0;
   std::vector<Polyline> rings;
   std::vector<Box> boxes;
   for (const Contour& contour : contours) {
@@ -53,20 +50,19 @@ int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
   std::vector<char> fill(count, 0);
   int filled = 0;
   for (int c = 0; c < count; ++c) {
-    if (open[c]) continue;
-    const Vec2 centre{first[c] % mask.cols + 0.5, first[c] / mask.cols + 0.5};
+    if (open(c)) continue;
+    const RunComponents::Run& first = regions.runs[grouped.order[grouped.begin[c]]];  // its first pixel: row-major
+    const Vec2 centre{first.x0 + 0.5, first.y + 0.5};
     const double radius = critical_radius_px(centre.x, centre.y);
-    if (area[c] >= kPi * radius * radius) continue;
+    if (grouped.area[c] >= kPi * radius * radius) continue;
     bool in_a_ring = false;
     for (std::size_t k = 0; k < rings.size() && !in_a_ring; ++k)
       in_a_ring = boxes[k].holds(centre) && point_in_ring(centre, rings[k]);
     if (!in_a_ring) fill[c] = 1, ++filled;
   }
   if (filled == 0) return 0;
-  for (std::size_t k = 0; k < regions.runs.size(); ++k) {
-    const RunComponents::Run& run = regions.runs[k];
-    if (fill[regions.component[k]]) mask(cv::Rect(run.x0, run.y, run.x1 - run.x0, 1)).setTo(255);
-  }
+  for (std::size_t k = 0; k < regions.runs.size(); ++k)
+    if (fill[regions.component[k]]) regions.runs[k].fill(mask, 255);
   return filled;
 }
 
