@@ -76,6 +76,7 @@ add_library(curvesmooth
   src/level_set/energy.cpp
   src/level_set/zero_contour.cpp
   src/level_set/explicit_flow.cpp
+  src/level_set/active_part.cpp
   src/level_set/primal_dual_flow.cpp
   src/level_set/reinitialize.cpp
   src/model/polish.cpp

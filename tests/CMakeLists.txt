@@ -15,6 +15,7 @@ add_executable(curvesmooth_tests
   inscribed_radius_test.cpp
   energy_test.cpp
   zero_contour_test.cpp
+  active_part_test.cpp
   flow_test.cpp
   spin_then_sleep_barrier_test.cpp
   front_test.cpp

@@ -378,22 +378,87 @@ TEST_CASE("the gap the solver stops on is the gap of the pair it returns, comput
   CHECK(std::abs(independent - result.gap) <= 1e-9);  // the floor is about 1e-12 of P here
 }
 
-TEST_CASE("the primal-dual solver gives the same bits for every thread count", "[flow][determinism]") {
-  // Its per-vertex sums gather in a fixed order and the gap sums by fixed blocks, so the thread count changes
-  // neither phi nor the step at which the gap rule stops.
-  const Polyline noisy = synthetic::radial_noise(synthetic::circle(kCentre, 0.3, 60), kCentre, 0.03, 7);
-  const Setup s({noisy}, 0.01, 20.0);
-  std::vector<std::vector<double>> results;
-  std::vector<long> steps;
+namespace {
+
+// The product's solver on 1, 2 and 3 threads.
+struct ThreadRun {
+  FlowResult result;
+  std::vector<double> phi;
+};
+std::vector<ThreadRun> runs_on_1_2_3_threads(const Setup& s) {
+  std::vector<ThreadRun> runs;
   for (const int threads : {1, 2, 3}) {
     FlowSettings settings = fast_settings();
     settings.threads = threads;
     std::vector<double> phi = s.psi0;
-    steps.push_back(solve_flow(s.problem(), phi, settings).steps);
-    results.push_back(phi);
+    const FlowResult result = solve_flow(s.problem(), phi, settings);
+    runs.push_back({result, phi});
   }
-  CHECK(steps[0] == steps[1]);
-  CHECK(steps[0] == steps[2]);
-  CHECK(results[0] == results[1]);
-  CHECK(results[0] == results[2]);
+  return runs;
+}
+
+}  // namespace
+
+TEST_CASE("the primal-dual solver gives the same bits for every thread count", "[flow][determinism]") {
+  // Its per-vertex sums gather in a fixed order and the gap sums by fixed blocks, so the thread count changes
+  // neither phi nor the step at which the gap rule stops.
+  const Polyline noisy = synthetic::radial_noise(synthetic::circle(kCentre, 0.3, 60), kCentre, 0.03, 7);
+  const std::vector<ThreadRun> runs = runs_on_1_2_3_threads(Setup({noisy}, 0.01, 20.0));
+  for (int k = 1; k < 3; ++k) {
+    CHECK(runs[k].result.steps == runs[0].result.steps);
+    CHECK(runs[k].phi == runs[0].phi);
+  }
+}
+
+namespace {
+
+// A circle whose boundary is noisy on one arc only: the gap sits on that arc after a few steps, and the rest of the
+// mesh may rest between checks (the active part).
+Setup arc_noise_problem() {
+  const Polyline clean = synthetic::circle(kCentre, 0.3, 400);
+  const Polyline noisy = synthetic::radial_noise(clean, kCentre, 0.01, 11);
+  Polyline ring = clean;
+  for (std::size_t k = 0; k < 40; ++k) ring[k] = noisy[k];
+  return Setup({ring}, 0.005, 200.0);  // R = 2 / lambda = 0.01, two mesh sizes, as the product's finest band
+}
+
+}  // namespace
+
+TEST_CASE("with elements at rest between checks the solver reaches the same minimum within its gap, for less work",
+          "[flow][identity][active]") {
+  const Setup s = arc_noise_problem();
+  std::vector<double> phi = s.psi0;
+  const FlowResult result = solve_primal_dual(s.problem(), phi, fast_settings());
+  REQUIRE(result.steady);
+  INFO("steps " << result.steps << ", sweeps " << result.sweeps);
+  CHECK(result.sweeps < 0.5 * result.steps);  // the part was used, and was small
+
+  PrimalDualSettings every_step;
+  every_step.resting_share = 0.0;
+  std::vector<double> whole = s.psi0;
+  const FlowResult whole_result = solve_primal_dual(s.problem(), whole, fast_settings(), every_step);
+  REQUIRE(whole_result.steady);
+  CHECK(whole_result.sweeps == whole_result.steps);
+
+  FlowSettings tight = fast_settings();
+  tight.gap_tol = 1e-9;
+  std::vector<double> reference = s.psi0;
+  REQUIRE(solve_primal_dual(s.problem(), reference, tight, every_step).steady);
+  const double minimum = lumped_functional(s, reference);
+  for (const auto& [values, gap] : {std::pair{phi, result.gap}, std::pair{whole, whole_result.gap}}) {
+    const double value = lumped_functional(s, values);
+    CHECK(value - minimum <= gap * value + 1e-9 * minimum);
+    CHECK(value >= minimum * (1.0 - 1e-9));
+  }
+}
+
+TEST_CASE("with elements at rest between checks the solver gives the same bits for every thread count",
+          "[flow][determinism][active]") {
+  const std::vector<ThreadRun> runs = runs_on_1_2_3_threads(arc_noise_problem());
+  CHECK(runs[0].result.sweeps < runs[0].result.steps);
+  for (int k = 1; k < 3; ++k) {
+    CHECK(runs[k].result.steps == runs[0].result.steps);
+    CHECK(runs[k].result.sweeps == runs[0].result.sweeps);
+    CHECK(runs[k].phi == runs[0].phi);
+  }
 }

@@ -35,6 +35,7 @@ struct FlowResult {
   double seconds = 0.0;
   bool steady = false;  // false: stopped at the step cap
   double gap = 0.0;     // primal-dual scheme: the last duality gap relative to the functional (0 for the others)
+  double sweeps = 0.0;  // primal-dual scheme: the steps' work in whole-mesh steps (a step of a part counts its share)
 };
 
 /// Default steady-state window: the time the curvature flow takes to move a curve by the critical

@@ -1,5 +1,6 @@
 #include "level_set/primal_dual_flow.hpp"
 
+#include "level_set/active_part.hpp"
 #include "level_set/energy.hpp"
 #include "level_set/spin_then_sleep_barrier.hpp"
 #include "seconds_since.hpp"
@@ -11,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -21,12 +23,6 @@ namespace curvesmooth {
 
 namespace {
 
-// One triangle's dual variable y_T and its three |T| grad(hat_k)_T: 64 bytes, a cache line.
-struct TriangleDual {
-  Vec2 y;
-  std::array<Vec2, 3> weighted;
-};
-
 // Elements per partial sum of the gap, fixed so that the sums do not depend on the threads; also the unit a thread
 // takes, so small enough to share a mesh of some 10000 triangles evenly (4096 left 2 threads 10 to 17 % slower).
 constexpr int kSumBlock = 1024;
@@ -36,6 +32,11 @@ double box_half_width(const std::vector<double>& lambda, double box_factor) {
   const double lambda_min = *std::min_element(lambda.begin(), lambda.end());
   return box_factor * 2.0 / lambda_min;
 }
+
+// A part with more hot elements than this share of the mesh's, or with more triangles than this share of its, is
+// not worth its copies: the whole mesh steps (measured: a part of 40 to 90 % of the labels' background took 1.5 times
+// as long as the whole mesh's steps).
+constexpr double kLargestHotShare = 0.04, kLargestPartShare = 0.5;
 
 // Vertex i's term of D(y): min over |d| <= B of q (psi0 + d) + w |d|, at d = 0 when |q| <= w, else at the
 // box's end. The solver's loop and relative_duality_gap both use it.
@@ -168,12 +169,18 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
   std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks),
       magnitude_sum(vertex_blocks);
+  // The local gaps' classes at the last check, and the part that steps until the next one.
+  std::vector<std::uint8_t> triangle_class(triangles), vertex_class(n);
+  ActivePart part(n, triangles);
+  const StepArrays whole{mesh.triangle.data(), record.data(), dual_step.data(), first.data(), corner.data(),
+                         phi.data(), xi.data(), phi_bar.data(), problem.psi0.data(), tau.data(), shrink.data()};
 
   // One parallel region for the whole solve, each thread on a fixed range of blocks, with our own barrier between
   // the half-steps: libgomp's joins spin long before they sleep, which made 2 threads slower than 1 on a loaded
   // machine. A thread without a whole block of triangles would only wait, so the team is at most the block count.
   const int team_size = std::max(1, std::min(threads, triangle_blocks));
   SpinThenSleepBarrier barrier;  // sized inside the region, to the team the runtime gives
+  std::vector<ClassCounts> class_counts(team_size);
   FlowResult result;
   result.gap = 1.0;
   std::atomic<bool> non_finite{false};
@@ -182,99 +189,157 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     const int member = omp_get_thread_num(), team = omp_get_num_threads();
 #pragma omp single
     barrier.reset(team);  // the runtime may give fewer threads than asked (nested regions)
-    const auto share = [&](int blocks) {  // this member's range of blocks
-      return std::pair<int, int>{member * blocks / team, (member + 1) * blocks / team};
+    const auto share = [&](int count) {  // this member's range of count items
+      return std::pair<int, int>{static_cast<int>(static_cast<long>(member) * count / team),
+                                 static_cast<int>(static_cast<long>(member + 1) * count / team)};
     };
     const auto [triangle_begin, triangle_end] = share(triangle_blocks);
     const auto [vertex_begin, vertex_end] = share(vertex_blocks);
-    long steps = 0;
-    double gap = 1.0;
-    bool steady = false;
+    ClassCounts& counts = class_counts[member];
+    long steps = 0, next_check = 0;
+    double gap = 1.0, sweeps = 0.0;
+    bool steady = false, in_part = false;
     while (steps < settings.max_steps) {
-      const bool check = steps % primal_dual.check_every == 0;
+      const bool check = steps == next_check;
       // A check steps with rho = 1, so that the pair it measures, (xi, y), is the prox outputs: inside the box and
       // the unit balls, where the gap bounds the distance to the minimum (an over-relaxed y may leave the ball).
       const double rho = check ? 1.0 : primal_dual.relaxation;
-      // Dual ascent with projection onto the unit ball; on a check, the TV term of P(phi) too.
-      for (int block = triangle_begin; block < triangle_end; ++block) {
-        double variation = 0.0;
-        for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t) {
-          const TriangleVertices& v = mesh.triangle[t];
-          TriangleDual& r = record[t];
-          const Vec2* w = r.weighted.data();
-          const double s = dual_step[t];
-          const double f0 = phi_bar[v[0]], f1 = phi_bar[v[1]], f2 = phi_bar[v[2]];
-          double qx = r.y.x + s * (f0 * w[0].x + f1 * w[1].x + f2 * w[2].x);
-          double qy = r.y.y + s * (f0 * w[0].y + f1 * w[1].y + f2 * w[2].y);
-          // The projection without a branch (a factor of exactly 1 inside the ball changes no bit): inside and
-          // outside mix along the band, where a branch is mispredicted.
-          const double length2 = qx * qx + qy * qy;
-          const double inverse = length2 > 1.0 ? 1.0 / std::sqrt(length2) : 1.0;
-          qx *= inverse, qy *= inverse;
-          r.y = {r.y.x + rho * (qx - r.y.x), r.y.y + rho * (qy - r.y.y)};  // q: the projected ascent
-          if (check) {
-            const double gx = xi[v[0]] * w[0].x + xi[v[1]] * w[1].x + xi[v[2]] * w[2].x;
-            const double gy = xi[v[0]] * w[0].y + xi[v[1]] * w[1].y + xi[v[2]] * w[2].y;
-            variation += std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
-          }
+      // The arrays' pointers as locals, which the compiler keeps in registers (read through the struct, they were
+      // read again after every store: 15 % a step).
+      const StepArrays& arrays = in_part ? part.arrays() : whole;
+      const TriangleVertices* const triangle_vertices = arrays.triangle;
+      TriangleDual* const dual_of = arrays.record;
+      const double *const sigma = arrays.dual_step, *const psi0_of = arrays.psi0, *const tau_of = arrays.tau,
+                   *const shrink_of = arrays.shrink;
+      const int *const first_of = arrays.first, *const corner_of = arrays.corner;
+      double *const phi_of = arrays.phi, *const xi_of = arrays.xi, *const phi_bar_of = arrays.phi_bar;
+      // Triangle t's dual ascent with projection onto the unit ball; on a check, its TV term of P(phi) (returned)
+      // and the class of its local gap |T| (|grad xi| - y . grad xi).
+      const auto dual_ascent = [&](int t) {
+        const TriangleVertices& v = triangle_vertices[t];
+        TriangleDual& r = dual_of[t];
+        const Vec2* w = r.weighted.data();
+        const double s = sigma[t];
+        const double f0 = phi_bar_of[v[0]], f1 = phi_bar_of[v[1]], f2 = phi_bar_of[v[2]];
+        double qx = r.y.x + s * (f0 * w[0].x + f1 * w[1].x + f2 * w[2].x);
+        double qy = r.y.y + s * (f0 * w[0].y + f1 * w[1].y + f2 * w[2].y);
+        // The projection without a branch (a factor of exactly 1 inside the ball changes no bit): inside and
+        // outside mix along the band, where a branch is mispredicted.
+        const double length2 = qx * qx + qy * qy;
+        const double inverse = length2 > 1.0 ? 1.0 / std::sqrt(length2) : 1.0;
+        qx *= inverse, qy *= inverse;
+        r.y = {r.y.x + rho * (qx - r.y.x), r.y.y + rho * (qy - r.y.y)};  // q: the projected ascent
+        if (!check) return 0.0;
+        const double gx = xi[v[0]] * w[0].x + xi[v[1]] * w[1].x + xi[v[2]] * w[2].x;
+        const double gy = xi[v[0]] * w[0].y + xi[v[1]] * w[1].y + xi[v[2]] * w[2].y;
+        const double variation = std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
+        const std::uint8_t level = gap_class(variation - (r.y.x * gx + r.y.y * gy));
+        triangle_class[t] = level;
+        ++counts[level];
+        return variation;
+      };
+      // Vertex i's q = K^T y; on a check, its fidelity and dual terms of the gap at the current phi (kept in
+      // phi_checked) and the class of its local gap; then the primal descent and the prox of tau_i w_i |. - psi0_i|
+      // on the box (a shrink toward psi0, then a clamp).
+      double fidelity = 0.0, dual_value = 0.0, magnitude = 0.0;
+      const auto primal_descent = [&](int i) {
+        double q = 0.0;
+        for (int e = first_of[i]; e < first_of[i + 1]; ++e) {
+          const TriangleDual& r = dual_of[corner_of[e] >> 2];
+          const Vec2 w = r.weighted[corner_of[e] & 3];
+          q += r.y.x * w.x + r.y.y * w.y;
         }
-        variation_sum[block] = variation;
-      }
-      barrier.wait();
-      // Per vertex: q = K^T y; on a check, the fidelity and dual terms of the gap at the current phi (kept in
-      // phi_checked); then the primal descent and the prox of tau_i w_i |. - psi0_i| on the box (a shrink toward
-      // psi0, then a clamp).
-      for (int block = vertex_begin; block < vertex_end; ++block) {
-        double fidelity = 0.0, dual_value = 0.0, magnitude = 0.0;
-        for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) {
-          double q = 0.0;
-          for (int e = first[i]; e < first[i + 1]; ++e) {
-            const TriangleDual& r = record[corner[e] >> 2];
-            const Vec2 w = r.weighted[corner[e] & 3];
-            q += r.y.x * w.x + r.y.y * w.y;
-          }
-          const double old = phi[i] + rho * (xi[i] - phi[i]), psi0 = problem.psi0[i];  // the relaxed iterate
-          if (check) {
-            const double w = mesh.dual_area[i] * problem.lambda[i];
-            fidelity += w * std::abs(old - psi0);
-            dual_value += dual_term(q, psi0, w, box);
-            phi_checked[i] = old;
-            // The magnitudes of vertex i's terms in P and D, for the rounding floor of the gap.
-            magnitude += (variation_weight[i] + w) * std::abs(old) + w * std::abs(psi0) +
-                         std::abs(q) * (std::abs(psi0) + box) + w * box;
-          }
-          const double moved = old - tau[i] * q - psi0;
-          // The shrink toward psi0 as moved - clamp(moved, -shrink, shrink): the same bits as its three cases
-          // (moved - (-shrink) is moved + shrink, moved - moved is +0), without their branches.
-          const double residual = moved - std::clamp(moved, -shrink[i], shrink[i]);
-          xi[i] = psi0 + std::clamp(residual, -box, box);
-          phi[i] = old;
-          phi_bar[i] = 2.0 * xi[i] - old;
+        const double old = phi_of[i] + rho * (xi_of[i] - phi_of[i]), psi0 = psi0_of[i];  // the relaxed iterate
+        if (check) {
+          const double w = mesh.dual_area[i] * problem.lambda[i];
+          const double fit = w * std::abs(old - psi0);
+          fidelity += fit;
+          dual_value += dual_term(q, psi0, w, box);
+          phi_checked[i] = old;
+          // The magnitudes of vertex i's terms in P and D, for the rounding floor of the gap.
+          magnitude += (variation_weight[i] + w) * std::abs(old) + w * std::abs(psi0) +
+                       std::abs(q) * (std::abs(psi0) + box) + w * box;
+          const std::uint8_t level = gap_class(fit + q * (old - psi0) + box * std::max(0.0, std::abs(q) - w));
+          vertex_class[i] = level;
+          ++counts[level];
         }
-        fidelity_sum[block] = fidelity, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
+        const double moved = old - tau_of[i] * q - psi0;
+        // The shrink toward psi0 as moved - clamp(moved, -shrink, shrink): the same bits as its three cases
+        // (moved - (-shrink) is moved + shrink, moved - moved is +0), without their branches.
+        const double residual = moved - std::clamp(moved, -shrink_of[i], shrink_of[i]);
+        xi_of[i] = psi0 + std::clamp(residual, -box, box);
+        phi_of[i] = old;
+        phi_bar_of[i] = 2.0 * xi_of[i] - old;
+      };
+      if (in_part) {
+        const auto [begin, end] = share(part.triangle_count());
+        for (int t = begin; t < end; ++t) dual_ascent(t);
+        barrier.wait();
+        const auto [first_vertex, last_vertex] = share(part.stepped_count());
+        for (int i = first_vertex; i < last_vertex; ++i) primal_descent(i);
+      } else {
+        if (check) counts.fill(0);
+        for (int block = triangle_begin; block < triangle_end; ++block) {
+          double variation = 0.0;
+          for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t)
+            variation += dual_ascent(t);
+          variation_sum[block] = variation;
+        }
+        barrier.wait();
+        for (int block = vertex_begin; block < vertex_end; ++block) {
+          fidelity = dual_value = magnitude = 0.0;
+          for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) primal_descent(i);
+          fidelity_sum[block] = fidelity, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
+        }
       }
       barrier.wait();
       ++steps;
-      if (check) {
-        // Every member sums the blocks in the same order, so all take the same decision.
-        double primal = 0.0, dual_total = 0.0, magnitude = 0.0;
-        for (double v : variation_sum) primal += v;
-        for (double v : fidelity_sum) primal += v;
-        for (double v : dual_sum) dual_total += v;
-        for (double v : magnitude_sum) magnitude += v;
-        barrier.wait();  // the sums are read before the next check overwrites them
-        if (!std::isfinite(primal)) {
-          non_finite = true;
-          break;
-        }
-        gap = resolvable_relative_gap(primal, dual_total, magnitude, triangle_blocks + vertex_blocks);
-        if (gap <= settings.gap_tol) {
-          steady = true;
-          break;
-        }
+      sweeps += in_part ? static_cast<double>(part.triangle_count()) / triangles : 1.0;
+      if (in_part && (steps == next_check || steps >= settings.max_steps)) {  // back to the whole mesh
+#pragma omp single
+        part.copy_back(whole);
+        in_part = false;
       }
+      if (!check) continue;
+      next_check = steps + primal_dual.check_every - 1;
+      // Every member sums the blocks in the same order, so all take the same decision.
+      double primal = 0.0, dual_total = 0.0, total_magnitude = 0.0;
+      for (double v : variation_sum) primal += v;
+      for (double v : fidelity_sum) primal += v;
+      for (double v : dual_sum) dual_total += v;
+      for (double v : magnitude_sum) total_magnitude += v;
+      ClassCounts all{};
+      for (const ClassCounts& c : class_counts)
+        for (int k = 0; k < kGapClasses; ++k) all[k] += c[k];
+      barrier.wait();  // the sums and counts are read before the next check overwrites them
+      if (!std::isfinite(primal)) {
+        non_finite = true;
+        break;
+      }
+      gap = resolvable_relative_gap(primal, dual_total, total_magnitude, triangle_blocks + vertex_blocks);
+      if (gap <= settings.gap_tol) {
+        steady = true;
+        break;
+      }
+      // Until the next check, only the elements whose local gaps are above the smallest class that leaves at most
+      // resting_share of the tolerance in the others step, with a ring of neighbours; the others rest.
+      const int hot =
+          primal_dual.resting_share > 0.0 ? hot_class(all, primal_dual.resting_share * settings.gap_tol * primal) : 0;
+      long hot_elements = 0;
+      for (int c = hot; c < kGapClasses; ++c) hot_elements += all[c];
+      if (hot <= 0 || hot_elements > kLargestHotShare * (n + triangles)) continue;
+#pragma omp single
+      part.select(mesh, first, corner, triangle_class, vertex_class, hot);
+      if (part.triangle_count() > kLargestPartShare * triangles) continue;  // (select ends with a barrier)
+#pragma omp single
+      part.copy_in(whole);
+      for (int block = vertex_begin; block < vertex_end; ++block)
+        for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i)
+          if (!part.steps(i)) phi[i] = phi_bar[i] = xi[i];
+      barrier.wait();
+      in_part = true;
     }
-    if (member == 0) result.steps = steps, result.gap = gap, result.steady = steady;
+    if (member == 0) result.steps = steps, result.gap = gap, result.steady = steady, result.sweeps = sweeps;
   }
   if (non_finite) throw SolverError("primal-dual solver produced non-finite values");
   if (result.steady)
@@ -283,7 +348,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     phi.swap(xi);  // the last prox output, inside the box
   // The loop's arrays go before y is copied out and the energy is measured, which allocate (at 4 M vertices the
   // arrays are 0.3 GB and the copy 0.13 GB: the peak of the solve was there).
-  release(corner, first, c, tau, shrink, phi_bar, phi_checked, xi, variation_weight, dual_step);
+  release(corner, first, c, tau, shrink, phi_bar, phi_checked, xi, variation_weight, dual_step, triangle_class,
+          vertex_class);
+  part = ActivePart(0, 0);
   if (dual) {
     dual->resize(triangles);
     for (int t = 0; t < triangles; ++t) (*dual)[t] = record[t].y;

@@ -1,0 +1,120 @@
+#include "level_set/active_part.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace curvesmooth {
+
+double class_bound(int c) {
+  if (c == 0) return 0x1p-63;
+  if (c == kGapClasses - 1) return std::numeric_limits<double>::infinity();
+  if (c > 252) return 1.0;  // classes 253 and 254 hold no term
+  return std::ldexp(1.0 + ((c - 1) % 4 + 1) / 4.0, (c - 1) / 4 - 63);
+}
+
+int hot_class(const ClassCounts& counts, double budget) {
+  double below = 0.0;
+  int hot = 0;
+  for (int c = 0; c < kGapClasses; ++c) {
+    below += static_cast<double>(counts[c]) * class_bound(c);
+    if (below > budget) break;
+    hot = c + 1;
+  }
+  return hot;
+}
+
+void ActivePart::add_vertex(int vertex) {
+  if (local_[vertex] >= 0) return;
+  local_[vertex] = 0;  // marked; numbered once the part is known
+  vertex_.push_back(vertex);
+}
+
+void ActivePart::add_triangles_at(int vertex, const std::vector<int>& first, const std::vector<int>& corner) {
+  for (int e = first[vertex]; e < first[vertex + 1]; ++e) {
+    const int t = corner[e] >> 2;
+    if (triangle_in_[t]) continue;
+    triangle_in_[t] = 1;
+    triangle_.push_back(t);
+  }
+}
+
+void ActivePart::select(const FlatMesh& mesh, const std::vector<int>& first, const std::vector<int>& corner,
+                        const std::vector<std::uint8_t>& triangle_class,
+                        const std::vector<std::uint8_t>& vertex_class, int hot) {
+  for (const int v : vertex_) local_[v] = -1;
+  for (const int t : triangle_) triangle_in_[t] = 0;
+  vertex_.clear();
+  triangle_.clear();
+  const int vertices = mesh.vertex_count(), triangles = mesh.triangle_count();
+  for (int v = 0; v < vertices; ++v)
+    if (vertex_class[v] >= hot) add_vertex(v);
+  for (int t = 0; t < triangles; ++t)
+    if (triangle_class[t] >= hot)
+      for (const int v : mesh.triangle[t]) add_vertex(v);
+  const std::size_t seeds = vertex_.size();
+  for (std::size_t k = 0; k < seeds; ++k) add_triangles_at(vertex_[k], first, corner);
+  const std::size_t seed_triangles = triangle_.size();
+  for (std::size_t k = 0; k < seed_triangles; ++k)
+    for (const int v : mesh.triangle[triangle_[k]]) add_vertex(v);
+  for (std::size_t k = seeds; k < vertex_.size(); ++k) add_triangles_at(vertex_[k], first, corner);
+  std::sort(vertex_.begin(), vertex_.end());
+  std::sort(triangle_.begin(), triangle_.end());
+  stepped_ = static_cast<int>(vertex_.size());
+  for (int k = 0; k < stepped_; ++k) local_[vertex_[k]] = k;
+  // The resting vertices of the part's triangles, in the order the triangles meet them.
+  local_triangle_.resize(triangle_.size());
+  for (std::size_t k = 0; k < triangle_.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const int v = mesh.triangle[triangle_[k]][c];
+      if (local_[v] < 0) {
+        local_[v] = static_cast<int>(vertex_.size());
+        vertex_.push_back(v);
+      }
+      local_triangle_[k][c] = local_[v];
+    }
+  // The stepped vertices' (triangle, corner) pairs, in triangle order: the whole mesh's order, so q sums the same.
+  first_.assign(stepped_ + 1, 0);
+  for (const TriangleVertices& v : local_triangle_)
+    for (const int local : v)
+      if (local < stepped_) ++first_[local + 1];
+  for (int k = 0; k < stepped_; ++k) first_[k + 1] += first_[k];
+  corner_.resize(first_[stepped_]);
+  std::vector<int>& at = scratch_;
+  at.assign(first_.begin(), first_.end() - 1);
+  for (std::size_t k = 0; k < local_triangle_.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const int local = local_triangle_[k][c];
+      if (local < stepped_) corner_[at[local]++] = 4 * static_cast<int>(k) + c;
+    }
+}
+
+void ActivePart::copy_in(const StepArrays& whole) {
+  const std::size_t triangles = triangle_.size(), vertices = vertex_.size();
+  record_.resize(triangles);
+  dual_step_.resize(triangles);
+  for (std::size_t k = 0; k < triangles; ++k) {
+    record_[k] = whole.record[triangle_[k]];
+    dual_step_[k] = whole.dual_step[triangle_[k]];
+  }
+  phi_.resize(stepped_), xi_.resize(stepped_), psi0_.resize(stepped_), tau_.resize(stepped_), shrink_.resize(stepped_);
+  phi_bar_.resize(vertices);
+  for (int k = 0; k < stepped_; ++k) {
+    const int v = vertex_[k];
+    phi_[k] = whole.phi[v], xi_[k] = whole.xi[v], phi_bar_[k] = whole.phi_bar[v];
+    psi0_[k] = whole.psi0[v], tau_[k] = whole.tau[v], shrink_[k] = whole.shrink[v];
+  }
+  for (std::size_t k = stepped_; k < vertices; ++k) phi_bar_[k] = whole.xi[vertex_[k]];  // resting
+  arrays_ = StepArrays{local_triangle_.data(), record_.data(), dual_step_.data(), first_.data(), corner_.data(),
+                       phi_.data(), xi_.data(), phi_bar_.data(), psi0_.data(), tau_.data(), shrink_.data()};
+}
+
+void ActivePart::copy_back(const StepArrays& whole) const {
+  for (std::size_t k = 0; k < triangle_.size(); ++k) whole.record[triangle_[k]].y = record_[k].y;
+  for (int k = 0; k < stepped_; ++k) {
+    const int v = vertex_[k];
+    whole.phi[v] = phi_[k], whole.xi[v] = xi_[k], whole.phi_bar[v] = phi_bar_[k];
+  }
+}
+
+}  // namespace curvesmooth
