@@ -1,6 +1,7 @@
 #include "level_set/active_part.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <limits>
 
@@ -58,8 +59,13 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<int>& first, con
   for (std::size_t k = 0; k < seed_triangles; ++k)
     for (const int v : mesh.triangle[triangle_[k]]) add_vertex(v);
   for (std::size_t k = seeds; k < vertex_.size(); ++k) add_triangles_at(vertex_[k], first, corner);
-  std::sort(vertex_.begin(), vertex_.end());
-  std::sort(triangle_.begin(), triangle_.end());
+  // In the whole mesh's order, read off the marks (a sort of the lists took longer than their copies).
+  vertex_.clear();
+  for (int v = 0; v < vertices; ++v)
+    if (local_[v] >= 0) vertex_.push_back(v);
+  triangle_.clear();
+  for (int t = 0; t < triangles; ++t)
+    if (triangle_in_[t]) triangle_.push_back(t);
   stepped_ = static_cast<int>(vertex_.size());
   for (int k = 0; k < stepped_; ++k) local_[vertex_[k]] = k;
   // The resting vertices of the part's triangles, in the order the triangles meet them.
@@ -87,31 +93,47 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<int>& first, con
       const int local = local_triangle_[k][c];
       if (local < stepped_) corner_[at[local]++] = 4 * static_cast<int>(k) + c;
     }
-}
-
-void ActivePart::copy_in(const StepArrays& whole) {
-  const std::size_t triangles = triangle_.size(), vertices = vertex_.size();
-  record_.resize(triangles);
-  dual_step_.resize(triangles);
-  for (std::size_t k = 0; k < triangles; ++k) {
-    record_[k] = whole.record[triangle_[k]];
-    dual_step_[k] = whole.dual_step[triangle_[k]];
-  }
+  record_.resize(triangle_.size());
+  dual_step_.resize(triangle_.size());
   phi_.resize(stepped_), xi_.resize(stepped_), psi0_.resize(stepped_), tau_.resize(stepped_), shrink_.resize(stepped_);
-  phi_bar_.resize(vertices);
-  for (int k = 0; k < stepped_; ++k) {
-    const int v = vertex_[k];
-    phi_[k] = whole.phi[v], xi_[k] = whole.xi[v], phi_bar_[k] = whole.phi_bar[v];
-    psi0_[k] = whole.psi0[v], tau_[k] = whole.tau[v], shrink_[k] = whole.shrink[v];
-  }
-  for (std::size_t k = stepped_; k < vertices; ++k) phi_bar_[k] = whole.xi[vertex_[k]];  // resting
+  phi_bar_.resize(vertex_.size());
   arrays_ = StepArrays{local_triangle_.data(), record_.data(), dual_step_.data(), first_.data(), corner_.data(),
                        phi_.data(), xi_.data(), phi_bar_.data(), psi0_.data(), tau_.data(), shrink_.data()};
 }
 
-void ActivePart::copy_back(const StepArrays& whole) const {
-  for (std::size_t k = 0; k < triangle_.size(); ++k) whole.record[triangle_[k]].y = record_[k].y;
-  for (int k = 0; k < stepped_; ++k) {
+namespace {
+
+// Share `member` of `team` of count items.
+std::pair<int, int> share_of(int count, int member, int team) {
+  return {static_cast<int>(static_cast<long>(member) * count / team),
+          static_cast<int>(static_cast<long>(member + 1) * count / team)};
+}
+
+}  // namespace
+
+void ActivePart::copy_in(const StepArrays& whole, int member, int team) {
+  const auto [triangle_begin, triangle_end] = share_of(triangle_count(), member, team);
+  for (int k = triangle_begin; k < triangle_end; ++k) {
+    record_[k] = whole.record[triangle_[k]];
+    dual_step_[k] = whole.dual_step[triangle_[k]];
+  }
+  const auto [vertex_begin, vertex_end] = share_of(static_cast<int>(vertex_.size()), member, team);
+  for (int k = vertex_begin; k < vertex_end; ++k) {
+    const int v = vertex_[k];
+    if (k >= stepped_) {
+      phi_bar_[k] = whole.xi[v];  // resting
+      continue;
+    }
+    phi_[k] = whole.phi[v], xi_[k] = whole.xi[v], phi_bar_[k] = whole.phi_bar[v];
+    psi0_[k] = whole.psi0[v], tau_[k] = whole.tau[v], shrink_[k] = whole.shrink[v];
+  }
+}
+
+void ActivePart::copy_back(const StepArrays& whole, int member, int team) const {
+  const auto [triangle_begin, triangle_end] = share_of(triangle_count(), member, team);
+  for (int k = triangle_begin; k < triangle_end; ++k) whole.record[triangle_[k]].y = record_[k].y;
+  const auto [vertex_begin, vertex_end] = share_of(stepped_, member, team);
+  for (int k = vertex_begin; k < vertex_end; ++k) {
     const int v = vertex_[k];
     whole.phi[v] = phi_[k], whole.xi[v] = xi_[k], whole.phi_bar[v] = phi_bar_[k];
   }

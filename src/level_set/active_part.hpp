@@ -71,10 +71,10 @@ class ActivePart {
   void select(const FlatMesh& mesh, const std::vector<int>& first, const std::vector<int>& corner,
               const std::vector<std::uint8_t>& triangle_class, const std::vector<std::uint8_t>& vertex_class,
               int hot);
-  /// Copies the whole mesh's state into the part.
-  void copy_in(const StepArrays& whole);
-  /// Copies the part's duals and its stepped vertices' phi, xi and phi_bar back.
-  void copy_back(const StepArrays& whole) const;
+  /// Copies the whole mesh's state into the part: share `member` of `team` of it (the members together copy it all).
+  void copy_in(const StepArrays& whole, int member = 0, int team = 1);
+  /// Copies the part's duals and its stepped vertices' phi, xi and phi_bar back: share `member` of `team` of them.
+  void copy_back(const StepArrays& whole, int member = 0, int team = 1) const;
 
   bool steps(int vertex) const { return local_[vertex] >= 0 && local_[vertex] < stepped_; }
   int triangle_count() const { return static_cast<int>(triangle_.size()); }

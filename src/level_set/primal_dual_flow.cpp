@@ -296,8 +296,8 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       ++steps;
       sweeps += in_part ? static_cast<double>(part.triangle_count()) / triangles : 1.0;
       if (in_part && (steps == next_check || steps >= settings.max_steps)) {  // back to the whole mesh
-#pragma omp single
-        part.copy_back(whole);
+        part.copy_back(whole, member, team);
+        barrier.wait();
         in_part = false;
       }
       if (!check) continue;
@@ -331,8 +331,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
 #pragma omp single
       part.select(mesh, first, corner, triangle_class, vertex_class, hot);
       if (part.triangle_count() > kLargestPartShare * triangles) continue;  // (select ends with a barrier)
-#pragma omp single
-      part.copy_in(whole);
+      part.copy_in(whole, member, team);
       for (int block = vertex_begin; block < vertex_end; ++block)
         for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i)
           if (!part.steps(i)) phi[i] = phi_bar[i] = xi[i];
