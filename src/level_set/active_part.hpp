@@ -34,7 +34,7 @@ struct StepArrays {
 };
 
 /// Local gaps. P - D is a sum of terms each >= 0: per triangle |T| (|grad xi_T| - y_T . grad xi_T), per vertex
-/// w_i |d_i| + q_i d_i + B max(0, |q_i| - w_i), d_i = xi_i - psi0_i (docs/SPEC.md section 4, "Steps between
+/// w_i |d_i| + q_i d_i + B max(0, |q_i| - w_i), d_i = xi_i - psi0_i (docs/SPEC.md section 3, "Steps between
 /// checks"). A check classes them by size, from their bits: class 0 holds the terms below 2^-63 (and those <= 0, from
 /// rounding); class c in [1, 252] the terms (1 + f) 2^E with E = (c - 1) / 4 - 63 and f in the ((c - 1) % 4)-th
 /// quarter of [0, 1); the last class the terms >= 1.
@@ -57,7 +57,7 @@ double class_bound(int c);
 /// bounds (integer counts: the same for every thread count). 0 when no class may rest.
 int hot_class(const ClassCounts& counts, double budget);
 
-/// The elements that step between two checks (docs/SPEC.md section 4, "Steps between checks"): the seeds (the
+/// The elements that step between two checks (docs/SPEC.md section 3, "Steps between checks"): the seeds (the
 /// vertices whose local gap is in a hot class, and the vertices of such triangles), the triangles at them, those
 /// triangles' vertices (a ring) and every triangle at one of these, so that a stepped vertex's q reads only stepped
 /// duals. Copied into arrays of their own in the whole mesh's order, so that the part's steps stream through memory

@@ -22,7 +22,7 @@ struct PrimalDualSettings {
   // the discretization, and the gap is a rigorous bound for the boxed problem.
   double box_factor = 2.0;
   // The share of the gap's tolerance that elements may hold while they rest between two checks (docs/SPEC.md
-  // section 4, "Steps between checks"): the gap can still fall below the tolerance with them at rest, and an element
+  // section 3, "Steps between checks"): the gap can still fall below the tolerance with them at rest, and an element
   // whose local gap grows steps again after the next check. 0: every element steps every step.
   double resting_share = 0.1;
 };
