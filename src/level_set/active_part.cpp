@@ -1,9 +1,8 @@
 #include "level_set/active_part.hpp"
 
-#include <algorithm>
-#include <utility>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace curvesmooth {
 
