@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <utility>
 
 namespace curvesmooth {
 
@@ -99,16 +98,6 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<int>& first, con
   arrays_ = StepArrays{local_triangle_.data(), record_.data(), dual_step_.data(), first_.data(), corner_.data(),
                        phi_.data(), xi_.data(), phi_bar_.data(), psi0_.data(), tau_.data(), shrink_.data()};
 }
-
-namespace {
-
-// Share `member` of `team` of count items.
-std::pair<int, int> share_of(int count, int member, int team) {
-  return {static_cast<int>(static_cast<long>(member) * count / team),
-          static_cast<int>(static_cast<long>(member + 1) * count / team)};
-}
-
-}  // namespace
 
 void ActivePart::copy_in(const StepArrays& whole, int member, int team) {
   const auto [triangle_begin, triangle_end] = share_of(triangle_count(), member, team);

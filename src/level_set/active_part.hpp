@@ -6,9 +6,16 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace curvesmooth {
+
+/// Member `member`'s share of `count` items split among a team of `team`: [first, second).
+inline std::pair<int, int> share_of(int count, int member, int team) {
+  return {static_cast<int>(static_cast<long>(member) * count / team),
+          static_cast<int>(static_cast<long>(member + 1) * count / team)};
+}
 
 /// One triangle's dual variable y_T and its three |T| grad(hat_k)_T: 64 bytes, a cache line.
 struct TriangleDual {

@@ -189,10 +189,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     const int member = omp_get_thread_num(), team = omp_get_num_threads();
 #pragma omp single
     barrier.reset(team);  // the runtime may give fewer threads than asked (nested regions)
-    const auto share = [&](int count) {  // this member's range of count items
-      return std::pair<int, int>{static_cast<int>(static_cast<long>(member) * count / team),
-                                 static_cast<int>(static_cast<long>(member + 1) * count / team)};
-    };
+    const auto share = [&](int count) { return share_of(count, member, team); };  // this member's range
     const auto [triangle_begin, triangle_end] = share(triangle_blocks);
     const auto [vertex_begin, vertex_end] = share(vertex_blocks);
     ClassCounts& counts = class_counts[member];
