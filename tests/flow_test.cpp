@@ -452,6 +452,24 @@ TEST_CASE("with elements at rest between checks the solver reaches the same mini
   }
 }
 
+TEST_CASE("a check of the part alone gives the gap of the whole pair it returns", "[flow][identity][active]") {
+  // While a part steps, a check measures the part's triangles and vertices and sums them with the terms the resting
+  // elements kept from their last check (they have not moved since). relative_duality_gap measures every term of the
+  // returned pair afresh, from the hat gradients: the two agree up to the gap's rounding floor.
+  const Setup s = arc_noise_problem();
+  std::vector<double> phi = s.psi0;
+  std::vector<Vec2> y;
+  const PrimalDualSettings primal_dual;
+  const FlowResult result = solve_primal_dual(s.problem(), phi, fast_settings(), primal_dual, &y);
+  REQUIRE(result.steady);
+  INFO("steps " << result.steps << ", checks of the part " << result.part_checks);
+  REQUIRE(result.last_check_of_part);
+  const double independent = relative_duality_gap(s.problem(), phi, y, primal_dual.box_factor * 2.0 / 200.0);
+  CHECK(independent >= 0.0);
+  CHECK(independent <= fast_settings().gap_tol);
+  CHECK(std::abs(independent - result.gap) <= 1e-9);
+}
+
 TEST_CASE("with elements at rest between checks the solver gives the same bits for every thread count",
           "[flow][determinism][active]") {
   const std::vector<ThreadRun> runs = runs_on_1_2_3_threads(arc_noise_problem());

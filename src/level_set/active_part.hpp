@@ -86,6 +86,7 @@ class ActivePart {
   bool steps(int vertex) const { return local_[vertex] >= 0 && local_[vertex] < stepped_; }
   int triangle_count() const { return static_cast<int>(triangle_.size()); }
   int stepped_count() const { return stepped_; }
+  int vertex_count() const { return static_cast<int>(vertex_.size()); }
   const StepArrays& arrays() const { return arrays_; }
   /// The part's vertices (its stepped ones first, then its resting ones) and triangles, as whole-mesh indices.
   const std::vector<int>& vertices() const { return vertex_; }

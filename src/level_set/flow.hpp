@@ -36,6 +36,8 @@ struct FlowResult {
   bool steady = false;  // false: stopped at the step cap
   double gap = 0.0;     // primal-dual scheme: the last duality gap relative to the functional (0 for the others)
   double sweeps = 0.0;  // primal-dual scheme: the steps' work in whole-mesh steps (a step of a part counts its share)
+  long part_checks = 0;  // primal-dual scheme: checks that measured the part alone (the rest at its pair of before)
+  bool last_check_of_part = false;  // the last of them was the last check
 };
 
 /// Default steady-state window: the time the curvature flow takes to move a curve by the critical

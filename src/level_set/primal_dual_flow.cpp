@@ -169,6 +169,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
   std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks),
       magnitude_sum(vertex_blocks);
+  // Every element's terms at its last check. An element at rest keeps its pair, so its terms hold until it steps
+  // again: a check while the part steps measures the part alone and sums these (docs/SPEC.md section 3, "Checks of
+  // the part").
+  std::vector<double> triangle_variation(triangles), vertex_fidelity(n), vertex_dual(n), vertex_magnitude(n);
   // The local gaps' classes at the last check, and the part that steps until the next one.
   std::vector<std::uint8_t> triangle_class(triangles), vertex_class(n);
   ActivePart part(n, triangles);
@@ -181,6 +185,18 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   const int team_size = std::max(1, std::min(threads, triangle_blocks));
   SpinThenSleepBarrier barrier;  // sized inside the region, to the team the runtime gives
   std::vector<ClassCounts> class_counts(team_size);
+  // The blocks of the gap's sums that hold an element of the part: what a check of the part sums again.
+  std::vector<int> part_triangle_blocks, part_vertex_blocks;
+  std::vector<std::uint8_t> vertex_block_marked(vertex_blocks);
+  const auto blocks_of_part = [&](const ActivePart& part, std::vector<int>& triangle_list, std::vector<int>& vertex_list) {
+    triangle_list.clear();
+    for (const int t : part.triangles())  // in the whole mesh's order
+      if (triangle_list.empty() || triangle_list.back() != t / kSumBlock) triangle_list.push_back(t / kSumBlock);
+    vertex_list.clear();
+    for (const int i : part.vertices()) vertex_block_marked[i / kSumBlock] = 1;
+    for (int block = 0; block < vertex_blocks; ++block)
+      if (vertex_block_marked[block]) vertex_list.push_back(block), vertex_block_marked[block] = 0;
+  };
   FlowResult result;
   result.gap = 1.0;
   std::atomic<bool> non_finite{false};
@@ -193,11 +209,32 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     const auto [triangle_begin, triangle_end] = share(triangle_blocks);
     const auto [vertex_begin, vertex_end] = share(vertex_blocks);
     ClassCounts& counts = class_counts[member];
-    long steps = 0, next_check = 0;
+    // A check of the whole mesh counts every element's class; a check of the part counts the changes, which it adds
+    // to the counts of the check before (integers: the same for every thread count).
+    bool counting_changes = false;
+    ClassCounts all{};
+    // Vertex i's terms of the gap at the pair (x, y), given q = K^T y: its fidelity term of P, its term of D, their
+    // magnitudes (for the rounding floor of the gap) and the class of its local gap; x is kept in phi_checked.
+    const auto measure_vertex = [&](int i, double q, double x) {
+      const double psi0 = problem.psi0[i], w = mesh.dual_area[i] * problem.lambda[i];
+      const double fit = w * std::abs(x - psi0);
+      vertex_fidelity[i] = fit;
+      vertex_dual[i] = dual_term(q, psi0, w, box);
+      vertex_magnitude[i] =
+          (variation_weight[i] + w) * std::abs(x) + w * std::abs(psi0) + std::abs(q) * (std::abs(psi0) + box) + w * box;
+      phi_checked[i] = x;
+      const std::uint8_t level = gap_class(fit + q * (x - psi0) + box * std::max(0.0, std::abs(q) - w));
+      if (counting_changes) --counts[vertex_class[i]];
+      vertex_class[i] = level;
+      ++counts[level];
+    };
+    long steps = 0, next_check = 0, part_checks = 0;
     double gap = 1.0, sweeps = 0.0;
-    bool steady = false, in_part = false;
+    bool steady = false, in_part = false, last_check_of_part = false;
     while (steps < settings.max_steps) {
       const bool check = steps == next_check;
+      counting_changes = check && in_part;
+      if (check) counts.fill(0);
       // A check steps with rho = 1, so that the pair it measures, (xi, y), is the prox outputs: inside the box and
       // the unit balls, where the gap bounds the distance to the minimum (an over-relaxed y may leave the ball).
       const double rho = check ? 1.0 : primal_dual.relaxation;
@@ -210,6 +247,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
                    *const shrink_of = arrays.shrink;
       const int *const first_of = arrays.first, *const corner_of = arrays.corner;
       double *const phi_of = arrays.phi, *const xi_of = arrays.xi, *const phi_bar_of = arrays.phi_bar;
+      const int stepped = in_part ? part.stepped_count() : n;
       // Triangle t's dual ascent with projection onto the unit ball; on a check, its TV term of P(phi) (returned)
       // and the class of its local gap |T| (|grad xi| - y . grad xi).
       const auto dual_ascent = [&](int t) {
@@ -227,11 +265,17 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         qx *= inverse, qy *= inverse;
         r.y = {r.y.x + rho * (qx - r.y.x), r.y.y + rho * (qy - r.y.y)};  // q: the projected ascent
         if (!check) return 0.0;
-        const double gx = xi[v[0]] * w[0].x + xi[v[1]] * w[1].x + xi[v[2]] * w[2].x;
-        const double gy = xi[v[0]] * w[0].y + xi[v[1]] * w[1].y + xi[v[2]] * w[2].y;
+        // The part keeps xi for its stepped vertices only; at its resting ones xi is their phi_bar.
+        const auto xi_at = [&](int k) { return k < stepped ? xi_of[k] : phi_bar_of[k]; };
+        const double x0 = xi_at(v[0]), x1 = xi_at(v[1]), x2 = xi_at(v[2]);
+        const double gx = x0 * w[0].x + x1 * w[1].x + x2 * w[2].x;
+        const double gy = x0 * w[0].y + x1 * w[1].y + x2 * w[2].y;
         const double variation = std::sqrt(gx * gx + gy * gy);  // |T| |grad phi|_T
+        const int whole_t = in_part ? part.triangles()[t] : t;
         const std::uint8_t level = gap_class(variation - (r.y.x * gx + r.y.y * gy));
-        triangle_class[t] = level;
+        if (counting_changes) --counts[triangle_class[whole_t]];
+        triangle_class[whole_t] = level;
+        triangle_variation[whole_t] = variation;
         ++counts[level];
         return variation;
       };
@@ -248,17 +292,11 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         }
         const double old = phi_of[i] + rho * (xi_of[i] - phi_of[i]), psi0 = psi0_of[i];  // the relaxed iterate
         if (check) {
-          const double w = mesh.dual_area[i] * problem.lambda[i];
-          const double fit = w * std::abs(old - psi0);
-          fidelity += fit;
-          dual_value += dual_term(q, psi0, w, box);
-          phi_checked[i] = old;
-          // The magnitudes of vertex i's terms in P and D, for the rounding floor of the gap.
-          magnitude += (variation_weight[i] + w) * std::abs(old) + w * std::abs(psi0) +
-                       std::abs(q) * (std::abs(psi0) + box) + w * box;
-          const std::uint8_t level = gap_class(fit + q * (old - psi0) + box * std::max(0.0, std::abs(q) - w));
-          vertex_class[i] = level;
-          ++counts[level];
+          const int whole_i = in_part ? part.vertices()[i] : i;
+          measure_vertex(whole_i, q, old);
+          fidelity += vertex_fidelity[whole_i];
+          dual_value += vertex_dual[whole_i];
+          magnitude += vertex_magnitude[whole_i];
         }
         const double moved = old - tau_of[i] * q - psi0;
         // The shrink toward psi0 as moved - clamp(moved, -shrink, shrink): the same bits as its three cases
@@ -275,7 +313,6 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         const auto [first_vertex, last_vertex] = share(part.stepped_count());
         for (int i = first_vertex; i < last_vertex; ++i) primal_descent(i);
       } else {
-        if (check) counts.fill(0);
         for (int block = triangle_begin; block < triangle_end; ++block) {
           double variation = 0.0;
           for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t)
@@ -292,10 +329,47 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       barrier.wait();
       ++steps;
       sweeps += in_part ? static_cast<double>(part.triangle_count()) / triangles : 1.0;
-      if (in_part && (steps == next_check || steps >= settings.max_steps)) {  // back to the whole mesh
+      const bool part_checked = in_part && check;
+      if (check) last_check_of_part = part_checked;
+      if (in_part && (check || steps >= settings.max_steps)) {  // back to the whole mesh
         part.copy_back(whole, member, team);
         barrier.wait();
         in_part = false;
+      }
+      if (part_checked) {
+        ++part_checks;
+        // The part's resting vertices, whose q reads triangles in and out of the part; then the sums and the class
+        // counts of every element's terms, block by block as a whole check sums them.
+        const int resting = part.vertex_count() - part.stepped_count();
+        const auto [begin, end] = share(resting);
+        for (int k = begin; k < end; ++k) {
+          const int i = part.vertices()[part.stepped_count() + k];
+          double q = 0.0;
+          for (int e = first[i]; e < first[i + 1]; ++e) {
+            const TriangleDual& r = record[corner[e] >> 2];
+            const Vec2 w = r.weighted[corner[e] & 3];
+            q += r.y.x * w.x + r.y.y * w.y;
+          }
+          measure_vertex(i, q, xi[i]);
+        }
+        barrier.wait();
+        const auto [first_triangle_block, last_triangle_block] = share(static_cast<int>(part_triangle_blocks.size()));
+        for (int k = first_triangle_block; k < last_triangle_block; ++k) {
+          const int block = part_triangle_blocks[k];
+          double variation = 0.0;
+          for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t)
+            variation += triangle_variation[t];
+          variation_sum[block] = variation;
+        }
+        const auto [first_vertex_block, last_vertex_block] = share(static_cast<int>(part_vertex_blocks.size()));
+        for (int k = first_vertex_block; k < last_vertex_block; ++k) {
+          const int block = part_vertex_blocks[k];
+          double fit = 0.0, dual_value = 0.0, magnitude = 0.0;
+          for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i)
+            fit += vertex_fidelity[i], dual_value += vertex_dual[i], magnitude += vertex_magnitude[i];
+          fidelity_sum[block] = fit, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
+        }
+        barrier.wait();
       }
       if (!check) continue;
       next_check = steps + primal_dual.check_every - 1;
@@ -305,7 +379,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       for (double v : fidelity_sum) primal += v;
       for (double v : dual_sum) dual_total += v;
       for (double v : magnitude_sum) total_magnitude += v;
-      ClassCounts all{};
+      if (!part_checked) all.fill(0);
       for (const ClassCounts& c : class_counts)
         for (int k = 0; k < kGapClasses; ++k) all[k] += c[k];
       barrier.wait();  // the sums and counts are read before the next check overwrites them
@@ -313,11 +387,13 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         non_finite = true;
         break;
       }
+      const double previous_gap = gap;
       gap = resolvable_relative_gap(primal, dual_total, total_magnitude, triangle_blocks + vertex_blocks);
       if (gap <= settings.gap_tol) {
         steady = true;
         break;
       }
+      if (part_checked && gap >= previous_gap) continue;  // the part made no progress: the whole mesh steps
       // Until the next check, only the elements whose local gaps are above the smallest class that leaves at most
       // resting_share of the tolerance in the others step, with a ring of neighbours; the others rest.
       const int hot =
@@ -326,16 +402,26 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       for (int c = hot; c < kGapClasses; ++c) hot_elements += all[c];
       if (hot <= 0 || hot_elements > kLargestHotShare * (n + triangles)) continue;
 #pragma omp single
-      part.select(mesh, first, corner, triangle_class, vertex_class, hot);
+      {
+        part.select(mesh, first, corner, triangle_class, vertex_class, hot);
+        blocks_of_part(part, part_triangle_blocks, part_vertex_blocks);
+      }
       if (part.triangle_count() > kLargestPartShare * triangles) continue;  // (select ends with a barrier)
-      part.copy_in(whole, member, team);
+      // The resting vertices go back to the phi their terms were measured at, so that those terms hold while they
+      // rest; the stepped ones go on from the step.
       for (int block = vertex_begin; block < vertex_end; ++block)
         for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i)
-          if (!part.steps(i)) phi[i] = phi_bar[i] = xi[i];
+          if (!part.steps(i)) phi[i] = phi_bar[i] = xi[i] = phi_checked[i];
+      barrier.wait();
+      part.copy_in(whole, member, team);
       barrier.wait();
       in_part = true;
+      next_check = steps + primal_dual.part_check_every - 1;
     }
-    if (member == 0) result.steps = steps, result.gap = gap, result.steady = steady, result.sweeps = sweeps;
+    if (member == 0) {
+      result.steps = steps, result.gap = gap, result.steady = steady, result.sweeps = sweeps;
+      result.part_checks = part_checks, result.last_check_of_part = last_check_of_part;
+    }
   }
   if (non_finite) throw SolverError("primal-dual solver produced non-finite values");
   if (result.steady)
@@ -345,7 +431,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   // The loop's arrays go before y is copied out and the energy is measured, which allocate (at 4 M vertices the
   // arrays are 0.3 GB and the copy 0.13 GB: the peak of the solve was there).
   release(corner, first, c, tau, shrink, phi_bar, phi_checked, xi, variation_weight, dual_step, triangle_class,
-          vertex_class);
+          vertex_class, triangle_variation, vertex_fidelity, vertex_dual, vertex_magnitude);
   part = ActivePart(0, 0);
   if (dual) {
     dual->resize(triangles);

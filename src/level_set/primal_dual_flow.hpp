@@ -13,6 +13,10 @@ struct PrimalDualSettings {
   // 0.25 / 0.5 / 1 / 2 on four samples (BENCHMARKS.md).
   double step_scale = 0.5;
   int check_every = 10;      // iterations between two evaluations of the duality gap
+  // The same while a part steps (docs/SPEC.md section 3, "Checks of the part"): a check of the part (its selection,
+  // copies and sums) costs about as much as 4 or 5 of its steps, so at 20 the checks are at most a fifth of the
+  // part's work. Measured on the nucleus tile, steps to the same gap rule at 10 / 15 / 20: solve 1.31 / 1.20 / 1.02 s.
+  int part_check_every = 20;
   // Over-relaxation rho of both iterates (converges for 0 < rho < 2; 1 is the plain method). Measured on four
   // inputs, steps to the same gap at 1 / 1.5 / 1.8 / 1.95: 191 / 151 / 141 / 161 (2048 px scene), 131 / 101 / 91 /
   // 111 (horse), 191 / 171 / 191 / 231 (nuclei), 341 / 251 / 251 / 261 (noisy shape): 1.5 gains on all four.
