@@ -37,6 +37,47 @@ TEST_CASE("the Hilbert order visits a dyadic grid's cells one neighbour after an
   }
 }
 
+namespace {
+
+// The textbook conversion, one level at a time, turning the remaining coordinates at each: the reference for the
+// product's table of two levels a look-up.
+std::uint64_t hilbert_index_by_levels(std::uint32_t cx, std::uint32_t cy, int order) {
+  std::uint64_t index = 0;
+  const std::uint32_t last = (1u << order) - 1;
+  for (std::uint32_t s = 1u << (order - 1); s > 0; s >>= 1) {
+    const std::uint32_t rx = (cx & s) ? 1 : 0, ry = (cy & s) ? 1 : 0;
+    index += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) cx = last - cx, cy = last - cy;
+      std::swap(cx, cy);
+    }
+  }
+  return index;
+}
+
+}  // namespace
+
+TEST_CASE("the Hilbert index equals the textbook conversion level by level", "[mesh][hilbert]") {
+  // Cell centres of the 2^24 grid on [0, 1]^2: every cell of a 64 x 64 corner, and pseudo-random ones all over.
+  const double cells = 16777216.0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> probes;
+  for (std::uint32_t x = 0; x < 64; ++x)
+    for (std::uint32_t y = 0; y < 64; ++y) probes.push_back({x, y});
+  std::uint64_t state = 12345;
+  for (int k = 0; k < 20000; ++k) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const auto x = static_cast<std::uint32_t>(state >> 40);
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const auto y = static_cast<std::uint32_t>(state >> 40);
+    probes.push_back({x, y});
+  }
+  probes.push_back({(1u << 24) - 1, (1u << 24) - 1});
+  for (const auto& [x, y] : probes) {
+    INFO("cell " << x << ", " << y);
+    CHECK(hilbert_index((x + 0.5) / cells, (y + 0.5) / cells, 1.0, 1.0) == hilbert_index_by_levels(x, y, 24));
+  }
+}
+
 TEST_CASE("points on the sides and outside the rectangle get the index of the nearest cell", "[mesh][hilbert]") {
   CHECK(hilbert_index(0.0, 0.0, 2.0, 1.0) == 0);
   CHECK(hilbert_index(-1.0, -5.0, 2.0, 1.0) == 0);

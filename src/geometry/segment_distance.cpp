@@ -128,16 +128,17 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
 }
 
 // Top down: a node holds a leaf of at most kLeafSize segments, or two children split at the median centre along
-// the longer side of its centres' box. The segments (and their centres) are reordered so that each node's are
-// consecutive.
-void SegmentDistance::build(std::vector<Vec2>& centre) {
+// the longer side of its centres' box. The segments are reordered, once at the end, so that each node's are
+// consecutive; until then the nodes split ranges of one permutation in place.
+void SegmentDistance::build(const std::vector<Vec2>& centre) {
   struct Task {
     int node, first, count;
   };
   nodes_.reserve(2 * a_.size() / kLeafSize + 2);
   nodes_.push_back({});
+  std::vector<int> order(a_.size());
+  std::iota(order.begin(), order.end(), 0);
   std::vector<Task> tasks{{0, 0, static_cast<int>(a_.size())}};
-  std::vector<int> order;
   while (!tasks.empty()) {
     const Task task = tasks.back();
     tasks.pop_back();
@@ -145,27 +146,22 @@ void SegmentDistance::build(std::vector<Vec2>& centre) {
               -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), task.first, task.count};
     double cmin_x = node.min_x, cmin_y = node.min_y, cmax_x = node.max_x, cmax_y = node.max_y;
     for (int k = task.first; k < task.first + task.count; ++k) {
-      node.min_x = std::min({node.min_x, a_[k].x, b_[k].x});
-      node.min_y = std::min({node.min_y, a_[k].y, b_[k].y});
-      node.max_x = std::max({node.max_x, a_[k].x, b_[k].x});
-      node.max_y = std::max({node.max_y, a_[k].y, b_[k].y});
-      cmin_x = std::min(cmin_x, centre[k].x), cmax_x = std::max(cmax_x, centre[k].x);
-      cmin_y = std::min(cmin_y, centre[k].y), cmax_y = std::max(cmax_y, centre[k].y);
+      const int s = order[k];
+      node.min_x = std::min({node.min_x, a_[s].x, b_[s].x});
+      node.min_y = std::min({node.min_y, a_[s].y, b_[s].y});
+      node.max_x = std::max({node.max_x, a_[s].x, b_[s].x});
+      node.max_y = std::max({node.max_y, a_[s].y, b_[s].y});
+      cmin_x = std::min(cmin_x, centre[s].x), cmax_x = std::max(cmax_x, centre[s].x);
+      cmin_y = std::min(cmin_y, centre[s].y), cmax_y = std::max(cmax_y, centre[s].y);
     }
     if (task.count > kLeafSize) {
-      // Reorder the range so that its first half has the smaller centres along the split axis.
+      // The range's first half gets the smaller centres along the split axis.
       const bool along_x = cmax_x - cmin_x >= cmax_y - cmin_y;
-      order.resize(task.count);
-      std::iota(order.begin(), order.end(), task.first);
       const int half = task.count / 2;
-      std::nth_element(order.begin(), order.begin() + half, order.end(), [&](int i, int j) {
+      const auto begin = order.begin() + task.first;
+      std::nth_element(begin, begin + half, begin + task.count, [&](int i, int j) {
         return along_x ? centre[i].x < centre[j].x : centre[i].y < centre[j].y;
       });
-      std::vector<Vec2> sa(task.count), sb(task.count), sc(task.count);
-      for (int k = 0; k < task.count; ++k) sa[k] = a_[order[k]], sb[k] = b_[order[k]], sc[k] = centre[order[k]];
-      std::copy(sa.begin(), sa.end(), a_.begin() + task.first);
-      std::copy(sb.begin(), sb.end(), b_.begin() + task.first);
-      std::copy(sc.begin(), sc.end(), centre.begin() + task.first);
       node.first = static_cast<int>(nodes_.size());
       node.count = 0;
       nodes_.push_back({});
@@ -175,6 +171,10 @@ void SegmentDistance::build(std::vector<Vec2>& centre) {
     }
     nodes_[task.node] = node;
   }
+  std::vector<Vec2> a(a_.size()), b(b_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) a[k] = a_[order[k]], b[k] = b_[order[k]];
+  a_.swap(a);
+  b_.swap(b);
 }
 
 double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {

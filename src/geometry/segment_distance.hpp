@@ -36,7 +36,7 @@ class SegmentDistance {
     int first;  // a leaf's first segment, an inner node's first child (its second is first + 1)
     int count;  // a leaf's segment count; 0 for an inner node
   };
-  void build(std::vector<Vec2>& centre);
+  void build(const std::vector<Vec2>& centre);
   void build_grid();
   // sqrt(squared) widened by a margin far above the rounding of the formula and of the boxes' and cells' bounds
   // (both about 1e-16 of the coordinates): how far the searches look, so that no segment within it is missed.

@@ -16,19 +16,48 @@ std::uint32_t cell(double value, double side) {
   return static_cast<std::uint32_t>(std::clamp(scaled, 0.0, static_cast<double>((1u << kOrder) - 1)));
 }
 
+// The curve's state before a level: whether the lower bits are read with x and y swapped, and complemented. A level
+// with quadrant bit ry = 0 swaps them, and complements them when rx = 1 too (the quadrant turned so that the curve's
+// pieces join end to end). Two levels a look-up: per state and four raw bits (x and y of the higher level, then
+// of the lower), the two levels' digits and the state after them.
+struct TwoLevels {
+  std::uint8_t digits[4][16];
+  std::uint8_t next[4][16];
+};
+
+constexpr TwoLevels two_level_table() {
+  TwoLevels table{};
+  for (int state = 0; state < 4; ++state)
+    for (int bits = 0; bits < 16; ++bits) {
+      int swapped = state & 1, complemented = state >> 1, digits = 0;
+      for (int level = 1; level >= 0; --level) {
+        const int bx = (bits >> (2 * level + 1)) & 1, by = (bits >> (2 * level)) & 1;
+        const int rx = (swapped ? by : bx) ^ complemented, ry = (swapped ? bx : by) ^ complemented;
+        digits = 4 * digits + ((3 * rx) ^ ry);
+        if (ry == 0) {
+          swapped ^= 1;
+          if (rx == 1) complemented ^= 1;
+        }
+      }
+      table.digits[state][bits] = static_cast<std::uint8_t>(digits);
+      table.next[state][bits] = static_cast<std::uint8_t>(swapped | (complemented << 1));
+    }
+  return table;
+}
+
+constexpr TwoLevels kTwoLevels = two_level_table();
+
 }  // namespace
 
 std::uint64_t hilbert_index(double x, double y, double width, double height) {
-  std::uint32_t cx = cell(x, width), cy = cell(y, height);
+  const std::uint32_t cx = cell(x, width), cy = cell(y, height);
   std::uint64_t index = 0;
-  const std::uint32_t last = (1u << kOrder) - 1;
-  for (std::uint32_t s = 1u << (kOrder - 1); s > 0; s >>= 1) {
-    const std::uint32_t rx = (cx & s) ? 1 : 0, ry = (cy & s) ? 1 : 0;
-    index += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
-    if (ry == 0) {  // turn the quadrant so that the curve's pieces join end to end
-      if (rx == 1) cx = last - cx, cy = last - cy;
-      std::swap(cx, cy);
-    }
+  int state = 0;
+  for (int shift = kOrder - 2; shift >= 0; shift -= 2) {
+    const int bits = static_cast<int>(((cx >> shift) & 2) << 2 | ((cy >> shift) & 2) << 1 | ((cx >> shift) & 1) << 1 |
+                                      ((cy >> shift) & 1));
+    index = (index << 4) | kTwoLevels.digits[state][bits];
+    state = kTwoLevels.next[state][bits];
   }
   return index;
 }

@@ -76,8 +76,20 @@ FlatMesh canonical_flat_mesh(double width, double height, const std::vector<Vec2
     for (int& v : t) v = index[v];
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the orientation
   }
-  std::sort(triangle.begin(), triangle.end());
-  return make_flat_mesh(width, height, std::move(ordered), std::move(triangle));
+  // Sorted as std::sort would (by first vertex, then second, then third), by a counting pass over the first vertex
+  // and a sort of each vertex's few triangles (std::sort of all 3.6 M triangles took 0.12 s).
+  std::vector<int> first(order.size() + 1, 0);
+  for (const TriangleVertices& t : triangle) ++first[t[0] + 1];
+  for (std::size_t v = 1; v < first.size(); ++v) first[v] += first[v - 1];
+  std::vector<TriangleVertices> sorted(triangle.size());
+  {
+    std::vector<int> next(first.begin(), first.end() - 1);
+    for (const TriangleVertices& t : triangle) sorted[next[t[0]]++] = t;
+  }
+  std::vector<TriangleVertices>().swap(triangle);
+  for (std::size_t v = 0; v + 1 < first.size(); ++v)
+    std::sort(sorted.begin() + first[v], sorted.begin() + first[v + 1]);
+  return make_flat_mesh(width, height, std::move(ordered), std::move(sorted));
 }
 
 FlatMesh uniform_flat_mesh(double width, double height, double h) {

@@ -1,12 +1,12 @@
 #include "model/clear_subcritical.hpp"
 
+#include "geometry/cell_index.hpp"
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
 #include "model/model_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace curvesmooth {
 
@@ -19,10 +19,21 @@ int clear_subcritical_regions(const FlatMesh& mesh, const std::vector<Polyline>&
       doomed.push_back({std::abs(0.5 * twice_signed_area(rings[r])), r});
   if (doomed.empty()) return 0;
 
-  // Vertices by x, to find those in a ring's bounding box.
-  std::vector<int> by_x(mesh.vertex_count());
-  std::iota(by_x.begin(), by_x.end(), 0);
-  std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return mesh.point[a].x < mesh.point[b].x; });
+  // The vertices bucketed in cells of the domain (about 16 a cell), to find those in a ring's bounding box: one
+  // counting pass (sorting 1.8 M vertices by x took 0.1 s). Each vertex's update reads only its own phi, so the
+  // order the cells are read in does not change the result.
+  const int n = mesh.vertex_count();
+  const int side = std::clamp(static_cast<int>(std::sqrt(n / 16.0)), 1, 4096);
+  const double cell_x = std::max(width, 1e-300) / side, cell_y = std::max(height, 1e-300) / side;
+  auto column_of = [&](double x) { return clamped_cell(x / cell_x, side); };
+  auto row_of = [&](double y) { return clamped_cell(y / cell_y, side); };
+  std::vector<int> cell_first(static_cast<std::size_t>(side) * side + 1, 0), cell_vertex(n);
+  for (const Vec2& p : mesh.point) ++cell_first[row_of(p.y) * side + column_of(p.x) + 1];
+  for (std::size_t c = 1; c < cell_first.size(); ++c) cell_first[c] += cell_first[c - 1];
+  {
+    std::vector<int> next(cell_first.begin(), cell_first.end() - 1);
+    for (int i = 0; i < n; ++i) cell_vertex[next[row_of(mesh.point[i].y) * side + column_of(mesh.point[i].x)]++] = i;
+  }
 
   // Smallest first: a ring nested in a larger doomed ring is overwritten by it, so everything inside
   // the outermost one ends with that ring's outside sign.
@@ -33,15 +44,15 @@ int clear_subcritical_regions(const FlatMesh& mesh, const std::vector<Polyline>&
     double x0 = ring[0].x, x1 = x0, y0 = ring[0].y, y1 = y0;
     for (const Vec2& p : ring)
       x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-    auto first = std::lower_bound(by_x.begin(), by_x.end(), x0,
-                                  [&](int v, double x) { return mesh.point[v].x < x; });
-    for (auto it = first; it != by_x.end() && mesh.point[*it].x <= x1; ++it) {
-      const Vec2 p = mesh.point[*it];
-      if (p.y < y0 || p.y > y1) continue;
-      // phi = 0 on the ring itself goes too, so no point of the cleared curve is left behind.
-      if (phi[*it] == 0.0 || point_in_ring(p, ring))
-        phi[*it] = outside * std::max(std::abs(phi[*it]), settings.cleared_phi);
-    }
+    for (int row = row_of(y0), last_row = row_of(y1); row <= last_row; ++row)
+      for (int column = column_of(x0), last_column = column_of(x1); column <= last_column; ++column)
+        for (int e = cell_first[row * side + column]; e < cell_first[row * side + column + 1]; ++e) {
+          const int v = cell_vertex[e];
+          const Vec2 p = mesh.point[v];
+          if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1) continue;
+          // phi = 0 on the ring itself goes too, so no point of the cleared curve is left behind.
+          if (phi[v] == 0.0 || point_in_ring(p, ring)) phi[v] = outside * std::max(std::abs(phi[v]), settings.cleared_phi);
+        }
   }
   return static_cast<int>(doomed.size());
 }
