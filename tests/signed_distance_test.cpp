@@ -48,3 +48,31 @@ TEST_CASE("a one-pixel-wide feature is resolved", "[distance][sign]") {
   CHECK(psi({0.5, 0.5 + 1.5 * pixel}) == Approx(0.5 * pixel).epsilon(1e-9));
   CHECK(psi({0.5, 0.5 - 0.5 * pixel}) == Approx(0.5 * pixel).epsilon(1e-9));
 }
+
+TEST_CASE("evaluating many points gives each the value of its own query, the sides passed on included",
+          "[distance][sign]") {
+  // evaluate() gives a point the side of the point before it when it lies in that point's disk free of the curve;
+  // the values must be those of one query at a time: a noisy ring with a hole, points on a fine lattice (most
+  // inherit a side) and points on and next to the curve's vertices and edges (few may).
+  const Vec2 centre{0.5, 0.5};
+  const Polyline outer = synthetic::radial_noise(synthetic::circle(centre, 0.35, 300), centre, 0.02, 5);
+  const Polyline hole = synthetic::circle(centre, 0.12, 80);
+  const SignedDistance psi({outer, {hole.rbegin(), hole.rend()}});
+  std::vector<Vec2> points;
+  for (int i = 0; i <= 200; ++i)
+    for (int j = 0; j <= 200; ++j) points.push_back({i / 200.0, j / 200.0});
+  for (const Polyline* ring : {&outer, &hole})
+    for (std::size_t k = 0; k < ring->size(); ++k) {
+      const Vec2 a = (*ring)[k], b = (*ring)[(k + 1) % ring->size()];
+      for (const double t : {0.0, 0.5})
+        for (const double offset : {0.0, 1e-12, -1e-12, 1e-7, -1e-7}) points.push_back(a + t * (b - a) + Vec2{offset, offset});
+    }
+  const std::vector<double> values = psi.evaluate(points);
+  long inside = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    CHECK(values[k] == psi(points[k]));
+    inside += values[k] < 0.0;
+  }
+  CHECK(inside > 0);
+  CHECK(inside < static_cast<long>(points.size()));
+}

@@ -33,15 +33,36 @@ double SignedDistance::operator()(Vec2 p, int& nearest) const {
   return rule_.inside(p) ? -d : d;
 }
 
+bool in_free_disk(Vec2 p, Vec2 centre, double radius) {
+  // Both points then lie more than 1e-9 from the curve, far above the rounding of the distances and of the crossing
+  // count's intersections (about 1e-16 of the coordinates): the count gives each its true side, the same one.
+  const double reach = 0.999999 * radius - 1e-9;
+  if (!(reach > 0.0)) return false;  // also a NaN
+  const Vec2 step = p - centre;
+  return dot(step, step) < reach * reach;
+}
+
 std::vector<double> SignedDistance::evaluate(const std::vector<Vec2>& points) const {
   std::vector<double> value(points.size());
   const std::vector<int> order = query_order(points);  // the value does not depend on it, only the time
   const long n = static_cast<long>(points.size());
 #pragma omp parallel
   {
-    int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
+    // Each thread walks a contiguous range of the order: the last answer bounds the next search, and the last point
+    // gives its side to the next when the next lies in its disk free of the curve (a point of the segment between
+    // them would be nearer to the last than its distance), which saves the crossing count.
+    int nearest = -1;
+    Vec2 last{std::numeric_limits<double>::quiet_NaN(), 0.0};
+    double last_value = 0.0;
 #pragma omp for schedule(static)
-    for (long k = 0; k < n; ++k) value[order[k]] = (*this)(points[order[k]], nearest);
+    for (long k = 0; k < n; ++k) {
+      const Vec2 p = points[order[k]];
+      const double exact = distance_(p, nearest);
+      const double d = exact < cap_ ? exact : cap_;
+      const bool inside = in_free_disk(p, last, std::abs(last_value)) ? last_value < 0.0 : rule_.inside(p);
+      value[order[k]] = last_value = inside ? -d : d;
+      last = p;
+    }
   }
   return value;
 }

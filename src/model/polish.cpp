@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace curvesmooth {
 
@@ -56,7 +57,12 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
     const std::vector<double> before = distance_to_zero_set_within(mesh, old_phi, std::vector<double>(n, reach));
 #pragma omp parallel
     {
-      int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
+      // Each thread walks a contiguous range of the order: the last answer bounds the next search, and the last
+      // vertex inside the sides gives its winding to the next when that lies in its disk free of the rings.
+      int nearest = -1;
+      Vec2 last{std::numeric_limits<double>::quiet_NaN(), 0.0};
+      double last_distance = 0.0;
+      int last_winding = 0;
 #pragma omp for schedule(static)
       for (int k = 0; k < n; ++k) {
         const int i = order[k];
@@ -70,7 +76,12 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
         // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say
         // either: it is asked just inside the image instead.
         const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
-        phi[i] = std::clamp(crossings.winding(inner) > 0 ? -d : d, old - max_shift, old + max_shift);
+        // (Inside the sides by the nudge, the segment between two vertices stays off the side pieces, which the
+        // distance leaves out.)
+        const bool interior = inner.x == p.x && inner.y == p.y;
+        const int winding = interior && in_free_disk(p, last, last_distance) ? last_winding : crossings.winding(inner);
+        if (interior) last = p, last_distance = d, last_winding = winding;
+        phi[i] = std::clamp(winding > 0 ? -d : d, old - max_shift, old + max_shift);
       }
     }
     if (!finite || !crossing_beyond_reach(mesh, phi, before, reach)) return;
