@@ -44,6 +44,19 @@ inline double dual_term(double q, double psi0, double w, double box) {
   return q * psi0 - box * std::max(0.0, std::abs(q) - w);
 }
 
+// The blocks of kSumBlock triangles and of kSumBlock vertices that hold an element of the part, in increasing order.
+// marked: one zero byte per vertex block, left zero.
+void blocks_of_part(const ActivePart& part, std::vector<int>& triangle_blocks, std::vector<int>& vertex_blocks,
+                    std::vector<std::uint8_t>& marked) {
+  triangle_blocks.clear();
+  for (const int t : part.triangles())  // in the whole mesh's order
+    if (triangle_blocks.empty() || triangle_blocks.back() != t / kSumBlock) triangle_blocks.push_back(t / kSumBlock);
+  vertex_blocks.clear();
+  for (const int i : part.vertices()) marked[i / kSumBlock] = 1;  // the resting ones are not in order
+  for (int block = 0; block < static_cast<int>(marked.size()); ++block)
+    if (marked[block]) vertex_blocks.push_back(block), marked[block] = 0;
+}
+
 // Gives the vectors' memory back.
 template <class... Vectors>
 void release(Vectors&... vectors) {
@@ -188,15 +201,6 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   // The blocks of the gap's sums that hold an element of the part: what a check of the part sums again.
   std::vector<int> part_triangle_blocks, part_vertex_blocks;
   std::vector<std::uint8_t> vertex_block_marked(vertex_blocks);
-  const auto blocks_of_part = [&](const ActivePart& part, std::vector<int>& triangle_list, std::vector<int>& vertex_list) {
-    triangle_list.clear();
-    for (const int t : part.triangles())  // in the whole mesh's order
-      if (triangle_list.empty() || triangle_list.back() != t / kSumBlock) triangle_list.push_back(t / kSumBlock);
-    vertex_list.clear();
-    for (const int i : part.vertices()) vertex_block_marked[i / kSumBlock] = 1;
-    for (int block = 0; block < vertex_blocks; ++block)
-      if (vertex_block_marked[block]) vertex_list.push_back(block), vertex_block_marked[block] = 0;
-  };
   FlowResult result;
   result.gap = 1.0;
   std::atomic<bool> non_finite{false};
@@ -404,7 +408,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
 #pragma omp single
       {
         part.select(mesh, first, corner, triangle_class, vertex_class, hot);
-        blocks_of_part(part, part_triangle_blocks, part_vertex_blocks);
+        blocks_of_part(part, part_triangle_blocks, part_vertex_blocks, vertex_block_marked);
       }
       if (part.triangle_count() > kLargestPartShare * triangles) continue;  // (select ends with a barrier)
       // The resting vertices go back to the phi their terms were measured at, so that those terms hold while they
