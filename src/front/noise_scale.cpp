@@ -17,7 +17,7 @@ namespace {
 // least 4 h + 4 points). The fit's centre weights: (3 (3h^2 + 3h - 1) - 15 k^2) / ((2h + 3)(2h + 1)(2h - 1)).
 double median_fit_distance(const cv::Mat& inside, int h) {
   std::vector<std::vector<cv::Point>> chains;
-  cv::findContours(inside.clone(), chains, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  cv::findContours(inside, chains, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);  // leaves its input as it is (OpenCV >= 3.2)
   std::vector<double> weight(2 * h + 1);
   const double denominator = (2.0 * h + 3.0) * (2.0 * h + 1.0) * (2.0 * h - 1.0);
   for (int k = -h; k <= h; ++k) weight[k + h] = (3.0 * (3.0 * h * h + 3.0 * h - 1.0) - 15.0 * k * k) / denominator;
