@@ -33,10 +33,13 @@ double box_half_width(const std::vector<double>& lambda, double box_factor) {
   return box_factor * 2.0 / lambda_min;
 }
 
-// A part with more hot elements than this share of the mesh's, or with more triangles than this share of its, is
-// not worth its copies: the whole mesh steps (measured: a part of 40 to 90 % of the labels' background took 1.5 times
-// as long as the whole mesh's steps).
-constexpr double kLargestHotShare = 0.04, kLargestPartShare = 0.5;
+// A part with more triangles than this share of the mesh's is not worth its selection and copies: the whole mesh
+// steps. Past this share of hot elements the ring makes the part larger than that, and the selection is not tried.
+// Measured since the checks of the part (BENCHMARKS.md, session 21): 4 % / 0.5 against 15 % / 0.8, the labels'
+// background solve 12.4 -> 10.8 s (its hot share falls from 25 to 5 %), the labels 23.5 -> 20.7 s, the nucleus tile
+// and the scenes the same within 4 %. (With every check of the whole mesh, a part of 40 to 90 % of the labels'
+// background took 1.5 times as long as the whole mesh's steps.)
+constexpr double kLargestHotShare = 0.15, kLargestPartShare = 0.8;
 
 // Vertex i's term of D(y): min over |d| <= B of q (psi0 + d) + w |d|, at d = 0 when |q| <= w, else at the
 // box's end. The solver's loop and relative_duality_gap both use it.
