@@ -480,3 +480,28 @@ TEST_CASE("with elements at rest between checks the solver gives the same bits f
     CHECK(runs[k].phi == runs[0].phi);
   }
 }
+
+TEST_CASE("stopped at the step cap while a part steps, phi is the last prox output, in the box, the same bits on "
+          "1, 2 and 3 threads",
+          "[flow][active][determinism]") {
+  // The checks come at step 1 and then every 20 steps while a part steps: a cap of 35 ends inside a part, whose
+  // stepped vertices are copied back before phi is returned.
+  const Setup s = arc_noise_problem();
+  const PrimalDualSettings primal_dual;
+  const double box = primal_dual.box_factor * 2.0 / 200.0;
+  std::vector<std::vector<double>> results;
+  for (const int threads : {1, 2, 3}) {
+    FlowSettings settings = fast_settings();
+    settings.max_steps = 35;
+    settings.threads = threads;
+    std::vector<double> phi = s.psi0;
+    const FlowResult result = solve_primal_dual(s.problem(), phi, settings, primal_dual);
+    CHECK_FALSE(result.steady);
+    CHECK(result.steps == 35);
+    CHECK(result.sweeps < 35.0);  // a part stepped
+    for (std::size_t i = 0; i < phi.size(); ++i) REQUIRE(std::abs(phi[i] - s.psi0[i]) <= box * (1.0 + 1e-12));
+    results.push_back(phi);
+  }
+  CHECK(results[1] == results[0]);
+  CHECK(results[2] == results[0]);
+}
