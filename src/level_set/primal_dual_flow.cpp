@@ -60,6 +60,17 @@ void blocks_of_part(const ActivePart& part, std::vector<int>& triangle_blocks, s
     if (marked[block]) vertex_blocks.push_back(block), marked[block] = 0;
 }
 
+// q_i = (K^T y)_i, gathered over vertex i's (triangle, corner) pairs in the CSR first / corner (as 4 t + k).
+inline double k_transpose_y(const int* first, const int* corner, const TriangleDual* record, int i) {
+  double q = 0.0;
+  for (int e = first[i]; e < first[i + 1]; ++e) {
+    const TriangleDual& r = record[corner[e] >> 2];
+    const Vec2 w = r.weighted[corner[e] & 3];
+    q += r.y.x * w.x + r.y.y * w.y;
+  }
+  return q;
+}
+
 // Gives the vectors' memory back.
 template <class... Vectors>
 void release(Vectors&... vectors) {
@@ -255,8 +266,8 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       const int *const first_of = arrays.first, *const corner_of = arrays.corner;
       double *const phi_of = arrays.phi, *const xi_of = arrays.xi, *const phi_bar_of = arrays.phi_bar;
       const int stepped = in_part ? part.stepped_count() : n;
-      // Triangle t's dual ascent with projection onto the unit ball; on a check, its TV term of P(phi) (returned)
-      // and the class of its local gap |T| (|grad xi| - y . grad xi).
+      // Triangle t's dual ascent with projection onto the unit ball; on a check, its TV term of P(phi) and the class
+      // of its local gap |T| (|grad xi| - y . grad xi).
       const auto dual_ascent = [&](int t) {
         const TriangleVertices& v = triangle_vertices[t];
         TriangleDual& r = dual_of[t];
@@ -271,7 +282,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         const double inverse = length2 > 1.0 ? 1.0 / std::sqrt(length2) : 1.0;
         qx *= inverse, qy *= inverse;
         r.y = {r.y.x + rho * (qx - r.y.x), r.y.y + rho * (qy - r.y.y)};  // q: the projected ascent
-        if (!check) return 0.0;
+        if (!check) return;
         // The part keeps xi for its stepped vertices only; at its resting ones xi is their phi_bar.
         const auto xi_at = [&](int k) { return k < stepped ? xi_of[k] : phi_bar_of[k]; };
         const double x0 = xi_at(v[0]), x1 = xi_at(v[1]), x2 = xi_at(v[2]);
@@ -284,27 +295,14 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         triangle_class[whole_t] = level;
         triangle_variation[whole_t] = variation;
         ++counts[level];
-        return variation;
       };
       // Vertex i's q = K^T y; on a check, its fidelity and dual terms of the gap at the current phi (kept in
       // phi_checked) and the class of its local gap; then the primal descent and the prox of tau_i w_i |. - psi0_i|
       // on the box (a shrink toward psi0, then a clamp).
-      double fidelity = 0.0, dual_value = 0.0, magnitude = 0.0;
       const auto primal_descent = [&](int i) {
-        double q = 0.0;
-        for (int e = first_of[i]; e < first_of[i + 1]; ++e) {
-          const TriangleDual& r = dual_of[corner_of[e] >> 2];
-          const Vec2 w = r.weighted[corner_of[e] & 3];
-          q += r.y.x * w.x + r.y.y * w.y;
-        }
+        const double q = k_transpose_y(first_of, corner_of, dual_of, i);
         const double old = phi_of[i] + rho * (xi_of[i] - phi_of[i]), psi0 = psi0_of[i];  // the relaxed iterate
-        if (check) {
-          const int whole_i = in_part ? part.vertices()[i] : i;
-          measure_vertex(whole_i, q, old);
-          fidelity += vertex_fidelity[whole_i];
-          dual_value += vertex_dual[whole_i];
-          magnitude += vertex_magnitude[whole_i];
-        }
+        if (check) measure_vertex(in_part ? part.vertices()[i] : i, q, old);
         const double moved = old - tau_of[i] * q - psi0;
         // The shrink toward psi0 as moved - clamp(moved, -shrink, shrink): the same bits as its three cases
         // (moved - (-shrink) is moved + shrink, moved - moved is +0), without their branches.
@@ -320,18 +318,11 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
         const auto [first_vertex, last_vertex] = share(part.stepped_count());
         for (int i = first_vertex; i < last_vertex; ++i) primal_descent(i);
       } else {
-        for (int block = triangle_begin; block < triangle_end; ++block) {
-          double variation = 0.0;
-          for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t)
-            variation += dual_ascent(t);
-          variation_sum[block] = variation;
-        }
+        for (int t = triangle_begin * kSumBlock, end = std::min(triangles, triangle_end * kSumBlock); t < end; ++t)
+          dual_ascent(t);
         barrier.wait();
-        for (int block = vertex_begin; block < vertex_end; ++block) {
-          fidelity = dual_value = magnitude = 0.0;
-          for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i) primal_descent(i);
-          fidelity_sum[block] = fidelity, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
-        }
+        for (int i = vertex_begin * kSumBlock, end = std::min(n, vertex_end * kSumBlock); i < end; ++i)
+          primal_descent(i);
       }
       barrier.wait();
       ++steps;
@@ -345,40 +336,39 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       }
       if (part_checked) {
         ++part_checks;
-        // The part's resting vertices, whose q reads triangles in and out of the part; then the sums and the class
-        // counts of every element's terms, block by block as a whole check sums them.
+        // The part's resting vertices, whose q reads triangles in and out of the part.
         const int resting = part.vertex_count() - part.stepped_count();
         const auto [begin, end] = share(resting);
         for (int k = begin; k < end; ++k) {
           const int i = part.vertices()[part.stepped_count() + k];
-          double q = 0.0;
-          for (int e = first[i]; e < first[i + 1]; ++e) {
-            const TriangleDual& r = record[corner[e] >> 2];
-            const Vec2 w = r.weighted[corner[e] & 3];
-            q += r.y.x * w.x + r.y.y * w.y;
-          }
-          measure_vertex(i, q, xi[i]);
-        }
-        barrier.wait();
-        const auto [first_triangle_block, last_triangle_block] = share(static_cast<int>(part_triangle_blocks.size()));
-        for (int k = first_triangle_block; k < last_triangle_block; ++k) {
-          const int block = part_triangle_blocks[k];
-          double variation = 0.0;
-          for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t)
-            variation += triangle_variation[t];
-          variation_sum[block] = variation;
-        }
-        const auto [first_vertex_block, last_vertex_block] = share(static_cast<int>(part_vertex_blocks.size()));
-        for (int k = first_vertex_block; k < last_vertex_block; ++k) {
-          const int block = part_vertex_blocks[k];
-          double fit = 0.0, dual_value = 0.0, magnitude = 0.0;
-          for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i)
-            fit += vertex_fidelity[i], dual_value += vertex_dual[i], magnitude += vertex_magnitude[i];
-          fidelity_sum[block] = fit, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
+          measure_vertex(i, k_transpose_y(first.data(), corner.data(), record.data(), i), xi[i]);
         }
         barrier.wait();
       }
       if (!check) continue;
+      // The block sums of the terms the check measured: every block on the whole mesh, the part's blocks on a part.
+      const auto sum_triangle_block = [&](int block) {
+        double variation = 0.0;
+        for (int t = block * kSumBlock, end = std::min(triangles, t + kSumBlock); t < end; ++t)
+          variation += triangle_variation[t];
+        variation_sum[block] = variation;
+      };
+      const auto sum_vertex_block = [&](int block) {
+        double fit = 0.0, dual_value = 0.0, magnitude = 0.0;
+        for (int i = block * kSumBlock, end = std::min(n, i + kSumBlock); i < end; ++i)
+          fit += vertex_fidelity[i], dual_value += vertex_dual[i], magnitude += vertex_magnitude[i];
+        fidelity_sum[block] = fit, dual_sum[block] = dual_value, magnitude_sum[block] = magnitude;
+      };
+      if (part_checked) {
+        const auto [first_triangle_block, last_triangle_block] = share(static_cast<int>(part_triangle_blocks.size()));
+        for (int k = first_triangle_block; k < last_triangle_block; ++k) sum_triangle_block(part_triangle_blocks[k]);
+        const auto [first_vertex_block, last_vertex_block] = share(static_cast<int>(part_vertex_blocks.size()));
+        for (int k = first_vertex_block; k < last_vertex_block; ++k) sum_vertex_block(part_vertex_blocks[k]);
+      } else {
+        for (int block = triangle_begin; block < triangle_end; ++block) sum_triangle_block(block);
+        for (int block = vertex_begin; block < vertex_end; ++block) sum_vertex_block(block);
+      }
+      barrier.wait();
       next_check = steps + primal_dual.check_every - 1;
       // Every member sums the blocks in the same order, so all take the same decision.
       double primal = 0.0, dual_total = 0.0, total_magnitude = 0.0;
