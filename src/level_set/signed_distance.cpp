@@ -27,9 +27,13 @@ SegmentDistance ring_segments(const std::vector<Polyline>& rings) {
 SignedDistance::SignedDistance(const std::vector<Polyline>& rings, double cap)
     : distance_(ring_segments(rings)), rule_(rings), length_(total_length(rings)), cap_(cap) {}
 
-double SignedDistance::operator()(Vec2 p, int& nearest) const {
+double SignedDistance::capped_distance(Vec2 p, int& nearest) const {
   const double exact = distance_(p, nearest);
-  const double d = exact < cap_ ? exact : cap_;  // also a NaN or infinite distance from overflowing coordinates
+  return exact < cap_ ? exact : cap_;  // also a NaN or infinite distance from overflowing coordinates
+}
+
+double SignedDistance::operator()(Vec2 p, int& nearest) const {
+  const double d = capped_distance(p, nearest);
   return rule_.inside(p) ? -d : d;
 }
 
@@ -57,8 +61,7 @@ std::vector<double> SignedDistance::evaluate(const std::vector<Vec2>& points) co
 #pragma omp for schedule(static)
     for (long k = 0; k < n; ++k) {
       const Vec2 p = points[order[k]];
-      const double exact = distance_(p, nearest);
-      const double d = exact < cap_ ? exact : cap_;
+      const double d = capped_distance(p, nearest);
       const bool inside = in_free_disk(p, last, std::abs(last_value)) ? last_value < 0.0 : rule_.inside(p);
       value[order[k]] = last_value = inside ? -d : d;
       last = p;

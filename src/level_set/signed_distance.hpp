@@ -35,6 +35,8 @@ class SignedDistance {
   double length() const { return length_; }
 
  private:
+  double capped_distance(Vec2 p, int& nearest) const;  // min(distance, cap)
+
   SegmentDistance distance_;
   EvenOddRule rule_;
   double length_;
