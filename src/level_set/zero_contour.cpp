@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <unordered_map>
 
 namespace curvesmooth {
 
@@ -91,26 +89,29 @@ ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi)
 }
 
 std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<double>& phi, Vec2 offset) {
-  // One node per crossed edge, keyed by its (inside, outside) vertex pair: its point in the mesh's frame (for
-  // the walk along the sides) and translated (the output).
-  std::unordered_map<std::uint64_t, int> node_of_edge;
+  // One node per crossed edge, numbered in the order the walk first meets it: its point in the mesh's frame (for
+  // the walk along the sides) and translated (the output). An edge is found through its inside vertex, whose
+  // crossed edges are a short list (at most its degree): first_at_inside[vertex], then next_at_inside[node].
+  std::vector<int> first_at_inside(phi.size(), -1), next_at_inside, node_outside;
   std::vector<Vec2> node_point, node_output;
   const bool translated = offset.x != 0.0 || offset.y != 0.0;
   std::vector<int> node_inside;  // the edge's inside vertex
   std::vector<int> next, has_incoming;
   auto node = [&](int p, int q) {
     const int inside = is_inside(phi[p]) ? p : q, outside = is_inside(phi[p]) ? q : p;
-    const std::uint64_t key = (static_cast<std::uint64_t>(inside) << 32) | static_cast<std::uint32_t>(outside);
-    auto [it, added] = node_of_edge.emplace(key, static_cast<int>(node_point.size()));
-    if (added) {
-      node_point.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], {0.0, 0.0}));
-      node_output.push_back(translated ? crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], offset)
-                                       : node_point.back());
-      node_inside.push_back(inside);
-      next.push_back(-1);
-      has_incoming.push_back(0);
-    }
-    return it->second;
+    for (int n = first_at_inside[inside]; n >= 0; n = next_at_inside[n])
+      if (node_outside[n] == outside) return n;
+    const int added = static_cast<int>(node_point.size());
+    next_at_inside.push_back(first_at_inside[inside]);
+    first_at_inside[inside] = added;
+    node_outside.push_back(outside);
+    node_point.push_back(crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], {0.0, 0.0}));
+    node_output.push_back(translated ? crossing(mesh.point[inside], mesh.point[outside], phi[inside], phi[outside], offset)
+                                     : node_point.back());
+    node_inside.push_back(inside);
+    next.push_back(-1);
+    has_incoming.push_back(0);
+    return added;
   };
   for_each_zero_segment(mesh, phi, [&](int p0, int q0, int p1, int q1) {
     const int from = node(p0, q0), to = node(p1, q1);
