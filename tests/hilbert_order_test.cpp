@@ -105,3 +105,27 @@ TEST_CASE("hilbert_order is a permutation by index, ties within a cell by (x, y)
   REQUIRE(hilbert_index(points[0].x, points[0].y, 1.0, 1.0) == hilbert_index(points[2].x, points[2].y, 1.0, 1.0));
   CHECK(hilbert_order(points, 1.0, 1.0) == std::vector<std::size_t>{3, 2, 1, 0});
 }
+
+TEST_CASE("hilbert_order's counting passes give what a sort by (index, x, y) gives", "[mesh][hilbert]") {
+  // 200 000 points, a tenth of them crowded into a few cells (many ties) and some on and beyond the sides.
+  std::srand(11);
+  auto uniform = [] { return static_cast<double>(std::rand()) / RAND_MAX; };
+  std::vector<Vec2> points;
+  for (int k = 0; k < 200000; ++k) {
+    if (k % 10 == 0)
+      points.push_back({0.25 + 1e-9 * (k % 7), 0.75 + 1e-9 * (k % 3) + 1e-12 * k});
+    else
+      points.push_back({1.2 * uniform() - 0.1, 0.6 * uniform() - 0.05});
+  }
+  std::vector<std::size_t> expected(points.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) expected[k] = k;
+  std::sort(expected.begin(), expected.end(), [&](std::size_t a, std::size_t b) {
+    const std::uint64_t ka = hilbert_index(points[a].x, points[a].y, 1.0, 0.5);
+    const std::uint64_t kb = hilbert_index(points[b].x, points[b].y, 1.0, 0.5);
+    if (ka != kb) return ka < kb;
+    if (points[a].x != points[b].x) return points[a].x < points[b].x;
+    if (points[a].y != points[b].y) return points[a].y < points[b].y;
+    return a < b;
+  });
+  CHECK(hilbert_order(points, 1.0, 0.5) == expected);
+}

@@ -63,14 +63,36 @@ std::uint64_t hilbert_index(double x, double y, double width, double height) {
 }
 
 std::vector<std::size_t> hilbert_order(const std::vector<Vec2>& points, double width, double height) {
-  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) keyed[k] = {hilbert_index(points[k].x, points[k].y, width, height), k};
-  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
-    const Vec2 p = points[a.second], q = points[b.second];
-    return std::tie(a.first, p.x, p.y) < std::tie(b.first, q.x, q.y);
-  });
-  std::vector<std::size_t> order(points.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = keyed[k].second;
+  const std::size_t n = points.size();
+  std::vector<std::pair<std::uint64_t, std::size_t>> keyed(n), buffer(n);
+  const long count = static_cast<long>(n);
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < count; ++k) keyed[k] = {hilbert_index(points[k].x, points[k].y, width, height), k};
+  // By the keys' 48 bits, a stable counting pass over each 12-bit digit from the lowest (std::sort of 1.8 M pairs
+  // took 0.07 s on the tile); within a run of equal keys the points stay in index order, then go by (x, y).
+  constexpr int kDigitBits = 12, kDigits = 2 * kOrder / kDigitBits;
+  constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
+  std::vector<std::size_t> start(kBuckets + 1);
+  for (int digit = 0; digit < kDigits; ++digit) {
+    const int shift = digit * kDigitBits;
+    std::fill(start.begin(), start.end(), 0);
+    for (const auto& entry : keyed) ++start[((entry.first >> shift) & (kBuckets - 1)) + 1];
+    for (std::size_t b = 1; b <= kBuckets; ++b) start[b] += start[b - 1];
+    for (const auto& entry : keyed) buffer[start[(entry.first >> shift) & (kBuckets - 1)]++] = entry;
+    keyed.swap(buffer);
+  }
+  for (std::size_t first = 0; first < n;) {
+    std::size_t end = first + 1;
+    while (end < n && keyed[end].first == keyed[first].first) ++end;
+    if (end - first > 1)
+      std::sort(keyed.begin() + first, keyed.begin() + end, [&](const auto& a, const auto& b) {
+        const Vec2 p = points[a.second], q = points[b.second];
+        return std::tie(p.x, p.y, a.second) < std::tie(q.x, q.y, b.second);
+      });
+    first = end;
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;
   return order;
 }
 
