@@ -38,6 +38,7 @@ add_executable(curvesmooth_tests
   formats_test.cpp
   reliability_test.cpp
   rings_test.cpp
+  rasterize_test.cpp
   mask_types_test.cpp
   thin_parts_test.cpp
   isolated_specks_test.cpp

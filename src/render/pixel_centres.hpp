@@ -5,34 +5,46 @@
 #include <cmath>
 #include <vector>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 /// Calls visit(row, column, value) for every pixel centre ((c + 0.5) * pixel, (r + 0.5) * pixel) with
-/// the P1 interpolant of phi there: one pass over the triangles, each visiting the centres it covers, but those for
+/// the P1 interpolant of phi there: a pass over the triangles, each visiting the centres it covers, but those for
 /// which skip(t) is true. A centre on an edge shared by two triangles is visited by both with the same value up to
-/// round-off; the small tolerance (1e-12 in the barycentric coordinates) makes sure none falls between them.
+/// round-off; the small tolerance (1e-12 in the barycentric coordinates) makes sure none falls between them. On a
+/// large mesh the threads take bands of rows, each reading every triangle in order, so a centre's visits come in
+/// triangle order from one thread, as on one: visit may write its pixel without a lock, and the last visit wins.
 template <class Visit, class Skip>
 void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height,
                            double pixel, Visit visit, Skip skip) {
   const double tolerance = 1e-12;
-  for (int t = 0; t < mesh.triangle_count(); ++t) {
-    if (skip(t)) continue;
-    const TriangleVertices& v = mesh.triangle[t];
-    const Vec2 a = mesh.point[v[0]] / pixel, b = mesh.point[v[1]] / pixel, c = mesh.point[v[2]] / pixel;
-    const int c0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
-    const int c1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}) - 0.5)));
-    const int r0 = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}) - 0.5)));
-    const int r1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}) - 0.5)));
-    const double twice_area = cross(b - a, c - a);
-    for (int r = r0; r <= r1; ++r) {
-      for (int col = c0; col <= c1; ++col) {
-        const Vec2 p{col + 0.5, r + 0.5};
-        // Barycentric coordinates of the pixel centre.
-        const double wa = cross(b - p, c - p) / twice_area;
-        const double wb = cross(c - p, a - p) / twice_area;
-        const double wc = 1.0 - wa - wb;
-        if (wa < -tolerance || wb < -tolerance || wc < -tolerance) continue;
-        visit(r, col, wa * phi[v[0]] + wb * phi[v[1]] + wc * phi[v[2]]);
+  constexpr int kTrianglesPerThread = 1 << 16;  // below this a second thread's pass costs more than it saves
+#pragma omp parallel if (mesh.triangle_count() > 2 * kTrianglesPerThread)
+  {
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const int band_first = static_cast<int>(static_cast<long>(height) * thread / threads);
+    const int band_last = static_cast<int>(static_cast<long>(height) * (thread + 1) / threads) - 1;
+    for (int t = 0; t < mesh.triangle_count(); ++t) {
+      if (skip(t)) continue;
+      const TriangleVertices& v = mesh.triangle[t];
+      const Vec2 a = mesh.point[v[0]] / pixel, b = mesh.point[v[1]] / pixel, c = mesh.point[v[2]] / pixel;
+      const int r0 = std::max(band_first, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}) - 0.5)));
+      const int r1 = std::min(band_last, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}) - 0.5)));
+      if (r0 > r1) continue;
+      const int c0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
+      const int c1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}) - 0.5)));
+      const double twice_area = cross(b - a, c - a);
+      for (int r = r0; r <= r1; ++r) {
+        for (int col = c0; col <= c1; ++col) {
+          const Vec2 p{col + 0.5, r + 0.5};
+          // Barycentric coordinates of the pixel centre.
+          const double wa = cross(b - p, c - p) / twice_area;
+          const double wb = cross(c - p, a - p) / twice_area;
+          const double wc = 1.0 - wa - wb;
+          if (wa < -tolerance || wb < -tolerance || wc < -tolerance) continue;
+          visit(r, col, wa * phi[v[0]] + wb * phi[v[1]] + wc * phi[v[2]]);
+        }
       }
     }
   }
