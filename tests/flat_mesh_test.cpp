@@ -2,7 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <numeric>
+
+#include <omp.h>
 
 using namespace curvesmooth;
 
@@ -43,4 +47,28 @@ TEST_CASE("the uniform mesh covers the rectangle with well-shaped triangles", "[
   for (double a : mesh.area) CHECK(a > 0.0);
   CHECK(mesh.point[mesh.corner[2]].x == 1.0);
   CHECK(mesh.point[mesh.corner[2]].y == 0.5);
+}
+
+TEST_CASE("min_angle_degrees is the least corner angle of all triangles, on any number of threads", "[mesh]") {
+  // A uniform mesh with its points jittered, so the angles spread and many come close to each other.
+  FlatMesh mesh = uniform_flat_mesh(1.0, 0.5, 0.004);
+  std::srand(5);
+  for (Vec2& p : mesh.point) {
+    if (p.x <= 0.0 || p.y <= 0.0 || p.x >= 1.0 || p.y >= 0.5) continue;
+    p.x += 0.0008 * (static_cast<double>(std::rand()) / RAND_MAX - 0.5);
+    p.y += 0.0008 * (static_cast<double>(std::rand()) / RAND_MAX - 0.5);
+  }
+  double expected = 180.0;  // every corner measured, as the definition reads
+  for (const TriangleVertices& v : mesh.triangle)
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 a = mesh.point[v[(k + 1) % 3]] - mesh.point[v[k]], b = mesh.point[v[(k + 2) % 3]] - mesh.point[v[k]];
+      expected = std::min(expected, std::atan2(std::abs(cross(a, b)), dot(a, b)) * 180.0 / M_PI);
+    }
+  const int threads = omp_get_max_threads();
+  for (int n : {1, 2, 3}) {
+    omp_set_num_threads(n);
+    CHECK(min_angle_degrees(mesh) == expected);
+  }
+  omp_set_num_threads(threads);
+  CHECK(min_angle_degrees(FlatMesh{}) == 180.0);
 }

@@ -48,16 +48,30 @@ FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
 }
 
 double min_angle_degrees(const FlatMesh& mesh) {
-  double smallest = 180.0;
-  for (const TriangleVertices& v : mesh.triangle) {
-    for (int k = 0; k < 3; ++k) {
-      const Vec2 a = mesh.point[v[(k + 1) % 3]] - mesh.point[v[k]];
-      const Vec2 b = mesh.point[v[(k + 2) % 3]] - mesh.point[v[k]];
-      const double angle = std::atan2(std::abs(cross(a, b)), dot(a, b));
-      smallest = std::min(smallest, angle * 180.0 / M_PI);
+  // The least of atan2(|cross|, dot) over the corners, in radians (degrees are a monotone function of it). A
+  // corner is measured only when it may be below the least found so far: an acute corner with
+  // |cross| > dot tan(least) by a margin far above the rounding of both sides is wider, and an obtuse one is too.
+  double least = M_PI;
+  const long count = mesh.triangle_count();
+#pragma omp parallel
+  {
+    double mine = M_PI, tangent = std::tan(mine);
+#pragma omp for schedule(static) nowait
+    for (long t = 0; t < count; ++t) {
+      const TriangleVertices& v = mesh.triangle[t];
+      for (int k = 0; k < 3; ++k) {
+        const Vec2 a = mesh.point[v[(k + 1) % 3]] - mesh.point[v[k]];
+        const Vec2 b = mesh.point[v[(k + 2) % 3]] - mesh.point[v[k]];
+        const double along = dot(a, b), across = std::abs(cross(a, b));
+        if (mine < 0.5 * M_PI && (along <= 0.0 || across > along * tangent * (1.0 + 1e-6))) continue;
+        const double angle = std::atan2(across, along);
+        if (angle < mine) mine = angle, tangent = std::tan(mine);
+      }
     }
+#pragma omp critical(curvesmooth_min_angle)
+    least = std::min(least, mine);
   }
-  return smallest;
+  return mesh.triangle.empty() ? 180.0 : least * 180.0 / M_PI;
 }
 
 std::vector<double> mean_edge_length(const FlatMesh& mesh) {
