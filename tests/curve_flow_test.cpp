@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include <omp.h>
+
 using namespace curvesmooth;
 
 // Units are pixels here: the flow has no scale of its own.
@@ -154,4 +156,37 @@ TEST_CASE("curve flow: a neck narrower than the flow's reach does not pinch, and
   for (const Vec2& p : flowed[0]) kept += p.x == 0.0;
   CHECK(on_side > 0);
   CHECK(kept == on_side);
+}
+
+TEST_CASE("curve flow: each ring flows on its own, whatever the other rings and the number of threads", "[curve_flow]") {
+  // 300 wiggly rings of different sizes and point counts, a few of them too small to flow (under 3 points).
+  std::vector<Polyline> rings;
+  for (int k = 0; k < 300; ++k) {
+    const Vec2 c{20.0 + 30.0 * (k % 30), 20.0 + 30.0 * (k / 30)};
+    rings.push_back(k % 50 == 7 ? Polyline{c, c + Vec2{1.0, 0.0}} : wiggly_circle(c, 4.0 + k % 9, 0.5, 3 + k % 5, 40 + 7 * (k % 13)));
+  }
+  std::vector<double> weight;
+  for (const Polyline& ring : rings) weight.insert(weight.end(), ring.size(), 1.0);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const std::vector<Polyline> one = curve_shortening_flow(rings, weight, 2.0, 20, 1000.0, 1000.0, 1e-9, 0.05, 0.5);
+  REQUIRE(one.size() == rings.size());
+  auto same_bits = [](const Polyline& p, const Polyline& q) {
+    if (p.size() != q.size()) return false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p[i].x != q[i].x || p[i].y != q[i].y) return false;
+    return true;
+  };
+  for (int k : {0, 7, 123, 299}) {  // alone
+    const std::vector<Polyline> alone =
+        curve_shortening_flow({rings[k]}, std::vector<double>(rings[k].size(), 1.0), 2.0, 20, 1000.0, 1000.0, 1e-9, 0.05, 0.5);
+    CHECK(same_bits(alone[0], one[k]));
+  }
+  for (int n : {2, 3}) {
+    omp_set_num_threads(n);
+    const std::vector<Polyline> many = curve_shortening_flow(rings, weight, 2.0, 20, 1000.0, 1000.0, 1e-9, 0.05, 0.5);
+    REQUIRE(many.size() == one.size());
+    for (std::size_t k = 0; k < one.size(); ++k) CHECK(same_bits(one[k], many[k]));
+  }
+  omp_set_num_threads(threads);
 }

@@ -97,49 +97,56 @@ std::vector<Polyline> curve_shortening_flow(std::vector<Polyline> rings, const s
                                             int steps, double width, double height, double side_tolerance,
                                             double merge_length, double lifetime_share) {
   if (!(t > 0.0) || steps < 1) return rings;
-  std::vector<double> a, b, c, x, y, w, scratch, length;
-  std::vector<bool> fixed, merged_fixed;
-  std::size_t first = 0;  // the ring's first point in `weight`
-  for (Polyline& ring : rings) {
-    const std::size_t offset = first;
-    first += ring.size();
-    if (ring.size() < 3) continue;
-    const double area = twice_signed_area(ring);
-    // Gauss-Bonnet: the flow takes area from a simple closed curve at 2 pi, so the ring would vanish at
-    // |A| / 2 pi; flowed that long, a small ring collapses and its area, given back, blows it up. It flows for
-    // at most `lifetime_share` of that.
-    const double ring_step = std::min(t, lifetime_share * 0.5 * std::abs(area) / (2.0 * kPi)) / steps;
-    Polyline flowed = ring;
-    fixed.resize(ring.size());
-    w.resize(ring.size());
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      fixed[i] = on_side(ring[i], width, height, side_tolerance);
-      w[i] = fixed[i] ? 0.0 : weight[offset + i];
-    }
-    merge_close_points(flowed, w, fixed, merged_fixed, merge_length);
-    for (int s = 0; s < steps && flowed.size() >= 3; ++s) {
-      const std::size_t n = flowed.size();
-      a.resize(n), b.resize(n), c.resize(n), x.resize(n), y.resize(n), length.resize(n), scratch.resize(3 * n);
-      for (std::size_t i = 0; i < n; ++i) length[i] = distance(flowed[i], flowed[(i + 1) % n]);
-      for (std::size_t i = 0; i < n; ++i) {
-        const double before = length[(i + n - 1) % n], after = length[i];
-        const double dual = 0.5 * (before + after);
-        const bool moves = w[i] > 0.0 && before > 0.0 && after > 0.0;
-        a[i] = moves ? ring_step * w[i] / (dual * before) : 0.0;
-        c[i] = moves ? ring_step * w[i] / (dual * after) : 0.0;
-        b[i] = 1.0 + a[i] + c[i];
-        x[i] = flowed[i].x;
-        y[i] = flowed[i].y;
+  std::vector<std::size_t> first(rings.size() + 1, 0);  // ring k's first point in `weight`
+  for (std::size_t k = 0; k < rings.size(); ++k) first[k + 1] = first[k] + rings[k].size();
+  const long count = static_cast<long>(rings.size());
+  // Each ring flows on its own, so the threads take rings (small ones in batches) with their own scratch.
+#pragma omp parallel
+  {
+    std::vector<double> a, b, c, x, y, w, scratch, length;
+    std::vector<bool> fixed, merged_fixed;
+#pragma omp for schedule(dynamic, 8)
+    for (long k = 0; k < count; ++k) {
+      Polyline& ring = rings[k];
+      const std::size_t offset = first[k];
+      if (ring.size() < 3) continue;
+      const double area = twice_signed_area(ring);
+      // Gauss-Bonnet: the flow takes area from a simple closed curve at 2 pi, so the ring would vanish at
+      // |A| / 2 pi; flowed that long, a small ring collapses and its area, given back, blows it up. It flows for
+      // at most `lifetime_share` of that.
+      const double ring_step = std::min(t, lifetime_share * 0.5 * std::abs(area) / (2.0 * kPi)) / steps;
+      Polyline flowed = ring;
+      fixed.resize(ring.size());
+      w.resize(ring.size());
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        fixed[i] = on_side(ring[i], width, height, side_tolerance);
+        w[i] = fixed[i] ? 0.0 : weight[offset + i];
       }
-      solve_cyclic(a, b, c, x, scratch);
-      solve_cyclic(a, b, c, y, scratch);
-      for (std::size_t i = 0; i < n; ++i) flowed[i] = {x[i], y[i]};
-      fixed.swap(merged_fixed);
       merge_close_points(flowed, w, fixed, merged_fixed, merge_length);
+      for (int s = 0; s < steps && flowed.size() >= 3; ++s) {
+        const std::size_t n = flowed.size();
+        a.resize(n), b.resize(n), c.resize(n), x.resize(n), y.resize(n), length.resize(n), scratch.resize(3 * n);
+        for (std::size_t i = 0; i < n; ++i) length[i] = distance(flowed[i], flowed[(i + 1) % n]);
+        for (std::size_t i = 0; i < n; ++i) {
+          const double before = length[(i + n - 1) % n], after = length[i];
+          const double dual = 0.5 * (before + after);
+          const bool moves = w[i] > 0.0 && before > 0.0 && after > 0.0;
+          a[i] = moves ? ring_step * w[i] / (dual * before) : 0.0;
+          c[i] = moves ? ring_step * w[i] / (dual * after) : 0.0;
+          b[i] = 1.0 + a[i] + c[i];
+          x[i] = flowed[i].x;
+          y[i] = flowed[i].y;
+        }
+        solve_cyclic(a, b, c, x, scratch);
+        solve_cyclic(a, b, c, y, scratch);
+        for (std::size_t i = 0; i < n; ++i) flowed[i] = {x[i], y[i]};
+        fixed.swap(merged_fixed);
+        merge_close_points(flowed, w, fixed, merged_fixed, merge_length);
+      }
+      if (flowed.size() < 3) continue;
+      restore_area(flowed, w, area);
+      ring = std::move(flowed);
     }
-    if (flowed.size() < 3) continue;
-    restore_area(flowed, w, area);
-    ring = std::move(flowed);
   }
   return rings;
 }

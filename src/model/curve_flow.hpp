@@ -17,7 +17,8 @@ namespace curvesmooth {
 /// [0, height] (within `side_tolerance`) do not move. Segments shorter than `merge_length` are merged first.
 /// A ring of area A would vanish at A / 2 pi (Gauss-Bonnet): it flows for at most lifetime_share of that, so a
 /// ring at the flow's own scale is rounded, not collapsed.
-/// Lengths normalized; t in length^2 (t = sigma^2 / 2 moves a curve about as far as a Gaussian of sigma).
+/// Lengths normalized; t in length^2 (t = sigma^2 / 2 moves a curve about as far as a Gaussian of sigma). The rings
+/// flow on all threads, each on its own: the same bits on any number.
 /// \pre weight.size() is the rings' total point count.
 std::vector<Polyline> curve_shortening_flow(std::vector<Polyline> rings, const std::vector<double>& weight, double t,
                                             int steps, double width, double height, double side_tolerance,
