@@ -4,6 +4,7 @@
 #include "level_set/energy.hpp"
 #include "level_set/spin_then_sleep_barrier.hpp"
 #include "seconds_since.hpp"
+#include "uninitialized_vector.hpp"
 
 #include <curvesmooth/errors.hpp>
 
@@ -144,40 +145,39 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   // one cache line, which is what the loops are bound by: the dual step streams them, and the primal step's K^T y
   // reads one line per (triangle, corner) pair where three arrays cost three (measured 1.4 times faster a step).
   // And the dual step sigma_T = 1 / sum_k c_k a_Tk, a_Tk = |T| |grad(hat_k)_T|.
-  std::vector<TriangleDual> record(triangles);
-  std::vector<double> dual_step(triangles);
+  // The setup's loops run on the solve's team, which first writes every large array (UninitializedVector: its
+  // pages are cleared where first touched, on the threads that use them) and gives the same bits for any team.
+  const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
+  // A thread without a whole block of triangles would only wait, so the team is at most the block count.
+  const int team_size = std::max(1, std::min(threads, triangle_blocks));
+  UninitializedVector<TriangleDual> record(triangles);
+  UninitializedVector<double> dual_step(triangles);
   // Per vertex: the step scale c_i, tau_i, the shrink tau_i w_i, and the over-relaxed phi_bar = 2 phi_new - phi_old.
-  std::vector<double> c(n), tau(n, 0.0), shrink(n), phi_bar(n), phi_checked(n);
-  for (int i = 0; i < n; ++i) c[i] = primal_dual.step_scale / problem.lambda[i];
-  for (int i = 0; i < n; ++i) phi[i] = std::clamp(phi[i], problem.psi0[i] - box, problem.psi0[i] + box);
-  phi_bar = phi;
   // Over-relaxed iterates (Condat 2013; Chambolle and Pock 2016): each half-step's prox output (xi for phi, the
   // projected q for y) is taken rho of the way from the current iterate. phi holds the relaxed iterate, xi the
   // prox output, which is the feasible one (inside the box).
-  std::vector<double> xi = phi;
+  UninitializedVector<double> c(n), tau(n), shrink(n), phi_bar(n), phi_checked(n), xi(n), variation_weight(n);
+#pragma omp parallel for num_threads(team_size) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    c[i] = primal_dual.step_scale / problem.lambda[i];
+    phi[i] = std::clamp(phi[i], problem.psi0[i] - box, problem.psi0[i] + box);
+    phi_bar[i] = xi[i] = phi[i];
+  }
+  const bool warm = dual && static_cast<int>(dual->size()) == triangles;
+#pragma omp parallel for num_threads(team_size) schedule(static)
   for (int t = 0; t < triangles; ++t) {
     const TriangleVertices& v = mesh.triangle[t];
     TriangleDual& r = record[t];
     for (int k = 0; k < 3; ++k) r.weighted[k] = 0.5 * turned_opposite_edge(mesh, t, k);
-    const double a0 = norm(r.weighted[0]), a1 = norm(r.weighted[1]), a2 = norm(r.weighted[2]);
-    dual_step[t] = 1.0 / (c[v[0]] * a0 + c[v[1]] * a1 + c[v[2]] * a2);
-    tau[v[0]] += a0, tau[v[1]] += a1, tau[v[2]] += a2;
+    dual_step[t] = 1.0 / (c[v[0]] * norm(r.weighted[0]) + c[v[1]] * norm(r.weighted[1]) + c[v[2]] * norm(r.weighted[2]));
     // Warm start: the given dual, else the regularized normal of the initial phi, whose divergence is the
     // flow's curvature.
-    if (dual && static_cast<int>(dual->size()) == triangles) {
+    if (warm) {
       r.y = (*dual)[t];
     } else {
       const Vec2 g = p1_gradient(mesh, t, phi);
       r.y = g / std::sqrt(dot(g, g) + problem.eps);
     }
-  }
-  // Before inverting, tau_i is sum over T at i of |T| |grad(hat_i)_T|: |phi_i| times it bounds vertex i's share of
-  // the TV terms' magnitudes, for the gap's rounding floor.
-  std::vector<double> variation_weight(n);
-  for (int i = 0; i < n; ++i) {
-    variation_weight[i] = tau[i];
-    tau[i] = c[i] / tau[i];
-    shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
   }
   // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, as 4 t + k, in triangle order),
   // so that the per-vertex loop runs in parallel with no races and sums in the same order for every thread count.
@@ -192,14 +192,23 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     for (int t = 0; t < triangles; ++t)
       for (int k = 0; k < 3; ++k) corner[next[mesh.triangle[t][k]]++] = 4 * t + k;
   }
+  // sum over T at i of |T| |grad(hat_i)_T|, in triangle order: |phi_i| times it bounds vertex i's share of the TV
+  // terms' magnitudes, for the gap's rounding floor; tau_i = c_i over it.
+#pragma omp parallel for num_threads(team_size) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    double weight = 0.0;
+    for (int e = first[i]; e < first[i + 1]; ++e) weight += norm(record[corner[e] >> 2].weighted[corner[e] & 3]);
+    variation_weight[i] = weight;
+    tau[i] = c[i] / weight;
+    shrink[i] = tau[i] * mesh.dual_area[i] * problem.lambda[i];
+  }
   // The gap's sums, by fixed blocks summed in block order: the same bits for every thread count.
-  const int triangle_blocks = (triangles + kSumBlock - 1) / kSumBlock, vertex_blocks = (n + kSumBlock - 1) / kSumBlock;
   std::vector<double> variation_sum(triangle_blocks), fidelity_sum(vertex_blocks), dual_sum(vertex_blocks),
       magnitude_sum(vertex_blocks);
   // Every element's terms at its last check. An element at rest keeps its pair, so its terms hold until it steps
   // again: a check while the part steps measures the part alone and sums these (docs/SPEC.md section 3, "Checks of
   // the part").
-  std::vector<double> triangle_variation(triangles), vertex_fidelity(n), vertex_dual(n), vertex_magnitude(n);
+  UninitializedVector<double> triangle_variation(triangles), vertex_fidelity(n), vertex_dual(n), vertex_magnitude(n);
   // The local gaps' classes at the last check, and the part that steps until the next one.
   std::vector<std::uint8_t> triangle_class(triangles), vertex_class(n);
   ActivePart part(n, triangles);
@@ -208,8 +217,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
 
   // One parallel region for the whole solve, each thread on a fixed range of blocks, with our own barrier between
   // the half-steps: libgomp's joins spin long before they sleep, which made 2 threads slower than 1 on a loaded
-  // machine. A thread without a whole block of triangles would only wait, so the team is at most the block count.
-  const int team_size = std::max(1, std::min(threads, triangle_blocks));
+  // machine.
   SpinThenSleepBarrier barrier;  // sized inside the region, to the team the runtime gives
   std::vector<ClassCounts> class_counts(team_size);
   // The blocks of the gap's sums that hold an element of the part: what a check of the part sums again.
@@ -421,10 +429,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
     }
   }
   if (non_finite) throw SolverError("primal-dual solver produced non-finite values");
-  if (result.steady)
-    phi.swap(phi_checked);  // the phi the gap was measured at (y is the one it was paired with)
-  else
-    phi.swap(xi);  // the last prox output, inside the box
+  // The phi the gap was measured at (y is the one it was paired with), else the last prox output, inside the box.
+  const UninitializedVector<double>& answer = result.steady ? phi_checked : xi;
+#pragma omp parallel for num_threads(team_size) schedule(static)
+  for (int i = 0; i < n; ++i) phi[i] = answer[i];
   // The loop's arrays go before y is copied out and the energy is measured, which allocate (at 4 M vertices the
   // arrays are 0.3 GB and the copy 0.13 GB: the peak of the solve was there).
   release(corner, first, c, tau, shrink, phi_bar, phi_checked, xi, variation_weight, dual_step, triangle_class,
