@@ -11,6 +11,8 @@
 #include <random>
 #include <vector>
 
+#include <omp.h>
+
 using namespace curvesmooth;
 
 namespace {
@@ -291,4 +293,36 @@ TEST_CASE("the zero set length of a clean circle converges to 2 pi r at second o
   CHECK(order >= 1.8);
   CHECK(order_fine >= 1.8);
   CHECK(order <= 2.3);  // above 2 would mean the error is not the smooth h^2 term we argued
+}
+
+TEST_CASE("zero_segments: each sign-changing triangle's segment, in triangle order, on any number of threads",
+          "[contour]") {
+  // Over 2^14 triangles, so that the walk is split between threads; many small rings.
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, 0.004);
+  REQUIRE(mesh.triangle_count() > (1 << 14));
+  std::vector<double> phi;
+  for (const Vec2& p : mesh.point) phi.push_back(std::sin(40.0 * p.x) * std::sin(37.0 * p.y) - 0.2);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const ZeroSegments one = zero_segments(mesh, phi);
+  // One segment per triangle whose corners' signs differ, counted directly.
+  std::size_t crossing = 0;
+  for (const TriangleVertices& v : mesh.triangle) {
+    const int inside = (phi[v[0]] < 0.0) + (phi[v[1]] < 0.0) + (phi[v[2]] < 0.0);
+    crossing += inside == 1 || inside == 2;
+  }
+  CHECK(one.a.size() == crossing);
+  CHECK(one.b.size() == crossing);
+  auto same_bits = [](const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
+    return p.size() == q.size() && std::equal(p.begin(), p.end(), q.begin(), [](Vec2 u, Vec2 w) {
+             return u.x == w.x && u.y == w.y;
+           });
+  };
+  for (int n : {2, 3}) {
+    omp_set_num_threads(n);
+    const ZeroSegments many = zero_segments(mesh, phi);
+    CHECK(same_bits(one.a, many.a));
+    CHECK(same_bits(one.b, many.b));
+  }
+  omp_set_num_threads(threads);
 }

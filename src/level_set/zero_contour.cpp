@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
@@ -25,11 +27,12 @@ Vec2 crossing(Vec2 pa, Vec2 pb, double phi_a, double phi_b, Vec2 offset) {
   return (u + offset) + t * (v - u);
 }
 
-// Walks every sign-changing triangle and calls emit(edge_from, edge_to) with the two crossed edges,
+// Walks every sign-changing triangle of [begin, end) and calls emit(edge_from, edge_to) with the two crossed edges,
 // ordered so the inside lies on the left. An edge is given as its (inside, outside) vertex pair.
 template <class Emit>
-void for_each_zero_segment(const FlatMesh& mesh, const std::vector<double>& phi, Emit emit) {
-  for (const TriangleVertices& v : mesh.triangle) {
+void for_each_zero_segment(const FlatMesh& mesh, const std::vector<double>& phi, Emit emit, int begin, int end) {
+  for (int t = begin; t < end; ++t) {
+    const TriangleVertices& v = mesh.triangle[t];
     const bool in0 = is_inside(phi[v[0]]), in1 = is_inside(phi[v[1]]), in2 = is_inside(phi[v[2]]);
     if (in0 == in1 && in1 == in2) continue;
     // k = the vertex whose side differs from the other two; a, b, c counter-clockwise from it.
@@ -75,16 +78,35 @@ BoundaryKey boundary_key(Vec2 p, Vec2 inside_vertex, double w, double h) {
 }  // namespace
 
 ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi) {
+  // Each thread walks a contiguous range of the triangles; the ranges' segments are joined in order, as one
+  // walk would give them.
+  std::vector<ZeroSegments> pieces;
+#pragma omp parallel if (mesh.triangle_count() > (1 << 14))
+  {
+#pragma omp single
+    pieces.resize(omp_get_num_threads());
+    const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
+    const long triangles = mesh.triangle_count();
+    ZeroSegments& mine = pieces[thread];
+    for_each_zero_segment(
+        mesh, phi,
+        [&](int i0, int o0, int i1, int o1) {
+          // The first pair is written (inside, outside) or (outside, inside); normalize.
+          auto point = [&](int p, int q) {
+            return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
+                                     : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
+          };
+          mine.a.push_back(point(i0, o0));
+          mine.b.push_back(point(i1, o1));
+        },
+        static_cast<int>(triangles * thread / threads), static_cast<int>(triangles * (thread + 1) / threads));
+  }
+  if (pieces.size() == 1) return std::move(pieces[0]);
   ZeroSegments segments;
-  for_each_zero_segment(mesh, phi, [&](int i0, int o0, int i1, int o1) {
-    // The first pair is written (inside, outside) or (outside, inside); normalize.
-    auto point = [&](int p, int q) {
-      return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
-                               : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
-    };
-    segments.a.push_back(point(i0, o0));
-    segments.b.push_back(point(i1, o1));
-  });
+  for (const ZeroSegments& piece : pieces) {
+    segments.a.insert(segments.a.end(), piece.a.begin(), piece.a.end());
+    segments.b.insert(segments.b.end(), piece.b.begin(), piece.b.end());
+  }
   return segments;
 }
 
@@ -113,11 +135,14 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
     has_incoming.push_back(0);
     return added;
   };
-  for_each_zero_segment(mesh, phi, [&](int p0, int q0, int p1, int q1) {
-    const int from = node(p0, q0), to = node(p1, q1);
-    next[from] = to;
-    has_incoming[to] = 1;
-  });
+  for_each_zero_segment(
+      mesh, phi,
+      [&](int p0, int q0, int p1, int q1) {
+        const int from = node(p0, q0), to = node(p1, q1);
+        next[from] = to;
+        has_incoming[to] = 1;
+      },
+      0, mesh.triangle_count());
 
   const double w = mesh.width, h = mesh.height;
   std::vector<Polyline> rings;

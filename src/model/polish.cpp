@@ -93,7 +93,9 @@ std::vector<double> distance_guard(const std::vector<Vec2>& points, const std::v
   std::vector<double> weight(points.size(), 1.0);
   if (centres.empty() || !(radius > 0.0)) return weight;
   const PointGrid grid(centres, radius);
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  const long count = static_cast<long>(points.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < count; ++i) {
     double nearest = radius;
     grid.nearest(points[i], &nearest);
     const double ratio = nearest / radius;
