@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
+#include <vector>
+
+#include <omp.h>
 
 using namespace curvesmooth;
 
@@ -108,4 +112,44 @@ TEST_CASE("queries along a curve, each started from the last answer, read the gr
     int capped = nearest;
     REQUIRE(tree.within(p, 0.5 * brute + 1e-6, capped) == std::min(brute, 0.5 * brute + 1e-6));
   }
+}
+
+TEST_CASE("the tree built on several threads is the one built on one: the same nearest segments", "[distance]") {
+  // 100 000 segments (the build splits its large subtrees into tasks): many small closed curves.
+  std::vector<Vec2> a, b;
+  for (int ring = 0; ring < 1000; ++ring) {
+    const Vec2 c{0.03 * (ring % 30) + 0.015, 0.03 * (ring / 30) + 0.015};
+    const double r = 0.005 + 0.000007 * ring;
+    for (int k = 0; k < 100; ++k) {
+      const double t0 = 2.0 * M_PI * k / 100, t1 = 2.0 * M_PI * (k + 1) / 100;
+      a.push_back(c + Vec2{r * std::cos(t0), r * std::sin(t0)});
+      b.push_back(c + Vec2{r * std::cos(t1), r * std::sin(t1)});
+    }
+  }
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> anywhere(0.0, 1.0);
+  std::vector<Vec2> queries(5000);
+  for (Vec2& q : queries) q = {anywhere(random), anywhere(random)};
+  auto answers = [&](int threads) {
+    omp_set_num_threads(threads);
+    const SegmentDistance tree(a, b);
+    std::vector<std::pair<double, int>> out;
+    for (const Vec2& q : queries) {
+      int nearest = -1;  // numbered in the tree's own order: the same tree gives the same numbers
+      const double d = tree(q, nearest);
+      out.push_back({d, nearest});
+    }
+    return out;
+  };
+  const int threads = omp_get_max_threads();
+  const auto one = answers(1);
+  // The distances against brute force on a sample.
+  for (int k = 0; k < 50; ++k) {
+    double brute = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < a.size(); ++s) brute = std::min(brute, squared_distance_to_segment(queries[k], a[s], b[s]));
+    CHECK(one[k].first == std::sqrt(brute));
+  }
+  CHECK(answers(2) == one);
+  CHECK(answers(3) == one);
+  omp_set_num_threads(threads);
 }

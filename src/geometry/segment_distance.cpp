@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -128,24 +129,38 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
 }
 
 // Top down: a node holds a leaf of at most kLeafSize segments, or two children split at the median centre along
-// the longer side of its centres' box. The segments are reordered, once at the end, so that each node's are
-// consecutive; until then the nodes split ranges of one permutation in place.
+// the longer side of its centres' box. The nodes are numbered in depth-first order, each inner node's two children
+// a pair at 1 + 2 p, p its rank among the inner nodes in that order; since a range's split depends on its
+// segments alone, the numbers follow from the counts, and large subtrees are built as tasks on all threads with
+// the same result. The segments are reordered, once at the end, so that each node's are consecutive; until then
+// the nodes split ranges of one permutation in place.
 void SegmentDistance::build(const std::vector<Vec2>& centre) {
-  struct Task {
-    int node, first, count;
+  const int n = static_cast<int>(a_.size());
+  // Inner nodes of a subtree of `count` segments; the halvings reach at most two counts a level.
+  std::vector<std::pair<int, int>> inner_of;  // (count, inner nodes)
+  const std::function<int(int)> inner = [&](int count) -> int {
+    if (count <= kLeafSize) return 0;
+    for (const auto& [c, value] : inner_of)
+      if (c == count) return value;
+    const int value = 1 + inner(count / 2) + inner(count - count / 2);
+    inner_of.push_back({count, value});
+    return value;
   };
-  nodes_.reserve(2 * a_.size() / kLeafSize + 2);
-  nodes_.push_back({});
-  std::vector<int> order(a_.size());
+  nodes_.assign(1 + 2 * static_cast<std::size_t>(inner(n)), Node{});
+  const auto inner_nodes = [&](int count) {
+    if (count <= kLeafSize) return 0;
+    for (const auto& [c, value] : inner_of)
+      if (c == count) return value;
+    return -1;  // (every count reached is listed above)
+  };
+  std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::vector<Task> tasks{{0, 0, static_cast<int>(a_.size())}};
-  while (!tasks.empty()) {
-    const Task task = tasks.back();
-    tasks.pop_back();
+  constexpr int kTaskSegments = 1 << 14;  // smaller subtrees on the thread that reached them
+  const std::function<void(int, int, int, int)> build_node = [&](int id, int rank, int first, int count) {
     Node node{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-              -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), task.first, task.count};
+              -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), first, count};
     double cmin_x = node.min_x, cmin_y = node.min_y, cmax_x = node.max_x, cmax_y = node.max_y;
-    for (int k = task.first; k < task.first + task.count; ++k) {
+    for (int k = first; k < first + count; ++k) {
       const int s = order[k];
       node.min_x = std::min({node.min_x, a_[s].x, b_[s].x});
       node.min_y = std::min({node.min_y, a_[s].y, b_[s].y});
@@ -154,25 +169,30 @@ void SegmentDistance::build(const std::vector<Vec2>& centre) {
       cmin_x = std::min(cmin_x, centre[s].x), cmax_x = std::max(cmax_x, centre[s].x);
       cmin_y = std::min(cmin_y, centre[s].y), cmax_y = std::max(cmax_y, centre[s].y);
     }
-    if (task.count > kLeafSize) {
+    if (count > kLeafSize) {
       // The range's first half gets the smaller centres along the split axis.
       const bool along_x = cmax_x - cmin_x >= cmax_y - cmin_y;
-      const int half = task.count / 2;
-      const auto begin = order.begin() + task.first;
-      std::nth_element(begin, begin + half, begin + task.count, [&](int i, int j) {
+      const int half = count / 2;
+      const auto begin = order.begin() + first;
+      std::nth_element(begin, begin + half, begin + count, [&](int i, int j) {
         return along_x ? centre[i].x < centre[j].x : centre[i].y < centre[j].y;
       });
-      node.first = static_cast<int>(nodes_.size());
+      node.first = 1 + 2 * rank;
       node.count = 0;
-      nodes_.push_back({});
-      nodes_.push_back({});
-      tasks.push_back({node.first + 1, task.first + half, task.count - half});
-      tasks.push_back({node.first, task.first, half});
+      const int right_rank = rank + 1 + inner_nodes(half);
+#pragma omp task if (count > kTaskSegments) default(shared) firstprivate(node, rank, first, half)
+      build_node(node.first, rank + 1, first, half);
+      build_node(node.first + 1, right_rank, first + half, count - half);
+#pragma omp taskwait
     }
-    nodes_[task.node] = node;
-  }
+    nodes_[id] = node;
+  };
+#pragma omp parallel if (n > kTaskSegments)
+#pragma omp single
+  build_node(0, 0, 0, n);
   std::vector<Vec2> a(a_.size()), b(b_.size());
-  for (std::size_t k = 0; k < order.size(); ++k) a[k] = a_[order[k]], b[k] = b_[order[k]];
+#pragma omp parallel for schedule(static) if (n > kTaskSegments)
+  for (int k = 0; k < n; ++k) a[k] = a_[order[k]], b[k] = b_[order[k]];
   a_.swap(a);
   b_.swap(b);
 }
