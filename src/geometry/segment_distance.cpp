@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <numeric>
@@ -84,6 +85,9 @@ void SegmentDistance::build_grid() {
   std::vector<int> filled(cell_first_.begin(), cell_first_.end() - 1);
   for (std::size_t k = 0; k < a_.size(); ++k)
     for_cells_of(k, [&](int cell) { cell_segment_[filled[cell]++] = static_cast<int>(k); });
+  occupied_.assign((cell_first_.size() - 1 + 63) / 64, 0);
+  for (std::size_t c = 0; c + 1 < cell_first_.size(); ++c)
+    if (cell_first_[c + 1] > cell_first_[c]) occupied_[c / 64] |= std::uint64_t{1} << (c % 64);
   grid_reach2_ = 25.0 * cell_ * cell_;  // at most 11 x 11 cells; farther searches descend the tree
 }
 
@@ -113,16 +117,28 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
   const int home_column = std::clamp(clamped_cell((p.x - grid_x0_) * cell_inverse_, columns_), first_column, last_column);
   const int home_row = std::clamp(clamped_cell((p.y - grid_y0_) * cell_inverse_, rows_), first_row, last_row);
   search_cell(home_row * columns_ + home_column);
+  // Only the cells that list a segment, read off the occupancy bits of each row's span (most of the square is
+  // empty: the disk within the best distance holds no segment): the same cells in the same order as reading all.
   double limit = padded_limit(best);
   for (int row = first_row; row <= last_row; ++row) {
     const double y0 = grid_y0_ + row * cell_;
-    for (int column = first_column; column <= last_column; ++column) {
-      if (row == home_row && column == home_column) continue;
-      const double x0 = grid_x0_ + column * cell_;
-      if (squared_distance_to_box(p, x0, y0, x0 + cell_, y0 + cell_) > limit) continue;
-      const double before = best;
-      search_cell(row * columns_ + column);
-      if (best < before) limit = padded_limit(best);
+    const std::size_t row_start = static_cast<std::size_t>(row) * columns_;
+    const std::size_t begin = row_start + first_column, end = row_start + last_column + 1;  // cells [begin, end)
+    for (std::size_t word = begin / 64; word * 64 < end; ++word) {
+      std::uint64_t bits = occupied_[word];
+      if (word == begin / 64) bits &= ~std::uint64_t{0} << (begin % 64);
+      if ((word + 1) * 64 > end) bits &= ~std::uint64_t{0} >> (64 - (end - word * 64));
+      while (bits != 0) {
+        const std::size_t cell = word * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+        bits &= bits - 1;
+        const int column = static_cast<int>(cell - row_start);
+        if (row == home_row && column == home_column) continue;
+        const double x0 = grid_x0_ + column * cell_;
+        if (squared_distance_to_box(p, x0, y0, x0 + cell_, y0 + cell_) > limit) continue;
+        const double before = best;
+        search_cell(static_cast<int>(cell));
+        if (best < before) limit = padded_limit(best);
+      }
     }
   }
   return best;
