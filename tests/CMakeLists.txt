@@ -45,7 +45,8 @@ add_executable(curvesmooth_tests
   pixel_components_test.cpp
   noise_scale_test.cpp
 )
-target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain)
+target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain
+                                               OpenMP::OpenMP_CXX)  # tests that run the library inside a team
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(curvesmooth_tests PRIVATE CURVESMOOTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(curvesmooth_tests PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)

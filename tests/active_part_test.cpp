@@ -74,7 +74,7 @@ TEST_CASE("the active part holds its seeds' ring and every triangle at a stepped
   vertex_class[seed] = 200;
   triangle_class[hot_triangle] = 120;
   ActivePart part(mesh.vertex_count(), mesh.triangle_count());
-  part.select(mesh, first, corner, triangle_class, vertex_class, 100);
+  part.select(mesh, triangle_class, vertex_class, 100);
 
   // The seeds: the hot vertex and the hot triangle's corners; stepped: they and every vertex of a triangle at one.
   std::vector<int> seeds{seed, mesh.triangle[hot_triangle][0], mesh.triangle[hot_triangle][1],
@@ -156,11 +156,38 @@ TEST_CASE("an active part selected again forgets the last one", "[active]") {
   std::vector<std::uint8_t> vertex_class(mesh.vertex_count(), 0), triangle_class(mesh.triangle_count(), 0);
   ActivePart part(mesh.vertex_count(), mesh.triangle_count());
   vertex_class[3] = 50;
-  part.select(mesh, first, corner, triangle_class, vertex_class, 10);
+  part.select(mesh, triangle_class, vertex_class, 10);
   REQUIRE(part.steps(3));
   vertex_class[3] = 0;
-  part.select(mesh, first, corner, triangle_class, vertex_class, 10);
+  part.select(mesh, triangle_class, vertex_class, 10);
   CHECK(part.stepped_count() == 0);
   CHECK(part.triangle_count() == 0);
   for (int i = 0; i < mesh.vertex_count(); ++i) CHECK_FALSE(part.steps(i));
+}
+
+TEST_CASE("the active part chosen by a team of threads is the one chosen by one", "[active]") {
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, 0.004);
+  std::vector<std::uint8_t> vertex_class(mesh.vertex_count(), 0), triangle_class(mesh.triangle_count(), 0);
+  std::mt19937 random(9);
+  std::uniform_int_distribution<int> level(0, 120);
+  for (auto& c : vertex_class) c = static_cast<std::uint8_t>(level(random) > 118 ? 150 : 3);
+  for (auto& c : triangle_class) c = static_cast<std::uint8_t>(level(random) > 119 ? 140 : 5);
+  ActivePart one(mesh.vertex_count(), mesh.triangle_count());
+  one.select(mesh, triangle_class, vertex_class, 100);
+  REQUIRE(one.triangle_count() > 0);
+  REQUIRE(one.triangle_count() < mesh.triangle_count() / 2);
+  for (int threads : {2, 3}) {
+    ActivePart team(mesh.vertex_count(), mesh.triangle_count());
+    // Twice, so that the second choice starts from the first one's marks, as the solver's does.
+    std::vector<std::uint8_t> other(triangle_class.size(), 0);
+#pragma omp parallel num_threads(threads)
+    {
+      team.select(mesh, other, vertex_class, 100);
+      team.select(mesh, triangle_class, vertex_class, 100);
+    }
+    CHECK(team.vertices() == one.vertices());
+    CHECK(team.triangles() == one.triangles());
+    CHECK(team.stepped_count() == one.stepped_count());
+    for (int v = 0; v < mesh.vertex_count(); v += 97) CHECK(team.steps(v) == one.steps(v));
+  }
 }

@@ -23,47 +23,57 @@ int hot_class(const ClassCounts& counts, double budget) {
   return hot;
 }
 
-void ActivePart::add_vertex(int vertex) {
-  if (local_[vertex] >= 0) return;
-  local_[vertex] = 0;  // marked; numbered once the part is known
-  vertex_.push_back(vertex);
-}
+namespace {
+// A mark that other threads may set too, to the same value, in the same pass (a relaxed store: no torn bytes).
+void mark(std::uint8_t& flag) { __atomic_store_n(&flag, std::uint8_t{1}, __ATOMIC_RELAXED); }
+}  // namespace
 
-void ActivePart::add_triangles_at(int vertex, const std::vector<int>& first, const std::vector<int>& corner) {
-  for (int e = first[vertex]; e < first[vertex + 1]; ++e) {
-    const int t = corner[e] >> 2;
-    if (triangle_in_[t]) continue;
-    triangle_in_[t] = 1;
-    triangle_.push_back(t);
+void ActivePart::select(const FlatMesh& mesh, const std::vector<std::uint8_t>& triangle_class,
+                        const std::vector<std::uint8_t>& vertex_class, int hot) {
+  const int vertices = mesh.vertex_count(), triangles = mesh.triangle_count();
+  const TriangleVertices* const corners = mesh.triangle.data();
+#pragma omp single
+  {
+    for (const int v : vertex_) local_[v] = -1, vertex_in_[v] = 0;
+    for (const int t : triangle_) triangle_in_[t] = 0;
+  }
+  // The seeds: the hot vertices and the vertices of the hot triangles.
+#pragma omp for schedule(static)
+  for (int v = 0; v < vertices; ++v)
+    if (vertex_class[v] >= hot) vertex_in_[v] = 1;
+#pragma omp for schedule(static)
+  for (int t = 0; t < triangles; ++t)
+    if (triangle_class[t] >= hot)
+      for (const int v : corners[t]) mark(vertex_in_[v]);
+  // The triangles at a seed, then all their vertices (the ring), then every triangle at one of those.
+#pragma omp for schedule(static)
+  for (int t = 0; t < triangles; ++t) {
+    const TriangleVertices& v = corners[t];
+    if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) triangle_in_[t] = 1;
+  }
+#pragma omp for schedule(static)
+  for (int t = 0; t < triangles; ++t)
+    if (triangle_in_[t])
+      for (const int v : corners[t]) mark(vertex_in_[v]);
+#pragma omp for schedule(static)
+  for (int t = 0; t < triangles; ++t) {
+    const TriangleVertices& v = corners[t];
+    if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) triangle_in_[t] = 1;
+  }
+#pragma omp single
+  {
+    // In the whole mesh's order, read off the marks.
+    vertex_.clear();
+    for (int v = 0; v < vertices; ++v)
+      if (vertex_in_[v]) vertex_.push_back(v);
+    triangle_.clear();
+    for (int t = 0; t < triangles; ++t)
+      if (triangle_in_[t]) triangle_.push_back(t);
+    build_arrays(mesh);
   }
 }
 
-void ActivePart::select(const FlatMesh& mesh, const std::vector<int>& first, const std::vector<int>& corner,
-                        const std::vector<std::uint8_t>& triangle_class,
-                        const std::vector<std::uint8_t>& vertex_class, int hot) {
-  for (const int v : vertex_) local_[v] = -1;
-  for (const int t : triangle_) triangle_in_[t] = 0;
-  vertex_.clear();
-  triangle_.clear();
-  const int vertices = mesh.vertex_count(), triangles = mesh.triangle_count();
-  for (int v = 0; v < vertices; ++v)
-    if (vertex_class[v] >= hot) add_vertex(v);
-  for (int t = 0; t < triangles; ++t)
-    if (triangle_class[t] >= hot)
-      for (const int v : mesh.triangle[t]) add_vertex(v);
-  const std::size_t seeds = vertex_.size();
-  for (std::size_t k = 0; k < seeds; ++k) add_triangles_at(vertex_[k], first, corner);
-  const std::size_t seed_triangles = triangle_.size();
-  for (std::size_t k = 0; k < seed_triangles; ++k)
-    for (const int v : mesh.triangle[triangle_[k]]) add_vertex(v);
-  for (std::size_t k = seeds; k < vertex_.size(); ++k) add_triangles_at(vertex_[k], first, corner);
-  // In the whole mesh's order, read off the marks (a sort of the lists took longer than their copies).
-  vertex_.clear();
-  for (int v = 0; v < vertices; ++v)
-    if (local_[v] >= 0) vertex_.push_back(v);
-  triangle_.clear();
-  for (int t = 0; t < triangles; ++t)
-    if (triangle_in_[t]) triangle_.push_back(t);
+void ActivePart::build_arrays(const FlatMesh& mesh) {
   stepped_ = static_cast<int>(vertex_.size());
   for (int k = 0; k < stepped_; ++k) local_[vertex_[k]] = k;
   // The resting vertices of the part's triangles, in the order the triangles meet them.

@@ -72,12 +72,13 @@ int hot_class(const ClassCounts& counts, double budget);
 /// phi_bar = xi). The copies keep their capacity from one check to the next.
 class ActivePart {
  public:
-  ActivePart(int vertices, int triangles) : local_(vertices, -1), triangle_in_(triangles, 0) {}
+  ActivePart(int vertices, int triangles) : local_(vertices, -1), vertex_in_(vertices, 0), triangle_in_(triangles, 0) {}
 
-  /// Picks the part from the classes of the local gaps at the last check (`first`, `corner`: the whole mesh's CSR).
-  void select(const FlatMesh& mesh, const std::vector<int>& first, const std::vector<int>& corner,
-              const std::vector<std::uint8_t>& triangle_class, const std::vector<std::uint8_t>& vertex_class,
-              int hot);
+  /// Picks the part from the classes of the local gaps at the last check. Called by every thread of the enclosing
+  /// parallel region (or outside one): its passes over the mesh are shared among them, and it ends with a barrier.
+  /// The part does not depend on the number of threads.
+  void select(const FlatMesh& mesh, const std::vector<std::uint8_t>& triangle_class,
+              const std::vector<std::uint8_t>& vertex_class, int hot);
   /// Copies the whole mesh's state into the part: share `member` of `team` of it (the members together copy it all).
   void copy_in(const StepArrays& whole, int member = 0, int team = 1);
   /// Copies the part's duals and its stepped vertices' phi, xi and phi_bar back: share `member` of `team` of them.
@@ -93,10 +94,11 @@ class ActivePart {
   const std::vector<int>& triangles() const { return triangle_; }
 
  private:
-  void add_vertex(int vertex);
-  void add_triangles_at(int vertex, const std::vector<int>& first, const std::vector<int>& corner);
+  // The part's own arrays, once its vertices (stepped, in the mesh's order) and triangles are listed.
+  void build_arrays(const FlatMesh& mesh);
 
   std::vector<int> local_;                // per vertex of the whole mesh: its index in the part, or -1
+  std::vector<std::uint8_t> vertex_in_;    // per vertex of the whole mesh: stepped by the part
   std::vector<std::uint8_t> triangle_in_;  // per triangle of the whole mesh
   std::vector<int> vertex_, triangle_;    // the part's vertices (stepped first) and triangles, whole-mesh indices
   int stepped_ = 0;
