@@ -98,3 +98,30 @@ TEST_CASE("largest_squared_distance on a strip longer than 2^14 px (integer inte
   // The widest gap, 701 to 9000: its middle column 4850 is 4149 from both ends, one row off the zeros.
   CHECK(largest_squared_distance(inside, labels == 1) == 4149L * 4149L + 1);
 }
+
+TEST_CASE("smallest_squared_distance is the least squared distance to a zero pixel over the region, by brute force",
+          "[front][noise]") {
+  // What the isolated-speck rule reads: from the other components' pixels (the region) to a speck (the zeros).
+  for (unsigned seed = 0; seed < 60; ++seed) {
+    std::mt19937 random(seed);
+    const auto next = [&](int n) { return static_cast<int>(random() % n); };
+    const int w = 1 + next(40), h = 1 + next(40);
+    cv::Mat zeros(h, w, CV_8UC1, cv::Scalar(255)), region(h, w, CV_8UC1, cv::Scalar(0));
+    for (int k = 0; k < 1 + next(4); ++k) zeros.at<unsigned char>(next(h), next(w)) = 0;
+    for (int k = 0; k < next(12); ++k) region.at<unsigned char>(next(h), next(w)) = 255;
+    if (seed % 7 == 0) zeros.setTo(255);  // no zero pixel at all
+    long expected = -1;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (region.at<unsigned char>(y, x) == 0) continue;
+        for (int v = 0; v < h; ++v)
+          for (int u = 0; u < w; ++u)
+            if (zeros.at<unsigned char>(v, u) == 0) {
+              const long d = long(x - u) * (x - u) + long(y - v) * (y - v);
+              if (expected < 0 || d < expected) expected = d;
+            }
+      }
+    INFO("seed " << seed << ", " << w << " x " << h);
+    CHECK(smallest_squared_distance(zeros, region) == expected);
+  }
+}

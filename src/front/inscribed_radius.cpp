@@ -6,7 +6,11 @@
 
 namespace curvesmooth {
 
-long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
+namespace {
+
+// The largest (or with `smallest`, the smallest) of the squared distances at the region's pixels; -1 when there is
+// none.
+long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool smallest) {
   CV_Assert(inside.type() == CV_8UC1 && region.type() == CV_8UC1 && inside.size() == region.size());
   const int w = inside.cols, h = inside.rows;
   // Column pass, row by row: g = the distance along the column to its nearest zero pixel, `far` (beyond any
@@ -38,7 +42,7 @@ long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
   thread_local std::vector<int> site, start;
   site.resize(w);
   start.resize(w);
-  long largest = -1;
+  long extreme = -1;
   for (int y = 0; y < h; ++y) {
     const unsigned char* in_region = region.ptr<unsigned char>(y);
     if (std::all_of(in_region, in_region + w, [](unsigned char v) { return v == 0; })) continue;
@@ -72,11 +76,24 @@ long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
       }
     }
     for (int x = w - 1; x >= 0; --x) {
-      if (in_region[x] != 0) largest = std::max(largest, f(x, site[q]));
+      if (in_region[x] != 0) {
+        const long value = f(x, site[q]);
+        if (extreme < 0 || (smallest ? value < extreme : value > extreme)) extreme = value;
+      }
       if (x == start[q]) --q;
     }
   }
-  return largest;
+  return extreme;
+}
+
+}  // namespace
+
+long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
+  return extreme_squared_distance(inside, region, false);
+}
+
+long smallest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
+  return extreme_squared_distance(inside, region, true);
 }
 
 }  // namespace curvesmooth

@@ -10,4 +10,7 @@ namespace curvesmooth {
 /// \pre inside and region are CV_8UC1 of the same size.
 long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region);
 
+/// The same transform's smallest value at the region's pixels; -1 as above.
+long smallest_squared_distance(const cv::Mat& inside, const cv::Mat& region);
+
 }  // namespace curvesmooth

@@ -1,5 +1,6 @@
 #include "front/isolated_specks.hpp"
 
+#include "front/inscribed_radius.hpp"
 #include "front/pixel_components.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -42,16 +43,11 @@ bool is_isolated_speck(const cv::Mat& inside, const RunComponents& components, c
   // Isolation: the distance from every other component's pixel centre to K's nearest one, less sqrt 2 (two unit
   // squares are at least their centres' distance less sqrt 2 apart), exceeds 2 R. Farther pixels are outside the
   // window. The other components' pixels are those of `inside` that are not K's.
+  // The exact squared distance to K at the nearest such pixel, in integers (on one thread: OpenCV's transform
+  // spread each small window over its pool, which made two threads slower than one).
   const cv::Mat not_k = ~grouped.mask(components, k, window);
-  cv::Mat distance;
-  cv::distanceTransform(not_k, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const cv::Mat local = inside(window);
-  for (int r = 0; r < local.rows; ++r)
-    for (int c = 0; c < local.cols; ++c)
-      if (local.at<unsigned char>(r, c) != 0 && not_k.at<unsigned char>(r, c) != 0 &&
-          distance.at<float>(r, c) - std::sqrt(2.0) <= 2.0 * radius_px)
-        return false;
-  return true;
+  const long nearest = smallest_squared_distance(not_k, inside(window) & not_k);
+  return nearest < 0 || std::sqrt(static_cast<double>(nearest)) - std::sqrt(2.0) > 2.0 * radius_px;
 }
 
 // Clears (sets to `fill`) the isolated sub-critical components of `inside` (255 / 0); with `skip_border`, those
