@@ -27,24 +27,50 @@ Vec2 crossing(Vec2 pa, Vec2 pb, double phi_a, double phi_b, Vec2 offset) {
   return (u + offset) + t * (v - u);
 }
 
-// Walks every sign-changing triangle of [begin, end) and calls emit(edge_from, edge_to) with the two crossed edges,
-// ordered so the inside lies on the left. An edge is given as its (inside, outside) vertex pair.
+// Calls emit(edge_from, edge_to) with the two crossed edges of triangle v if its corners' signs differ, ordered so
+// the inside lies on the left. An edge is given as its (inside, outside) vertex pair.
 template <class Emit>
-void for_each_zero_segment(const FlatMesh& mesh, const std::vector<double>& phi, Emit emit, int begin, int end) {
-  for (int t = begin; t < end; ++t) {
-    const TriangleVertices& v = mesh.triangle[t];
-    const bool in0 = is_inside(phi[v[0]]), in1 = is_inside(phi[v[1]]), in2 = is_inside(phi[v[2]]);
-    if (in0 == in1 && in1 == in2) continue;
-    // k = the vertex whose side differs from the other two; a, b, c counter-clockwise from it.
-    const int k = (in0 != in1 && in0 != in2) ? 0 : (in1 != in0 && in1 != in2) ? 1 : 2;
-    const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
-    // For a counter-clockwise triangle with a alone inside, crossing(ab) -> crossing(ca) has a on
-    // its left; when a is alone outside the segment runs the other way.
-    if (is_inside(phi[a]))
-      emit(a, b, a, c);
-    else
-      emit(c, a, b, a);
+void zero_segment_of(const TriangleVertices& v, const std::vector<double>& phi, Emit emit) {
+  const bool in0 = is_inside(phi[v[0]]), in1 = is_inside(phi[v[1]]), in2 = is_inside(phi[v[2]]);
+  if (in0 == in1 && in1 == in2) return;
+  // k = the vertex whose side differs from the other two; a, b, c counter-clockwise from it.
+  const int k = (in0 != in1 && in0 != in2) ? 0 : (in1 != in0 && in1 != in2) ? 1 : 2;
+  const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
+  // For a counter-clockwise triangle with a alone inside, crossing(ab) -> crossing(ca) has a on
+  // its left; when a is alone outside the segment runs the other way.
+  if (is_inside(phi[a]))
+    emit(a, b, a, c);
+  else
+    emit(c, a, b, a);
+}
+
+bool crosses(const TriangleVertices& v, const std::vector<double>& phi) {
+  const bool in0 = is_inside(phi[v[0]]);
+  return is_inside(phi[v[1]]) != in0 || is_inside(phi[v[2]]) != in0;
+}
+
+// Calls visit(t) for the triangles with corners of both signs, in triangle order. On a large mesh the threads find
+// them in contiguous ranges, each appending to a list of its own, and the lists are read in order.
+template <class Visit>
+void for_each_crossed_triangle(const FlatMesh& mesh, const std::vector<double>& phi, Visit visit) {
+  const long triangles = mesh.triangle_count();
+  if (triangles <= (1 << 14)) {
+    for (int t = 0; t < triangles; ++t)
+      if (crosses(mesh.triangle[t], phi)) visit(t);
+    return;
   }
+  std::vector<std::vector<int>> crossed;
+#pragma omp parallel
+  {
+#pragma omp single
+    crossed.resize(omp_get_num_threads());
+    const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
+    std::vector<int>& mine = crossed[thread];
+    for (long t = triangles * thread / threads, end = triangles * (thread + 1) / threads; t < end; ++t)
+      if (crosses(mesh.triangle[t], phi)) mine.push_back(static_cast<int>(t));
+  }
+  for (const std::vector<int>& list : crossed)
+    for (const int t : list) visit(t);
 }
 
 // Position along the rectangle's boundary, counter-clockwise from (0,0) (x-right, y-up sense).
@@ -78,35 +104,18 @@ BoundaryKey boundary_key(Vec2 p, Vec2 inside_vertex, double w, double h) {
 }  // namespace
 
 ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi) {
-  // Each thread walks a contiguous range of the triangles; the ranges' segments are joined in order, as one
-  // walk would give them.
-  std::vector<ZeroSegments> pieces;
-#pragma omp parallel if (mesh.triangle_count() > (1 << 14))
-  {
-#pragma omp single
-    pieces.resize(omp_get_num_threads());
-    const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
-    const long triangles = mesh.triangle_count();
-    ZeroSegments& mine = pieces[thread];
-    for_each_zero_segment(
-        mesh, phi,
-        [&](int i0, int o0, int i1, int o1) {
-          // The first pair is written (inside, outside) or (outside, inside); normalize.
-          auto point = [&](int p, int q) {
-            return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
-                                     : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
-          };
-          mine.a.push_back(point(i0, o0));
-          mine.b.push_back(point(i1, o1));
-        },
-        static_cast<int>(triangles * thread / threads), static_cast<int>(triangles * (thread + 1) / threads));
-  }
-  if (pieces.size() == 1) return std::move(pieces[0]);
   ZeroSegments segments;
-  for (const ZeroSegments& piece : pieces) {
-    segments.a.insert(segments.a.end(), piece.a.begin(), piece.a.end());
-    segments.b.insert(segments.b.end(), piece.b.begin(), piece.b.end());
-  }
+  for_each_crossed_triangle(mesh, phi, [&](int t) {
+    zero_segment_of(mesh.triangle[t], phi, [&](int i0, int o0, int i1, int o1) {
+      // The first pair is written (inside, outside) or (outside, inside); normalize.
+      auto point = [&](int p, int q) {
+        return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
+                                 : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
+      };
+      segments.a.push_back(point(i0, o0));
+      segments.b.push_back(point(i1, o1));
+    });
+  });
   return segments;
 }
 
@@ -135,14 +144,13 @@ std::vector<Polyline> zero_contour(const FlatMesh& mesh, const std::vector<doubl
     has_incoming.push_back(0);
     return added;
   };
-  for_each_zero_segment(
-      mesh, phi,
-      [&](int p0, int q0, int p1, int q1) {
-        const int from = node(p0, q0), to = node(p1, q1);
-        next[from] = to;
-        has_incoming[to] = 1;
-      },
-      0, mesh.triangle_count());
+  for_each_crossed_triangle(mesh, phi, [&](int t) {
+    zero_segment_of(mesh.triangle[t], phi, [&](int p0, int q0, int p1, int q1) {
+      const int from = node(p0, q0), to = node(p1, q1);
+      next[from] = to;
+      has_incoming[to] = 1;
+    });
+  });
 
   const double w = mesh.width, h = mesh.height;
   std::vector<Polyline> rings;
