@@ -30,6 +30,7 @@ std::vector<int> query_order(const std::vector<Vec2>& points) {
   const int columns = clamped_cell((max_x - min_x) / cell, kMaxCellsPerSide) + 1;
   const int rows = clamped_cell((max_y - min_y) / cell, kMaxCellsPerSide) + 1;
   std::vector<int> bucket(n);
+#pragma omp parallel for schedule(static) if (n > (1 << 15))
   for (int i = 0; i < n; ++i) {
     const Vec2 p = points[i];
     const int row = std::isfinite(p.y) ? clamped_cell((p.y - min_y) / cell, rows) : 0;

@@ -20,18 +20,24 @@ FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
   mesh.area.resize(nt);
   mesh.dual_area.assign(mesh.point.size(), 0.0);
 
-  for (std::size_t t = 0; t < nt; ++t) {
+  // Areas and orientations on all threads (the first degenerate triangle is named, whatever the threads), then the
+  // dual areas summed in triangle order.
+  long degenerate = static_cast<long>(nt);
+  const long count = static_cast<long>(nt);
+#pragma omp parallel for schedule(static) reduction(min : degenerate) if (count > (1 << 15))
+  for (long t = 0; t < count; ++t) {
     TriangleVertices& v = mesh.triangle[t];
     double twice_area = cross(mesh.point[v[1]] - mesh.point[v[0]], mesh.point[v[2]] - mesh.point[v[0]]);
     if (twice_area < 0.0) {
       std::swap(v[1], v[2]);
       twice_area = -twice_area;
     }
-    if (!(twice_area > 0.0))
-      throw SolverError("mesh has a degenerate triangle (" + std::to_string(t) + ")");
+    if (!(twice_area > 0.0)) degenerate = std::min(degenerate, t);
     mesh.area[t] = 0.5 * twice_area;
-    for (int k = 0; k < 3; ++k) mesh.dual_area[v[k]] += mesh.area[t] / 3.0;
   }
+  if (degenerate < count) throw SolverError("mesh has a degenerate triangle (" + std::to_string(degenerate) + ")");
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) mesh.dual_area[mesh.triangle[t][k]] += mesh.area[t] / 3.0;
 
   const Vec2 corners[4] = {{0, 0}, {width, 0}, {width, height}, {0, height}};
   for (int c = 0; c < 4; ++c) {

@@ -66,13 +66,17 @@ FlatMesh flatten(Delaunay& triangulation, double width, double height) {
 FlatMesh canonical_flat_mesh(double width, double height, const std::vector<Vec2>& point,
                              std::vector<TriangleVertices> triangle, std::vector<std::size_t>& order) {
   order = hilbert_order(point, width, height);
-  std::vector<int> index(order.size());
-  std::vector<Vec2> ordered(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    index[order[i]] = static_cast<int>(i);
+  const long n = static_cast<long>(order.size()), triangles = static_cast<long>(triangle.size());
+  std::vector<int> index(n);
+  std::vector<Vec2> ordered(n);
+#pragma omp parallel for schedule(static) if (n > (1 << 15))
+  for (long i = 0; i < n; ++i) {
+    index[order[i]] = static_cast<int>(i);  // a permutation: each entry written once
     ordered[i] = point[order[i]];
   }
-  for (TriangleVertices& t : triangle) {
+#pragma omp parallel for schedule(static) if (triangles > (1 << 15))
+  for (long k = 0; k < triangles; ++k) {
+    TriangleVertices& t = triangle[k];
     for (int& v : t) v = index[v];
     std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());  // keeps the orientation
   }
@@ -87,8 +91,8 @@ FlatMesh canonical_flat_mesh(double width, double height, const std::vector<Vec2
     for (const TriangleVertices& t : triangle) sorted[next[t[0]]++] = t;
   }
   std::vector<TriangleVertices>().swap(triangle);
-  for (std::size_t v = 0; v + 1 < first.size(); ++v)
-    std::sort(sorted.begin() + first[v], sorted.begin() + first[v + 1]);
+#pragma omp parallel for schedule(static) if (n > (1 << 15))
+  for (long v = 0; v < n; ++v) std::sort(sorted.begin() + first[v], sorted.begin() + first[v + 1]);
   return make_flat_mesh(width, height, std::move(ordered), std::move(sorted));
 }
 
