@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <array>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -76,4 +78,32 @@ TEST_CASE("run_components are OpenCV's components; components_at_least keeps exa
   for (const int connectivity : {4, 8})
     for (const double min_area : {1.0, 2.0, 10.0, 200.0}) check_large_against_opencv(shapes, connectivity, min_area);
   for (const int connectivity : {4, 8}) check_runs_against_opencv(shapes, connectivity);
+}
+
+TEST_CASE("run_components reads any non-zero value as inside, eight pixels at a time or one", "[front]") {
+  // Values 0 to 3 at random on rows of every length around a word: the same runs as the 0 / 255 mask of them.
+  std::mt19937 random(4);
+  for (int width = 1; width <= 40; ++width) {
+    cv::Mat image(5, width, CV_8UC1);
+    for (int y = 0; y < image.rows; ++y)
+      for (int x = 0; x < width; ++x) image.at<unsigned char>(y, x) = static_cast<unsigned char>(random() % 4 == 0 ? 0 : random() % 3 + 1);
+    if (width % 5 == 0) image.row(2).setTo(7);  // a row without a zero
+    // The runs read one pixel at a time, by hand.
+    std::vector<std::array<int, 3>> expected;
+    for (int y = 0; y < image.rows; ++y)
+      for (int x = 0; x < width; ++x)
+        if (image.at<unsigned char>(y, x) != 0 && (x == 0 || image.at<unsigned char>(y, x - 1) == 0)) {
+          int end = x;
+          while (end < width && image.at<unsigned char>(y, end) != 0) ++end;
+          expected.push_back({y, x, end});
+        }
+    const RunComponents mixed = run_components(image, 8);
+    REQUIRE(mixed.runs.size() == expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      CHECK(mixed.runs[k].y == expected[k][0]);
+      CHECK(mixed.runs[k].x0 == expected[k][1]);
+      CHECK(mixed.runs[k].x1 == expected[k][2]);
+    }
+    check_runs_against_opencv(image != 0, 8);
+  }
 }

@@ -2,9 +2,40 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace curvesmooth {
+
+namespace {
+
+// Eight pixels at a time where they allow: the first x at or after `x` whose pixel is non-zero (or zero), else width.
+std::uint64_t eight_at(const unsigned char* row, int x) {
+  std::uint64_t word;
+  std::memcpy(&word, row + x, sizeof word);
+  return word;
+}
+
+int skip_zeros(const unsigned char* row, int x, int width) {
+  while (x + 8 <= width && eight_at(row, x) == 0) x += 8;
+  while (x < width && row[x] == 0) ++x;
+  return x;
+}
+
+int skip_non_zeros(const unsigned char* row, int x, int width) {
+  constexpr std::uint64_t kLow = 0x0101010101010101ull, kHigh = 0x8080808080808080ull;
+  // A word has a zero byte exactly when (w - kLow) & ~w & kHigh is non-zero.
+  while (x + 8 <= width) {
+    const std::uint64_t word = eight_at(row, x);
+    if (((word - kLow) & ~word & kHigh) != 0) break;
+    x += 8;
+  }
+  while (x < width && row[x] != 0) ++x;
+  return x;
+}
+
+}  // namespace
 
 RunComponents run_components(const cv::Mat& image, int connectivity) {
   CV_Assert(image.type() == CV_8UC1 && (connectivity == 4 || connectivity == 8));
@@ -14,11 +45,12 @@ RunComponents run_components(const cv::Mat& image, int connectivity) {
   for (int y = 0; y < image.rows; ++y) {
     row_first[y] = static_cast<int>(runs.size());
     const unsigned char* row = image.ptr<unsigned char>(y);
-    for (int x = 0; x < image.cols;) {
-      while (x < image.cols && row[x] == 0) ++x;
-      if (x == image.cols) break;
+    const int width = image.cols;
+    for (int x = 0; x < width;) {
+      x = skip_zeros(row, x, width);
+      if (x == width) break;
       const int start = x;
-      while (x < image.cols && row[x] != 0) ++x;
+      x = skip_non_zeros(row, x, width);
       runs.push_back({y, start, x});
     }
   }
