@@ -80,7 +80,8 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
     }
   } else {
     // Each region's mask on its box. Exact squared distances in integers, rounded to float as
-    // cv::distanceTransform's (the same values; about 3 times faster on the large boxes).
+    // cv::distanceTransform's (the same values; about 3 times faster on the large boxes). Regions on all threads.
+#pragma omp parallel for schedule(dynamic, 16)
     for (int c = 0; c < count; ++c) {
       if (c == skipped) continue;
       const long squared = largest_squared_distance(inside(boxes[c]), grouped.mask(parts, c, boxes[c]));
