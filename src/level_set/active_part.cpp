@@ -60,7 +60,9 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<std::uint8_t>& t
     const TriangleVertices& v = corners[t];
     if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) triangle_in_[t] = 1;
   }
-#pragma omp single
+  // On the team's first thread, whose heap the part's arrays then always come from (another thread's arena would
+  // keep them from the rest of the solve when freed: the tile's peak on two threads varied by 140 MB).
+#pragma omp master
   {
     // In the whole mesh's order, read off the marks.
     vertex_.clear();
@@ -71,6 +73,7 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<std::uint8_t>& t
       if (triangle_in_[t]) triangle_.push_back(t);
     build_arrays(mesh);
   }
+#pragma omp barrier
 }
 
 void ActivePart::build_arrays(const FlatMesh& mesh) {

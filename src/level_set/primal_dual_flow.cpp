@@ -407,9 +407,10 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
       for (int c = hot; c < kGapClasses; ++c) hot_elements += all[c];
       if (hot <= 0 || hot_elements > kLargestHotShare * (n + triangles)) continue;
       part.select(mesh, triangle_class, vertex_class, hot);  // by the whole team
-#pragma omp single
+#pragma omp master
       blocks_of_part(part, part_triangle_blocks, part_vertex_blocks, vertex_block_marked);
-      if (part.triangle_count() > kLargestPartShare * triangles) continue;  // (the single ends with a barrier)
+      barrier.wait();
+      if (part.triangle_count() > kLargestPartShare * triangles) continue;
       // The resting vertices go back to the phi their terms were measured at, so that those terms hold while they
       // rest; the stepped ones go on from the step.
       for (int block = vertex_begin; block < vertex_end; ++block)
