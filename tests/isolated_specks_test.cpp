@@ -135,3 +135,18 @@ TEST_CASE("smooth_contours() clears nothing and reports nothing cleared: its dat
   CHECK(result.report.specks_cleared == 0);
   CHECK(pixels_in(result.mask, cv::Rect(140, 40, 30, 40)) == 0);  // the solve removes the small square itself
 }
+
+TEST_CASE("isolation reads the distance rounded to float, as OpenCV's precise transform gave it", "[specks]") {
+  // Two one-pixel specks sqrt(10) px apart, and a radius where float(sqrt 10) - sqrt 2 = 1.74806414 is above 2 R
+  // but sqrt(10) - sqrt 2 = 1.74806410 in doubles is not: both isolated, both cleared (as before the integer
+  // transform replaced OpenCV's).
+  cv::Mat mask(40, 40, CV_8UC1, cv::Scalar(0));
+  mask.at<unsigned char>(20, 20) = 255;
+  mask.at<unsigned char>(21, 23) = 255;
+  const double radius_px = 0.87403206;
+  REQUIRE(double(float(std::sqrt(10.0))) - std::sqrt(2.0) > 2.0 * radius_px);
+  REQUIRE(!(std::sqrt(10.0) - std::sqrt(2.0) > 2.0 * radius_px));
+  const ClearedSpecks cleared = clear_isolated_specks(mask, radius_px, PixelMap());
+  CHECK(cleared.components == 2);
+  CHECK(cv::countNonZero(mask) == 0);
+}

@@ -2,15 +2,19 @@
 // through the library's entry points.
 #include <curvesmooth/curvesmooth.hpp>
 
+#include "first_exception.hpp"
 #include "synthetic/random_mask.hpp"
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 using namespace curvesmooth;
@@ -133,4 +137,19 @@ TEST_CASE("a radius below a pixel does not refine the mesh below a quarter pixel
   const double quarter_pixel_mesh = 2.0 / (std::sqrt(3.0) * 0.25 * 0.25) * 32 * 32;
   CHECK(result.report.vertices <= 1.5 * quarter_pixel_mesh);
   for (const CycleStats& cycle : result.report.cycles) CHECK(cycle.steady);
+}
+
+TEST_CASE("an exception in a parallel loop's iteration reaches the loop's caller, the first one kept", "[reliability]") {
+  FirstException failure;
+  std::vector<int> done(1000, 0);
+#pragma omp parallel for num_threads(3)
+  for (int k = 0; k < 1000; ++k)
+    failure.run([&] {
+      if (k % 250 == 17) throw std::runtime_error("iteration " + std::to_string(k));
+      done[k] = 1;
+    });
+  CHECK_THROWS_WITH(failure.rethrow(), Catch::Matchers::StartsWith("iteration "));
+  CHECK(std::count(done.begin(), done.end(), 1) == 996);  // the other iterations ran
+  FirstException none;
+  CHECK_NOTHROW(none.rethrow());
 }

@@ -47,7 +47,8 @@ bool is_isolated_speck(const cv::Mat& inside, const RunComponents& components, c
   // spread each small window over its pool, which made two threads slower than one).
   const cv::Mat not_k = ~grouped.mask(components, k, window);
   const long nearest = smallest_squared_distance(not_k, inside(window) & not_k);
-  return nearest < 0 || std::sqrt(static_cast<double>(nearest)) - std::sqrt(2.0) > 2.0 * radius_px;
+  // Rounded to float, as OpenCV's precise transform gave it (the rule's decisions unchanged at its boundary).
+  return nearest < 0 || double(float(std::sqrt(double(nearest)))) - std::sqrt(2.0) > 2.0 * radius_px;
 }
 
 // Clears (sets to `fill`) the isolated sub-critical components of `inside` (255 / 0); with `skip_border`, those

@@ -1,5 +1,6 @@
 #include "front/noise_scale.hpp"
 
+#include "first_exception.hpp"
 #include "front/inscribed_radius.hpp"
 #include "front/pixel_components.hpp"
 
@@ -81,12 +82,15 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
   } else {
     // Each region's mask on its box. Exact squared distances in integers, rounded to float as
     // cv::distanceTransform's (the same values; about 3 times faster on the large boxes). Regions on all threads.
+    FirstException failure;
 #pragma omp parallel for schedule(dynamic, 16)
-    for (int c = 0; c < count; ++c) {
-      if (c == skipped) continue;
-      const long squared = largest_squared_distance(inside(boxes[c]), grouped.mask(parts, c, boxes[c]));
-      found[c].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
-    }
+    for (int c = 0; c < count; ++c)
+      failure.run([&] {
+        if (c == skipped) return;
+        const long squared = largest_squared_distance(inside(boxes[c]), grouped.mask(parts, c, boxes[c]));
+        found[c].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
+      });
+    failure.rethrow();
   }
   if (skipped >= 0) found.erase(found.begin() + skipped);
   return found;

@@ -1,5 +1,7 @@
 #include "level_set/zero_contour.hpp"
 
+#include "first_exception.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -59,16 +61,16 @@ void for_each_crossed_triangle(const FlatMesh& mesh, const std::vector<double>& 
       if (crosses(mesh.triangle[t], phi)) visit(t);
     return;
   }
-  std::vector<std::vector<int>> crossed;
+  std::vector<std::vector<int>> crossed(omp_get_max_threads());  // a team is at most that large
+  FirstException failure;
 #pragma omp parallel
-  {
-#pragma omp single
-    crossed.resize(omp_get_num_threads());
+  failure.run([&] {
     const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
     std::vector<int>& mine = crossed[thread];
     for (long t = triangles * thread / threads, end = triangles * (thread + 1) / threads; t < end; ++t)
       if (crosses(mesh.triangle[t], phi)) mine.push_back(static_cast<int>(t));
-  }
+  });
+  failure.rethrow();
   for (const std::vector<int>& list : crossed)
     for (const int t : list) visit(t);
 }

@@ -1,5 +1,6 @@
 #include "model/curve_flow.hpp"
 
+#include "first_exception.hpp"
 #include "geometry/rings.hpp"
 
 #include <algorithm>
@@ -101,15 +102,16 @@ std::vector<Polyline> curve_shortening_flow(std::vector<Polyline> rings, const s
   for (std::size_t k = 0; k < rings.size(); ++k) first[k + 1] = first[k] + rings[k].size();
   const long count = static_cast<long>(rings.size());
   // Each ring flows on its own, so the threads take rings (small ones in batches) with their own scratch.
+  FirstException failure;
 #pragma omp parallel
   {
     std::vector<double> a, b, c, x, y, w, scratch, length;
     std::vector<bool> fixed, merged_fixed;
 #pragma omp for schedule(dynamic, 8)
-    for (long k = 0; k < count; ++k) {
+    for (long k = 0; k < count; ++k) failure.run([&] {
       Polyline& ring = rings[k];
       const std::size_t offset = first[k];
-      if (ring.size() < 3) continue;
+      if (ring.size() < 3) return;
       const double area = twice_signed_area(ring);
       // Gauss-Bonnet: the flow takes area from a simple closed curve at 2 pi, so the ring would vanish at
       // |A| / 2 pi; flowed that long, a small ring collapses and its area, given back, blows it up. It flows for
@@ -143,11 +145,12 @@ std::vector<Polyline> curve_shortening_flow(std::vector<Polyline> rings, const s
         fixed.swap(merged_fixed);
         merge_close_points(flowed, w, fixed, merged_fixed, merge_length);
       }
-      if (flowed.size() < 3) continue;
+      if (flowed.size() < 3) return;
       restore_area(flowed, w, area);
       ring = std::move(flowed);
-    }
+    });
   }
+  failure.rethrow();
   return rings;
 }
 
