@@ -152,23 +152,23 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
 // the nodes split ranges of one permutation in place.
 void SegmentDistance::build(const std::vector<Vec2>& centre) {
   const int n = static_cast<int>(a_.size());
-  // Inner nodes of a subtree of `count` segments; the halvings reach at most two counts a level.
+  // Inner nodes of a subtree of `count` segments, listed for every count the halvings reach (at most two a level)
+  // before the build, which only reads the list.
   std::vector<std::pair<int, int>> inner_of;  // (count, inner nodes)
-  const std::function<int(int)> inner = [&](int count) -> int {
-    if (count <= kLeafSize) return 0;
-    for (const auto& [c, value] : inner_of)
-      if (c == count) return value;
-    const int value = 1 + inner(count / 2) + inner(count - count / 2);
-    inner_of.push_back({count, value});
-    return value;
-  };
-  nodes_.assign(1 + 2 * static_cast<std::size_t>(inner(n)), Node{});
   const auto inner_nodes = [&](int count) {
     if (count <= kLeafSize) return 0;
     for (const auto& [c, value] : inner_of)
       if (c == count) return value;
-    return -1;  // (every count reached is listed above)
+    return -1;  // not listed yet
   };
+  const std::function<int(int)> list_inner = [&](int count) -> int {
+    const int known = inner_nodes(count);
+    if (known >= 0) return known;
+    const int value = 1 + list_inner(count / 2) + list_inner(count - count / 2);
+    inner_of.push_back({count, value});
+    return value;
+  };
+  nodes_.assign(1 + 2 * static_cast<std::size_t>(list_inner(n)), Node{});
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   constexpr int kTaskSegments = 1 << 14;  // smaller subtrees on the thread that reached them

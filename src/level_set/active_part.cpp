@@ -37,29 +37,29 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<std::uint8_t>& t
     for (const int v : vertex_) local_[v] = -1, vertex_in_[v] = 0;
     for (const int t : triangle_) triangle_in_[t] = 0;
   }
+  // Each pass shared among the team (orphaned worksharing loops, each ending with a barrier).
+  const auto mark_corners_of = [&](auto&& taken) {  // the vertices of the triangles taken(t)
+#pragma omp for schedule(static)
+    for (int t = 0; t < triangles; ++t)
+      if (taken(t))
+        for (const int v : corners[t]) mark(vertex_in_[v]);
+  };
+  const auto take_triangles_at_marked = [&] {  // every triangle with a marked corner
+#pragma omp for schedule(static)
+    for (int t = 0; t < triangles; ++t) {
+      const TriangleVertices& v = corners[t];
+      if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) triangle_in_[t] = 1;
+    }
+  };
   // The seeds: the hot vertices and the vertices of the hot triangles.
 #pragma omp for schedule(static)
   for (int v = 0; v < vertices; ++v)
     if (vertex_class[v] >= hot) vertex_in_[v] = 1;
-#pragma omp for schedule(static)
-  for (int t = 0; t < triangles; ++t)
-    if (triangle_class[t] >= hot)
-      for (const int v : corners[t]) mark(vertex_in_[v]);
+  mark_corners_of([&](int t) { return triangle_class[t] >= hot; });
   // The triangles at a seed, then all their vertices (the ring), then every triangle at one of those.
-#pragma omp for schedule(static)
-  for (int t = 0; t < triangles; ++t) {
-    const TriangleVertices& v = corners[t];
-    if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) triangle_in_[t] = 1;
-  }
-#pragma omp for schedule(static)
-  for (int t = 0; t < triangles; ++t)
-    if (triangle_in_[t])
-      for (const int v : corners[t]) mark(vertex_in_[v]);
-#pragma omp for schedule(static)
-  for (int t = 0; t < triangles; ++t) {
-    const TriangleVertices& v = corners[t];
-    if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) triangle_in_[t] = 1;
-  }
+  take_triangles_at_marked();
+  mark_corners_of([&](int t) { return triangle_in_[t] != 0; });
+  take_triangles_at_marked();
   // On the team's first thread, whose heap the part's arrays then always come from (another thread's arena would
   // keep them from the rest of the solve when freed: the tile's peak on two threads varied by 140 MB).
 #pragma omp master

@@ -8,17 +8,17 @@
 
 namespace curvesmooth {
 
-/// psi0: signed distance to closed polylines, negative inside (even-odd rule), positive outside, its magnitude
-/// capped at `cap`. The zero level set of the TV-L1 minimizer depends on psi0 only through its sign (SPEC.md
-/// section 2, "Far curves"), and a cap at the domain's diameter changes no value at all for a curve that meets
-/// the domain; for a curve far outside it, an uncapped psi0 (up to 1e300, or an overflowed NaN) would carry no
-/// digit of phi's motion and could overflow the solver's sums.
 /// Whether p lies in the disk of `radius` around `centre` that holds no point of a curve (radius: centre's distance
 /// to it, or less), by a margin: then the segment from centre to p does not meet the curve, so p is on centre's side
 /// of it (the same crossing count and winding number), and both are far enough from it for their counts to be exact.
 /// Lengths normalized (the margin is 1e-9 and a millionth of the radius).
 bool in_free_disk(Vec2 p, Vec2 centre, double radius);
 
+/// psi0: signed distance to closed polylines, negative inside (even-odd rule), positive outside, its magnitude
+/// capped at `cap`. The zero level set of the TV-L1 minimizer depends on psi0 only through its sign (SPEC.md
+/// section 2, "Far curves"), and a cap at the domain's diameter changes no value at all for a curve that meets
+/// the domain; for a curve far outside it, an uncapped psi0 (up to 1e300, or an overflowed NaN) would carry no
+/// digit of phi's motion and could overflow the solver's sums.
 class SignedDistance {
  public:
   explicit SignedDistance(const std::vector<Polyline>& rings,
