@@ -80,7 +80,7 @@ TEST_CASE("run_components are OpenCV's components; components_at_least keeps exa
   for (const int connectivity : {4, 8}) check_runs_against_opencv(shapes, connectivity);
 }
 
-TEST_CASE("run_components reads any non-zero value as inside, eight pixels at a time or one", "[front]") {
+TEST_CASE("run_components reads any non-zero value as inside (or any zero, asked for), eight pixels at a time or one", "[front]") {
   // Values 0 to 3 at random on rows of every length around a word: the same runs as the 0 / 255 mask of them.
   std::mt19937 random(4);
   for (int width = 1; width <= 40; ++width) {
@@ -105,5 +105,18 @@ TEST_CASE("run_components reads any non-zero value as inside, eight pixels at a 
       CHECK(mixed.runs[k].x1 == expected[k][2]);
     }
     check_runs_against_opencv(image != 0, 8);
+    // The zero pixels' runs: those of the inverted mask, with the same components.
+    for (const int connectivity : {4, 8}) {
+      const RunComponents zeros = run_components(image, connectivity, RunPixels::Zero);
+      const RunComponents inverted = run_components(image == 0, connectivity);
+      REQUIRE(zeros.runs.size() == inverted.runs.size());
+      CHECK(zeros.count == inverted.count);
+      for (std::size_t k = 0; k < zeros.runs.size(); ++k) {
+        CHECK(zeros.runs[k].y == inverted.runs[k].y);
+        CHECK(zeros.runs[k].x0 == inverted.runs[k].x0);
+        CHECK(zeros.runs[k].x1 == inverted.runs[k].x1);
+        CHECK(zeros.component[k] == inverted.component[k]);
+      }
+    }
   }
 }

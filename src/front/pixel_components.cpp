@@ -37,20 +37,25 @@ int skip_non_zeros(const unsigned char* row, int x, int width) {
 
 }  // namespace
 
-RunComponents run_components(const cv::Mat& image, int connectivity) {
+int next_pixel(const unsigned char* row, int x, int end, RunPixels pixels) {
+  return pixels == RunPixels::NonZero ? skip_zeros(row, x, end) : skip_non_zeros(row, x, end);
+}
+
+RunComponents run_components(const cv::Mat& image, int connectivity, RunPixels pixels) {
   CV_Assert(image.type() == CV_8UC1 && (connectivity == 4 || connectivity == 8));
   RunComponents found;
   std::vector<RunComponents::Run>& runs = found.runs;
+  const RunPixels other = pixels == RunPixels::NonZero ? RunPixels::Zero : RunPixels::NonZero;
   std::vector<int> row_first(static_cast<std::size_t>(image.rows) + 1, 0);
   for (int y = 0; y < image.rows; ++y) {
     row_first[y] = static_cast<int>(runs.size());
     const unsigned char* row = image.ptr<unsigned char>(y);
     const int width = image.cols;
     for (int x = 0; x < width;) {
-      x = skip_zeros(row, x, width);
+      x = next_pixel(row, x, width, pixels);
       if (x == width) break;
       const int start = x;
-      x = skip_non_zeros(row, x, width);
+      x = next_pixel(row, x, width, other);
       runs.push_back({y, start, x});
     }
   }

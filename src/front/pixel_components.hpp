@@ -23,8 +23,14 @@ struct RunComponents {
   int count = 0;
 };
 
+/// Which pixels of an 8-bit image make up the regions whose components run_components finds.
+enum class RunPixels { NonZero, Zero };
+
+/// The first x in [x, end) whose pixel is of `pixels`, else end; eight pixels at a time where it can.
+int next_pixel(const unsigned char* row, int x, int end, RunPixels pixels);
+
 /// \pre image is CV_8UC1; connectivity is 4 or 8.
-RunComponents run_components(const cv::Mat& image, int connectivity);
+RunComponents run_components(const cv::Mat& image, int connectivity, RunPixels pixels = RunPixels::NonZero);
 
 /// The runs of each component of a RunComponents together, with its bounding box and pixel count.
 struct ComponentRuns {

@@ -27,7 +27,7 @@ int fill_raster_only_holes(cv::Mat& mask, const std::vector<Contour>& contours,
                            const std::function<double(double x, double y)>& critical_radius_px) {
   // The 4-connected regions of the background as runs (no label image), each with its box and area; a region whose
   // box reaches the border is open to it, not a hole.
-  const RunComponents regions = run_components(mask == 0, 4);
+  const RunComponents regions = run_components(mask, 4, RunPixels::Zero);
   const ComponentRuns grouped = component_runs(regions);
   const int count = regions.count;
   const auto open = [&](int c) {

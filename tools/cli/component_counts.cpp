@@ -1,6 +1,6 @@
 #include "component_counts.hpp"
 
-#include <opencv2/imgproc.hpp>
+#include "front/pixel_components.hpp"
 
 #include <vector>
 
@@ -8,52 +8,56 @@ namespace curvesmooth::cli {
 
 namespace {
 
-// Labels of the components of `region` (0 = not in it), with `connectivity`; the number of labels + 1.
-int components(const cv::Mat& region, int connectivity, cv::Mat& labels) {
-  return cv::connectedComponents(region, labels, connectivity, CV_32S);
+// The components of `image`'s `pixels` by runs (no label image: at 4096 px OpenCV's four labellings touched
+// 170 MB and took 0.08 s warm, 0.5 s cold).
+struct Regions {
+  RunComponents found;
+  std::vector<char> on_border;  // per component: one of its pixels is on the image's border
+};
+
+Regions regions(const cv::Mat& image, int connectivity, RunPixels pixels) {
+  Regions regions{run_components(image, connectivity, pixels), {}};
+  regions.on_border.assign(regions.found.count, 0);
+  for (std::size_t k = 0; k < regions.found.runs.size(); ++k) {
+    const RunComponents::Run& run = regions.found.runs[k];
+    if (run.y == 0 || run.y == image.rows - 1 || run.x0 == 0 || run.x1 == image.cols)
+      regions.on_border[regions.found.component[k]] = 1;
+  }
+  return regions;
 }
 
-// Which labels touch the image's border.
-std::vector<char> on_border(const cv::Mat& labels, int count) {
-  std::vector<char> border(count, 0);
-  for (int c = 0; c < labels.cols; ++c) border[labels.at<int>(0, c)] = border[labels.at<int>(labels.rows - 1, c)] = 1;
-  for (int r = 0; r < labels.rows; ++r) border[labels.at<int>(r, 0)] = border[labels.at<int>(r, labels.cols - 1)] = 1;
-  return border;
-}
-
-// How many labels (1 .. count - 1, `counted` ones) have no pixel where `kept` is non-zero.
-int without(const cv::Mat& labels, int count, const std::vector<char>& counted, const cv::Mat& kept) {
-  std::vector<char> seen(count, 0);
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* label = labels.ptr<int>(r);
-    const unsigned char* keep = kept.ptr<unsigned char>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (keep[c]) seen[label[c]] = 1;
+// How many of the `counted` components have none of `kept`'s `pixels`.
+int without(const RunComponents& found, const std::vector<char>& counted, const cv::Mat& kept, RunPixels pixels) {
+  std::vector<char> seen(found.count, 0);
+  for (std::size_t k = 0; k < found.runs.size(); ++k) {
+    const RunComponents::Run& run = found.runs[k];
+    const int c = found.component[k];
+    if (!seen[c] && next_pixel(kept.ptr<unsigned char>(run.y), run.x0, run.x1, pixels) < run.x1) seen[c] = 1;
   }
   int missing = 0;
-  for (int k = 1; k < count; ++k) missing += counted[k] && !seen[k];
+  for (int c = 0; c < found.count; ++c) missing += counted[c] && !seen[c];
   return missing;
+}
+
+int holes(const Regions& background) {
+  int count = 0;
+  for (const char border : background.on_border) count += !border;
+  return count;
 }
 
 }  // namespace
 
 ComponentCounts count_components(const cv::Mat& input, const cv::Mat& output) {
   ComponentCounts counts;
-  const cv::Mat in = input != 0, out = output != 0;
-  const cv::Mat in_background = input == 0, out_background = output == 0;
-  cv::Mat labels;
-  const int foreground = components(in, 4, labels);
-  counts.components_in = foreground - 1;
-  counts.components_removed = without(labels, foreground, std::vector<char>(foreground, 1), out);
-  const int background = components(in_background, 8, labels);
-  std::vector<char> hole = on_border(labels, background);
-  for (char& h : hole) h = !h;
-  for (int k = 1; k < background; ++k) counts.holes_in += hole[k];
-  counts.holes_filled = without(labels, background, hole, out_background);
-  counts.components_out = components(out, 4, labels) - 1;
-  const int background_out = components(out_background, 8, labels);
-  const std::vector<char> border_out = on_border(labels, background_out);
-  for (int k = 1; k < background_out; ++k) counts.holes_out += !border_out[k];
+  const RunComponents foreground = run_components(input, 4);
+  counts.components_in = foreground.count;
+  counts.components_removed = without(foreground, std::vector<char>(foreground.count, 1), output, RunPixels::NonZero);
+  Regions background = regions(input, 8, RunPixels::Zero);
+  counts.holes_in = holes(background);
+  for (char& border : background.on_border) border = !border;  // now: is a hole
+  counts.holes_filled = without(background.found, background.on_border, output, RunPixels::Zero);
+  counts.components_out = run_components(output, 4).count;
+  counts.holes_out = holes(regions(output, 8, RunPixels::Zero));
   return counts;
 }
 
