@@ -101,6 +101,7 @@ add_library(curvesmooth
   src/io/atomic_write.cpp
   src/io/image_header.cpp
   src/render/sample_phi.cpp
+  src/front/component_counts.cpp
   src/labels/smooth_crop.cpp
   src/labels/smooth_labels.cpp
   src/labels/partition_contours.cpp

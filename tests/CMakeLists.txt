@@ -45,11 +45,9 @@ add_executable(curvesmooth_tests
   pixel_components_test.cpp
   noise_scale_test.cpp
   component_counts_test.cpp
-  ${PROJECT_SOURCE_DIR}/tools/cli/component_counts.cpp  # the command line's statistics, tested here
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain
                                                OpenMP::OpenMP_CXX)  # tests that run the library inside a team
-target_include_directories(curvesmooth_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
 target_compile_options(curvesmooth_tests PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(curvesmooth_tests PRIVATE CURVESMOOTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(curvesmooth_tests PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)

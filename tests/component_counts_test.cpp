@@ -1,4 +1,4 @@
-#include "component_counts.hpp"
+#include <curvesmooth/component_counts.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -6,8 +6,8 @@
 
 #include <vector>
 
-using curvesmooth::cli::ComponentCounts;
-using curvesmooth::cli::count_components;
+using curvesmooth::ComponentCounts;
+using curvesmooth::count_components;
 
 namespace {
 
@@ -67,7 +67,7 @@ cv::Mat random_mask(cv::RNG& rng, cv::Size size, double density) {
 
 }  // namespace
 
-TEST_CASE("count_components by runs gives OpenCV's label counts", "[cli][components]") {
+TEST_CASE("count_components by runs gives OpenCV's label counts", "[front][components]") {
   cv::RNG rng(20261224);
   for (int trial = 0; trial < 40; ++trial) {
     const cv::Size size(1 + rng.uniform(0, 70), 1 + rng.uniform(0, 50));  // 1-pixel rows and columns too

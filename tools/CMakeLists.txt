@@ -55,7 +55,6 @@ add_executable(curvesmooth_cli
   cli/main.cpp
   cli/coco_dataset.cpp
   cli/command_line.cpp
-  cli/component_counts.cpp
   cli/folder_jobs.cpp
   cli/georeference.cpp
   cli/messages.cpp
@@ -63,8 +62,6 @@ add_executable(curvesmooth_cli
   cli/read_image.cpp
   cli/run_job.cpp)
 set_target_properties(curvesmooth_cli PROPERTIES OUTPUT_NAME curvesmooth)
-# The component counts of the stats count by the library's runs (src/front/pixel_components.hpp).
-target_include_directories(curvesmooth_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(curvesmooth_cli PRIVATE curvesmooth curvesmooth_cli_codecs CLI11::CLI11 nlohmann_json::nlohmann_json
                                               OpenMP::OpenMP_CXX TIFF::TIFF)
 target_compile_definitions(curvesmooth_cli PRIVATE CURVESMOOTH_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header: the whole public API of curvesmooth.
 #include <curvesmooth/errors.hpp>
+#include <curvesmooth/component_counts.hpp>
 #include <curvesmooth/contours.hpp>
 #include <curvesmooth/formats.hpp>
 #include <curvesmooth/geometry.hpp>

@@ -1,10 +1,11 @@
 #include "run_job.hpp"
 
-#include "component_counts.hpp"
 #include "georeference.hpp"
 #include "image_codecs.hpp"
 #include "messages.hpp"
 #include "read_image.hpp"
+
+#include <curvesmooth/component_counts.hpp>
 
 #include <nlohmann/json.hpp>
 

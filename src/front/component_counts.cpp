@@ -1,10 +1,10 @@
-#include "component_counts.hpp"
+#include <curvesmooth/component_counts.hpp>
 
 #include "front/pixel_components.hpp"
 
 #include <vector>
 
-namespace curvesmooth::cli {
+namespace curvesmooth {
 
 namespace {
 
@@ -61,4 +61,4 @@ ComponentCounts count_components(const cv::Mat& input, const cv::Mat& output) {
   return counts;
 }
 
-}  // namespace curvesmooth::cli
+}  // namespace curvesmooth

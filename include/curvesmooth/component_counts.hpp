@@ -1,7 +1,7 @@
 #pragma once
 #include <opencv2/core.hpp>
 
-namespace curvesmooth::cli {
+namespace curvesmooth {
 
 /// Components and holes of a mask before and after smoothing, and which went (issue 17: a quarter of the
 /// nuclei of a label image vanished below the radius with no count). Foreground components are 4-connected,
@@ -14,7 +14,8 @@ struct ComponentCounts {
   int holes_filled = 0;        // input holes with no output background pixel
 };
 
+/// By runs (src/front/pixel_components.hpp), with no label image.
 /// \pre both masks CV_8UC1 of one size, non-zero = foreground.
 ComponentCounts count_components(const cv::Mat& input, const cv::Mat& output);
 
-}  // namespace curvesmooth::cli
+}  // namespace curvesmooth
