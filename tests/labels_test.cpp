@@ -112,12 +112,65 @@ TEST_CASE("two touching squares stay two labels with one smooth shared boundary"
   for (std::size_t k = 1; k < edge.size(); ++k) length += std::hypot(edge[k].x - edge[k - 1].x, edge[k].y - edge[k - 1].y);
   CHECK(length <= 1.02 * (edge.back().y - edge.front().y));
 
+  // The whole background smoothed (OwnLevelSet) closes the zigzag as the default's group does.
+  LabelOptions own;
+  own.background_rule = BackgroundRule::OwnLevelSet;
+  const LabelResult whole = smooth_labels(input, own);
+  check_partition(input, whole);
+  cv::Mat whole_out;
+  whole.labels.convertTo(whole_out, CV_32S);
+  for (int r = 24; r < 56; ++r)
+    for (int c = 30; c < 70; ++c) CHECK(whole_out.at<int>(r, c) != 0);
+
   // With the background as -min_k phi_k instead, both level sets may stop short of the flat middle
-  // of the zigzag and background opens between the squares: why OwnLevelSet is the default.
+  // of the zigzag and background opens between the squares: why it is not the default.
   LabelOptions complement;
   complement.background_rule = BackgroundRule::Complement;
   const LabelResult sliver = smooth_labels(input, complement);
   check_partition(input, sliver);
+}
+
+TEST_CASE("the background by touching groups: labels that do not touch are the complement rule's, bit for bit",
+          "[labels]") {
+  // Six noisy disks: two pairs that touch (a shared edge) and two that stand alone. Alone, a label's background is
+  // -phi of the label (the complement rule's); a pair is smoothed once more as one region.
+  cv::Mat input(90, 150, CV_16UC1, cv::Scalar(0));
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> wobble(-1.0, 1.0);
+  const cv::Point centre[6] = {{25, 25}, {47, 25}, {95, 30}, {117, 30}, {30, 66}, {80, 66}};
+  for (int r = 0; r < input.rows; ++r)
+    for (int c = 0; c < input.cols; ++c)
+      for (int k = 0; k < 6; ++k)
+        if (std::hypot(c + 0.5 - centre[k].x, r + 0.5 - centre[k].y) < 12.0 + wobble(random)) {
+          input.at<unsigned short>(r, c) = static_cast<unsigned short>(k + 1);
+          break;
+        }
+  LabelOptions groups, complement;
+  complement.background_rule = BackgroundRule::Complement;
+  const LabelResult by_groups = smooth_labels(input, groups), by_complement = smooth_labels(input, complement);
+  check_partition(input, by_groups);
+  // The lone labels' own pixels and contours are the same; the pairs close their shared edges.
+  cv::Mat a, b;
+  by_groups.labels.convertTo(a, CV_32S);
+  by_complement.labels.convertTo(b, CV_32S);
+  const cv::Rect lone(0, 50, 150, 40);
+  CHECK(cv::countNonZero(a(lone) != b(lone)) == 0);
+  for (const int label : {5, 6}) {
+    const std::vector<LabelContour> x = contours_of(by_groups, label), y = contours_of(by_complement, label);
+    REQUIRE(x.size() == y.size());
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      REQUIRE(x[k].contour.points.size() == y[k].contour.points.size());
+      for (std::size_t i = 0; i < x[k].contour.points.size(); ++i) {
+        CHECK(x[k].contour.points[i].x == y[k].contour.points[i].x);
+        CHECK(x[k].contour.points[i].y == y[k].contour.points[i].y);
+      }
+    }
+  }
+  // Each pair's shared edge: no background in the middle of the pair (rows through the disks' centres).
+  for (const int pair : {0, 2}) {
+    const int r = centre[pair].y, middle = (centre[pair].x + centre[pair + 1].x) / 2;
+    for (int c = middle - 3; c <= middle + 3; ++c) CHECK(a.at<int>(r, c) != 0);
+  }
 }
 
 TEST_CASE("a label below the smoothing scale vanishes into its surroundings", "[labels]") {
@@ -157,7 +210,8 @@ TEST_CASE("the output is a partition of pixels into input labels, for any label 
         if (type == CV_16UC1) input.at<unsigned short>(r, c) = static_cast<unsigned short>(id);
         if (type == CV_32SC1) input.at<int>(r, c) = type == CV_32SC1 && id != background ? -id : id;
       }
-    for (const BackgroundRule rule : {BackgroundRule::OwnLevelSet, BackgroundRule::Complement}) {
+    for (const BackgroundRule rule :
+         {BackgroundRule::TouchingGroups, BackgroundRule::OwnLevelSet, BackgroundRule::Complement}) {
       INFO("rule " << static_cast<int>(rule));
       LabelOptions options;
       options.background_label = background;

@@ -11,19 +11,27 @@
 
 namespace curvesmooth {
 
-/// What the background's phi is when the labels are reassembled (SPEC.md section 2 units).
+/// What the background's phi is when the labels are reassembled (SPEC.md section 2 units; docs/SPEC.md, "Label
+/// images").
 enum class BackgroundRule {
-  OwnLevelSet,  // the background is smoothed like a label (its own level set on its own adaptive mesh)
-  Complement,   // phi_bg = -min_k phi_k: background exactly where every label's phi >= 0. Cheaper, but where
-                // two labels touch along a jagged edge the L1 fidelity is flat across it, both level sets
-                // may stop short, and background slivers open between them
+  OwnLevelSet,     // the background is smoothed like a label (its own level set on its own adaptive mesh of the
+                   // whole image). The most expensive: on 2500 touching cells, 1000 x 1000 px, 2.4 times the time of
+                   // TouchingGroups, whose output differed from it in 0.5 % of the pixels
+  TouchingGroups,  // the background's level set as the complement of the labels' union, smoothed group by group:
+                   // labels that touch (4-neighbour pixels) form a group, a group of two or more is smoothed once
+                   // more as one region on its own crop, and phi_bg = -min over the groups' level sets (a lone
+                   // label's is its own). TV-L1 is symmetric under complement, so this is OwnLevelSet with the
+                   // groups apart from each other: a gap between labels that do not touch is theirs to close
+  Complement,      // phi_bg = -min_k phi_k: background exactly where every label's phi >= 0. Cheaper, but where
+                   // two labels touch along a jagged edge the L1 fidelity is flat across it, both level sets
+                   // may stop short, and background slivers open between them
 };
 
 /// Options of smooth_labels: the smoothing of each label plus what makes a label image.
 struct LabelOptions {
   Options smoothing;         // per label; lambda is the one of the whole image (effective_lambda(smoothing, W, H))
   int background_label = 0;  // pixels of this value are background; every other value is a label
-  BackgroundRule background_rule = BackgroundRule::OwnLevelSet;
+  BackgroundRule background_rule = BackgroundRule::TouchingGroups;
   double margin_radii = 3.0; // a label's crop is its bounding box grown by margin_radii * R + 2 pixels,
                              // R = 2 / (lambda * p) the smoothing radius in pixels, clipped to the image
 };
@@ -58,14 +66,17 @@ struct LabelResult {
 ///
 /// Each label k is smoothed as a binary mask (k against everything else) inside its crop, with the
 /// lambda and pixel size of the whole image, giving phi_k (negative inside; +infinity outside the crop).
-/// The background is one more label, with phi_bg as options.background_rule says (its own level set
-/// by default; -min_k phi_k with Complement). Each pixel takes the label, background included, whose
-/// phi is smallest at its centre (the most inside; an exact tie goes to the smaller id). So every
+/// The background is one more label, with phi_bg as options.background_rule says (by default -min over the
+/// level sets of the groups of touching labels, each group smoothed as one region; its own level set with
+/// OwnLevelSet; -min_k phi_k with Complement). Each pixel takes the label, background included, whose
+/// phi is smallest at its centre (the most inside; an exact tie goes to the smaller id, and to the background
+/// but with OwnLevelSet). So every
 /// pixel gets exactly one label and the output's labels are a subset of the input's. Contours are the
 /// zero sets of phi_k - min_{j != k} phi_j (background included) sampled at pixel centres, so
 /// neighbours share their boundary exactly and rasterize() of a label's contours gives that label's pixels.
-/// Cost: one adaptive smoothing per label on its crop (parallel, OpenMP), one of the background,
-/// and a few passes over the pixels.
+/// Cost: one adaptive smoothing per label on its crop and one per group of touching labels on the group's
+/// crop (all in parallel, OpenMP; OwnLevelSet: one of the whole background instead of the groups), and a few
+/// passes over the pixels.
 /// \pre labels is non-empty, single-channel, CV_8U, CV_16U or CV_32S.
 /// \throw InvalidInput for a bad image or option.
 LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options = {});

@@ -167,7 +167,8 @@ LabelOptions label_options_from_keywords(py::dict& kwargs) {
   if (kwargs.contains("background_rule")) {
     options.background_rule = as_choice<BackgroundRule>(
         kwargs["background_rule"], "background_rule",
-        {{"own_level_set", BackgroundRule::OwnLevelSet}, {"complement", BackgroundRule::Complement}});
+        {{"touching_groups", BackgroundRule::TouchingGroups}, {"own_level_set", BackgroundRule::OwnLevelSet},
+         {"complement", BackgroundRule::Complement}});
     PyDict_DelItemString(kwargs.ptr(), "background_rule");
   }
   options.margin_radii = take_number(kwargs, "margin_radii", options.margin_radii);

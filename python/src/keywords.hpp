@@ -16,8 +16,8 @@ namespace curvesmooth::python {
 /// \throw pybind11::type_error for a value of the wrong type, pybind11::value_error for a bad choice.
 Options options_from_keywords(pybind11::dict& kwargs);
 
-/// LabelOptions from the smoothing keywords plus background_label, background_rule ("own_level_set" or
-/// "complement") and margin_radii; the keys used are removed from `kwargs`.
+/// LabelOptions from the smoothing keywords plus background_label, background_rule ("touching_groups",
+/// "own_level_set" or "complement") and margin_radii; the keys used are removed from `kwargs`.
 LabelOptions label_options_from_keywords(pybind11::dict& kwargs);
 
 /// Removes `key` from kwargs and returns it converted, or `fallback` when it is absent.

@@ -145,7 +145,8 @@ PYBIND11_MODULE(_curvesmooth, module) {
                           "Smooths every label of an (H, W) integer label image on its own and reassembles them as a "
                           "partition (every pixel gets exactly one label). Ids must fit in int32.\n\n"
                           "background_label=0           pixels of this value are background\n"
-                          "background_rule='own_level_set'  or 'complement' (cheaper; may open slivers)\n"
+                          "background_rule='touching_groups'  or 'own_level_set' (the whole background smoothed; "
+                          "slower) or 'complement' (cheaper; may open slivers)\n"
                           "margin_radii=3.0             a label's crop is its box grown by this many radii + 2 px\n") +
               smoothing_keywords_doc())
                  .c_str());

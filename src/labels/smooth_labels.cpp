@@ -71,6 +71,40 @@ std::unordered_map<int, LabelBox> label_boxes(const cv::Mat& labels, int backgro
   return boxes;
 }
 
+// The groups of touching labels, as a group number per label index (into the sorted `ids`), numbered in the order
+// of their smallest label: a union-find over the labels, joined wherever two different labels are 4-neighbours.
+std::vector<int> touching_groups(const cv::Mat& labels, int background, const std::vector<int>& ids, int& count) {
+  const int n = static_cast<int>(ids.size());
+  std::vector<int> parent(n);
+  for (int k = 0; k < n; ++k) parent[k] = k;
+  const auto root = [&](int k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  const auto index = [&](int id) { return static_cast<int>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin()); };
+  const auto join = [&](int a, int b) {
+    if (a == b || a == background || b == background) return;
+    const int ra = root(index(a)), rb = root(index(b));
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+  };
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const int* below = r + 1 < labels.rows ? labels.ptr<int>(r + 1) : nullptr;
+    for (int c = 0; c < labels.cols; ++c) {
+      if (c + 1 < labels.cols) join(row[c], row[c + 1]);
+      if (below) join(row[c], below[c]);
+    }
+  }
+  std::vector<int> group(n), number(n, -1);
+  count = 0;
+  for (int k = 0; k < n; ++k) {
+    const int r = root(k);
+    if (number[r] < 0) number[r] = count++;
+    group[k] = number[r];
+  }
+  return group;
+}
+
 }  // namespace
 
 LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
@@ -108,6 +142,28 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   // solver threads to spare it runs first, on all of them; with one solver thread it is the loop's first task, on one
   // thread while the others take the labels (measured: 28 of 42 s on 2500 labels, 1000 x 1000 px).
   const bool own_background = options.background_rule == BackgroundRule::OwnLevelSet;
+  const bool by_groups = options.background_rule == BackgroundRule::TouchingGroups;
+  // The groups of two or more touching labels, smoothed as one region each (BackgroundRule::TouchingGroups).
+  int group_count = 0;
+  const std::vector<int> group_of = by_groups ? touching_groups(input, background, ids, group_count) : std::vector<int>();
+  std::vector<std::vector<int>> members(group_count);
+  for (int n = 0; n < static_cast<int>(group_of.size()); ++n) members[group_of[n]].push_back(n);
+  std::vector<int> joint_groups;  // the groups of two or more
+  for (int g = 0; g < group_count; ++g)
+    if (members[g].size() > 1) joint_groups.push_back(g);
+  const int joint_count = static_cast<int>(joint_groups.size());
+  std::stable_sort(joint_groups.begin(), joint_groups.end(),
+                   [&](int a, int b) { return members[a].size() > members[b].size(); });  // larger tasks first
+  std::vector<cv::Mat> phi_group(joint_count);
+  std::vector<cv::Rect> group_crop(joint_count);
+  auto crop_of = [&](cv::Rect box) {
+    return cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+           cv::Rect(0, 0, width, height);
+  };
+  auto box_of = [&](int n) {
+    const LabelBox& box = boxes.at(ids[n]);
+    return cv::Rect(box.x0, box.y0, box.x1 - box.x0 + 1, box.y1 - box.y0 + 1);
+  };
   const int solver_threads = options.smoothing.threads > 0 ? options.smoothing.threads : omp_get_max_threads();
   const bool background_first = own_background && solver_threads > 1;
   const bool background_task = own_background && !background_first;
@@ -119,19 +175,32 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   };
   if (background_first) smooth_background();
   std::exception_ptr failure;
-  const int tasks = count + (background_task ? 1 : 0);
+  // The tasks: the background's own level set when it is one, then the groups (the larger tasks first, so that
+  // none is left for the end), then the labels.
+  const int first_group = background_task ? 1 : 0, first_label = first_group + joint_count;
+  const int tasks = first_label + count;
 #pragma omp parallel for schedule(dynamic, 1)
   for (int task = 0; task < tasks; ++task) {
-    const int n = background_task ? task - 1 : task;  // -1 = the background
     try {
-      if (n < 0) {
+      if (task < first_group) {
         smooth_background();
         continue;
       }
+      if (task < first_label) {  // a group of touching labels, as one region
+        const int j = task - first_group;
+        const std::vector<int>& group = members[joint_groups[j]];
+        cv::Rect box = box_of(group[0]);
+        for (const int k : group) box |= box_of(k);
+        const cv::Rect crop = crop_of(box);
+        cv::Mat binary(crop.size(), CV_8UC1, cv::Scalar(0));
+        for (const int k : group) binary.setTo(255, input(crop) == ids[k]);
+        phi_group[j] = smooth_crop(binary, pixel, result.lambda, options.smoothing).phi;
+        group_crop[j] = crop;
+        continue;
+      }
+      const int n = task - first_label;
       const LabelBox& box = boxes.at(ids[n]);
-      const cv::Rect crop = cv::Rect(box.x0 - margin, box.y0 - margin, box.x1 - box.x0 + 1 + 2 * margin,
-                                     box.y1 - box.y0 + 1 + 2 * margin) &
-                            cv::Rect(0, 0, width, height);
+      const cv::Rect crop = crop_of(box_of(n));
       const cv::Mat binary = input(crop) == ids[n];
       CropLevelSet level_set = smooth_crop(binary, pixel, result.lambda, options.smoothing);
       phi[n] = level_set.phi;
@@ -172,16 +241,28 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
       }
     }
   }
-  // The background is one more candidate: its own smoothed level set, or -min_k phi_k (then it wins,
-  // ties included, exactly where every label's phi >= 0).
+  // The background is one more candidate: its own smoothed level set (a tie goes to the label), or -min over the
+  // level sets of the groups of touching labels (a lone label's is its own), or -min_k phi_k. With those two it
+  // wins ties, so that where no labels touch it wins exactly where every label's phi >= 0, as in the binary case.
+  if (by_groups) {
+    phi_background = cv::Mat(height, width, CV_64FC1, cv::Scalar(kInfinity));
+    auto take_min = [&](const cv::Mat& values, const cv::Rect& crop) {
+      cv::Mat target = phi_background(crop);
+      cv::min(target, values, target);
+    };
+    for (int n = 0; n < count; ++n)
+      if (members[group_of[n]].size() == 1) take_min(phi[n], result.per_label[n].crop);
+    for (int j = 0; j < joint_count; ++j) take_min(phi_group[j], group_crop[j]);
+    phi_background = -phi_background;
+  }
   for (int r = 0; r < height; ++r) {
     double* first = m1.ptr<double>(r);
     double* second = m2.ptr<double>(r);
     int* who = winner.ptr<int>(r);
-    const double* own = own_background ? phi_background.ptr<double>(r) : nullptr;
+    const double* given = own_background || by_groups ? phi_background.ptr<double>(r) : nullptr;
     for (int c = 0; c < width; ++c) {
-      const double value = own ? own[c] : -first[c];
-      if (own ? value < first[c] : value <= first[c]) {
+      const double value = given ? given[c] : -first[c];
+      if (own_background ? value < first[c] : value <= first[c]) {
         second[c] = first[c];
         first[c] = value;
         who[c] = background_index;
