@@ -19,6 +19,7 @@ template <class Visit, class Skip>
 void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height,
                            double pixel, Visit visit, Skip skip) {
   const double tolerance = 1e-12;
+  constexpr double kBoxSlack = 1e-6;
   constexpr int kTrianglesPerThread = 1 << 16;  // below this a second thread's pass costs more than it saves
 #pragma omp parallel if (mesh.triangle_count() > 2 * kTrianglesPerThread)
   {
@@ -29,11 +30,14 @@ void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi,
       if (skip(t)) continue;
       const TriangleVertices& v = mesh.triangle[t];
       const Vec2 a = mesh.point[v[0]] / pixel, b = mesh.point[v[1]] / pixel, c = mesh.point[v[2]] / pixel;
-      const int r0 = std::max(band_first, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}) - 0.5)));
-      const int r1 = std::min(band_last, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}) - 0.5)));
+      // The centres (c + 0.5, r + 0.5) in the triangle's box grown by kBoxSlack px, which holds every centre the
+      // tolerance admits (1e-12 of barycentric coordinates is 1e-12 of the triangle's size off it, and no triangle
+      // is a million pixels long); a sub-pixel triangle then tries the one or two centres near it, not four.
+      const int r0 = std::max(band_first, static_cast<int>(std::ceil(std::min({a.y, b.y, c.y}) - 0.5 - kBoxSlack)));
+      const int r1 = std::min(band_last, static_cast<int>(std::floor(std::max({a.y, b.y, c.y}) - 0.5 + kBoxSlack)));
       if (r0 > r1) continue;
-      const int c0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
-      const int c1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}) - 0.5)));
+      const int c0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x, b.x, c.x}) - 0.5 - kBoxSlack)));
+      const int c1 = std::min(width - 1, static_cast<int>(std::floor(std::max({a.x, b.x, c.x}) - 0.5 + kBoxSlack)));
       const double twice_area = cross(b - a, c - a);
       for (int r = r0; r <= r1; ++r) {
         for (int col = c0; col <= c1; ++col) {
