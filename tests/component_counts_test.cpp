@@ -1,4 +1,5 @@
 #include <curvesmooth/component_counts.hpp>
+#include <curvesmooth/errors.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -84,6 +85,11 @@ TEST_CASE("count_components by runs gives OpenCV's label counts", "[front][compo
     CHECK(runs.holes_out == labels.holes_out);
     CHECK(runs.components_removed == labels.components_removed);
     CHECK(runs.holes_filled == labels.holes_filled);
+  }
+  SECTION("masks of two sizes or types are refused") {
+    const cv::Mat mask(8, 8, CV_8UC1, cv::Scalar(0));
+    CHECK_THROWS_AS(count_components(mask, cv::Mat(8, 9, CV_8UC1, cv::Scalar(0))), curvesmooth::InvalidInput);
+    CHECK_THROWS_AS(count_components(mask, cv::Mat(8, 8, CV_16UC1, cv::Scalar(0))), curvesmooth::InvalidInput);
   }
   SECTION("a ring: one component, one hole, filled when the output is solid") {
     cv::Mat input(9, 9, CV_8UC1, cv::Scalar(0)), output(9, 9, CV_8UC1, cv::Scalar(0));

@@ -112,28 +112,27 @@ TEST_CASE("two touching squares stay two labels with one smooth shared boundary"
   for (std::size_t k = 1; k < edge.size(); ++k) length += std::hypot(edge[k].x - edge[k - 1].x, edge[k].y - edge[k - 1].y);
   CHECK(length <= 1.02 * (edge.back().y - edge.front().y));
 
-  // The whole background smoothed (OwnLevelSet) closes the zigzag as the default's group does.
-  LabelOptions own;
+  // Inside the two squares' union no pixel goes to the background: the default's group (the union smoothed once
+  // more) and the whole background's level set (OwnLevelSet) close the shared edge, its ends included. With the
+  // background as -min_k phi_k instead (Complement), both labels round off the ends of the shared edge, where it
+  // meets the background, and background opens there: why it is not the default.
+  const cv::Rect union_box(16, 16, 66, 48);
+  CHECK(cv::countNonZero(out(union_box) == 0) == 0);
+  LabelOptions own, complement;
   own.background_rule = BackgroundRule::OwnLevelSet;
-  const LabelResult whole = smooth_labels(input, own);
-  check_partition(input, whole);
-  cv::Mat whole_out;
-  whole.labels.convertTo(whole_out, CV_32S);
-  for (int r = 24; r < 56; ++r)
-    for (int c = 30; c < 70; ++c) CHECK(whole_out.at<int>(r, c) != 0);
-
-  // With the background as -min_k phi_k instead, both level sets may stop short of the flat middle
-  // of the zigzag and background opens between the squares: why it is not the default.
-  LabelOptions complement;
   complement.background_rule = BackgroundRule::Complement;
-  const LabelResult sliver = smooth_labels(input, complement);
+  const LabelResult whole = smooth_labels(input, own), sliver = smooth_labels(input, complement);
+  check_partition(input, whole);
   check_partition(input, sliver);
+  CHECK(cv::countNonZero(whole.labels(union_box) == 0) == 0);
+  CHECK(cv::countNonZero(sliver.labels(union_box) == 0) > 0);
 }
 
 TEST_CASE("the background by touching groups: labels that do not touch are the complement rule's, bit for bit",
           "[labels]") {
   // Six noisy disks: two pairs that touch (a shared edge) and two that stand alone. Alone, a label's background is
-  // -phi of the label (the complement rule's); a pair is smoothed once more as one region.
+  // -phi of the label, the complement rule's, so the lone labels come out the same to the bit (the squares above
+  // show where the rules part).
   cv::Mat input(90, 150, CV_16UC1, cv::Scalar(0));
   std::mt19937 random(11);
   std::uniform_real_distribution<double> wobble(-1.0, 1.0);
@@ -165,11 +164,6 @@ TEST_CASE("the background by touching groups: labels that do not touch are the c
         CHECK(x[k].contour.points[i].y == y[k].contour.points[i].y);
       }
     }
-  }
-  // Each pair's shared edge: no background in the middle of the pair (rows through the disks' centres).
-  for (const int pair : {0, 2}) {
-    const int r = centre[pair].y, middle = (centre[pair].x + centre[pair + 1].x) / 2;
-    for (int c = middle - 3; c <= middle + 3; ++c) CHECK(a.at<int>(r, c) != 0);
   }
 }
 

@@ -15,7 +15,7 @@ struct ComponentCounts {
 };
 
 /// By runs (src/front/pixel_components.hpp), with no label image.
-/// \pre both masks CV_8UC1 of one size, non-zero = foreground.
+/// Masks: non-zero = foreground. \throw InvalidInput unless both are CV_8UC1 of one size.
 ComponentCounts count_components(const cv::Mat& input, const cv::Mat& output);
 
 }  // namespace curvesmooth

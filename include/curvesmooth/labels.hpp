@@ -13,18 +13,18 @@ namespace curvesmooth {
 
 /// What the background's phi is when the labels are reassembled (SPEC.md section 2 units; docs/SPEC.md, "Label
 /// images").
-enum class BackgroundRule {
+enum class BackgroundRule {  // the values are fixed: TouchingGroups, the default, came last
   OwnLevelSet,     // the background is smoothed like a label (its own level set on its own adaptive mesh of the
                    // whole image). The most expensive: on 2500 touching cells, 1000 x 1000 px, 2.4 times the time of
                    // TouchingGroups, whose output differed from it in 0.5 % of the pixels
+  Complement,      // phi_bg = -min_k phi_k: background exactly where every label's phi >= 0. Cheaper, but where
+                   // two labels touch, both level sets round off the ends of their shared edge or stop short of a
+                   // jagged stretch of it (the L1 fidelity is flat across a zigzag), and background opens there
   TouchingGroups,  // the background's level set as the complement of the labels' union, smoothed group by group:
                    // labels that touch (4-neighbour pixels) form a group, a group of two or more is smoothed once
                    // more as one region on its own crop, and phi_bg = -min over the groups' level sets (a lone
                    // label's is its own). TV-L1 is symmetric under complement, so this is OwnLevelSet with the
                    // groups apart from each other: a gap between labels that do not touch is theirs to close
-  Complement,      // phi_bg = -min_k phi_k: background exactly where every label's phi >= 0. Cheaper, but where
-                   // two labels touch along a jagged edge the L1 fidelity is flat across it, both level sets
-                   // may stop short, and background slivers open between them
 };
 
 /// Options of smooth_labels: the smoothing of each label plus what makes a label image.

@@ -160,6 +160,12 @@ def test_label_mode_is_the_command_lines_byte_for_byte(cli, samples, tmp_path):
     wide = curvesmooth.smooth_labels(labels.astype(np.int64))
     assert wide.labels.dtype == np.int64 and np.array_equal(wide.labels, result.labels)
     assert {c.label for c in wide.contours} == set(np.unique(result.labels)) - {0}
+    # The background rules by name: the default is "touching_groups"
+    named = curvesmooth.smooth_labels(labels, background_rule="touching_groups")
+    assert np.array_equal(named.labels, result.labels)
+    for rule in ("own_level_set", "complement"):
+        other = curvesmooth.smooth_labels(labels, background_rule=rule)
+        assert other.labels.dtype == np.uint16 and set(np.unique(other.labels)) <= set(np.unique(labels))
 
 
 def test_threshold_image_takes_colour_and_float_images():

@@ -1,4 +1,5 @@
 #include <curvesmooth/component_counts.hpp>
+#include <curvesmooth/errors.hpp>
 
 #include "front/pixel_components.hpp"
 
@@ -48,6 +49,8 @@ int holes(const Regions& background) {
 }  // namespace
 
 ComponentCounts count_components(const cv::Mat& input, const cv::Mat& output) {
+  if (input.type() != CV_8UC1 || output.type() != CV_8UC1 || input.size() != output.size())
+    throw InvalidInput("count_components needs two 8-bit single-channel masks of one size");
   ComponentCounts counts;
   const RunComponents foreground = run_components(input, 4);
   counts.components_in = foreground.count;

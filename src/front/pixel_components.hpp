@@ -26,7 +26,7 @@ struct RunComponents {
 /// Which pixels of an 8-bit image make up the regions whose components run_components finds.
 enum class RunPixels { NonZero, Zero };
 
-/// The first x in [x, end) whose pixel is of `pixels`, else end; eight pixels at a time where it can.
+/// The first x in [x, end) whose pixel is of `pixels`, else end (x <= end); eight pixels at a time where it can.
 int next_pixel(const unsigned char* row, int x, int end, RunPixels pixels);
 
 /// \pre image is CV_8UC1; connectivity is 4 or 8.

@@ -193,7 +193,10 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
         for (const int k : group) box |= box_of(k);
         const cv::Rect crop = crop_of(box);
         cv::Mat binary(crop.size(), CV_8UC1, cv::Scalar(0));
-        for (const int k : group) binary.setTo(255, input(crop) == ids[k]);
+        for (const int k : group) {  // each label on its own box, so that the masks cost the boxes' areas
+          const cv::Rect own = box_of(k);
+          binary(own - crop.tl()).setTo(255, input(own) == ids[k]);
+        }
         phi_group[j] = smooth_crop(binary, pixel, result.lambda, options.smoothing).phi;
         group_crop[j] = crop;
         continue;
@@ -252,7 +255,10 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
     };
     for (int n = 0; n < count; ++n)
       if (members[group_of[n]].size() == 1) take_min(phi[n], result.per_label[n].crop);
-    for (int j = 0; j < joint_count; ++j) take_min(phi_group[j], group_crop[j]);
+    for (int j = 0; j < joint_count; ++j) {
+      take_min(phi_group[j], group_crop[j]);
+      phi_group[j].release();
+    }
     phi_background = -phi_background;
   }
   for (int r = 0; r < height; ++r) {
