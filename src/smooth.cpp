@@ -80,7 +80,9 @@ bool solve_transposed(const cv::Mat& binary) {
 // The result for the transposed image: mask transposed, points (x, y) -> (y, x), each ring reversed so that
 // outer rings keep a positive shoelace area and holes a negative one.
 Result transposed(Result result) {
-  result.mask = result.mask.t();
+  cv::Mat mask;  // into a new matrix: in place (result.mask = result.mask.t(), square) took 4 times as long
+  cv::transpose(result.mask, mask);
+  result.mask = mask;
   for (Contour& contour : result.contours) {
     for (Point2& p : contour.points) std::swap(p.x, p.y);
     std::reverse(contour.points.begin(), contour.points.end());
