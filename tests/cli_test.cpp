@@ -501,6 +501,22 @@ TEST_CASE("label mode (--labels) smooths a 16-bit label image label by label, an
   CHECK(cv::imread(folder / "mask.png", cv::IMREAD_UNCHANGED).type() == CV_8UC1);
 
   check_one_error_line(folder.run("labels.png -o x.png --background-label 3"), "--background-label");
+
+  // --background-rule picks the library's rule: the labels smooth_labels gives with it, byte for byte.
+  const std::pair<std::string, curvesmooth::BackgroundRule> rules[] = {
+      {"touching-groups", curvesmooth::BackgroundRule::TouchingGroups},
+      {"own", curvesmooth::BackgroundRule::OwnLevelSet},
+      {"complement", curvesmooth::BackgroundRule::Complement}};
+  for (const auto& [name, rule] : rules) {
+    INFO("--background-rule " << name);
+    REQUIRE(folder.run("labels.png --labels --background-rule " + name + " -o rule.png -q").status == 0);
+    curvesmooth::LabelOptions options;
+    options.background_rule = rule;
+    const cv::Mat expected = curvesmooth::smooth_labels(labels, options).labels;
+    CHECK(cv::countNonZero(cv::imread(folder / "rule.png", cv::IMREAD_UNCHANGED) != expected) == 0);
+  }
+  check_one_error_line(folder.run("labels.png -o x.png --background-rule own"), "--background-rule");
+  check_one_error_line(folder.run("labels.png --labels -o x.png --background-rule none"), "--background-rule");
   cv::Mat colour(8, 8, CV_8UC3, cv::Scalar(1, 2, 3));
   REQUIRE(cv::imwrite(folder / "colour.png", colour));
   const Run bad = folder.run("colour.png --labels -o x.png");

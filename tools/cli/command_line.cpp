@@ -189,6 +189,13 @@ CommandLine parse_command_line(int argc, char** argv) {
                "of the input's type; without it a many-valued image is thresholded");
   app.add_option("--background-label", background_label, "label mode: the background's value")
       ->capture_default_str();
+  std::string background_rule = "touching-groups";
+  app.add_option("--background-rule", background_rule,
+                 "label mode: the background's level set: touching-groups (labels that touch smoothed once more "
+                 "as one region), own (the whole background smoothed as one more label; slower) or complement "
+                 "(where every label's level set is outside; cheapest, may open background where labels touch)")
+      ->check(CLI::IsMember({"touching-groups", "own", "complement"}))
+      ->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -205,6 +212,9 @@ CommandLine parse_command_line(int argc, char** argv) {
   settings.verbose = verbose;
   settings.labels = labels;
   settings.background_label = background_label;
+  settings.background_rule = background_rule == "own"          ? curvesmooth::BackgroundRule::OwnLevelSet
+                             : background_rule == "complement" ? curvesmooth::BackgroundRule::Complement
+                                                               : curvesmooth::BackgroundRule::TouchingGroups;
   settings.precision = precision;
   settings.polish_given = polish_option->count() > 0;
   settings.data_sigma_given = data_sigma_option->count() > 0;
@@ -244,6 +254,7 @@ CommandLine parse_command_line(int argc, char** argv) {
     require(jobs >= 0, "--jobs " + std::to_string(jobs) + ": must be >= 0");
     require(max_pixels > 0, "--max-pixels " + std::to_string(max_pixels) + ": must be > 0");
     require(labels || app.count("--background-label") == 0, "--background-label needs --labels");
+    require(labels || app.count("--background-rule") == 0, "--background-rule needs --labels");
     require(!(progress && quiet), "--progress and --quiet contradict each other");
     require(!(verbose && quiet), "--verbose and --quiet contradict each other");
     settings.world = world;

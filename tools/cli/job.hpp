@@ -26,6 +26,7 @@ struct Settings {
   bool verbose = false;      // --verbose: the summary line also names the radius used and what it was read from
   bool labels = false;       // --labels: a label image, each label smoothed on its own (issue 7)
   int background_label = 0;  // --background-label
+  curvesmooth::BackgroundRule background_rule = curvesmooth::BackgroundRule::TouchingGroups;  // --background-rule
   int precision = 3;         // --precision: decimals of contour coordinates (-1: exact)
   // A progress line per adaptive cycle: 0 none, 1 once a file has taken kProgressAfterSeconds (a single file
   // with stderr on a terminal), 2 from the first cycle (--progress).

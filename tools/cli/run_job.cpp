@@ -233,6 +233,7 @@ Outcome run_label_job(const Job& job, const Settings& settings, const cv::Mat& i
   curvesmooth::LabelOptions options;
   options.smoothing = settings.options;
   options.background_label = settings.background_label;
+  options.background_rule = settings.background_rule;
   curvesmooth::LabelResult result;
   try {
     result = curvesmooth::smooth_labels(image, options);
