@@ -487,6 +487,7 @@ TEST_CASE("label mode (--labels) smooths a 16-bit label image label by label, an
   CHECK(contours["contours"][1]["label"] == 300);
   const nlohmann::json stats = nlohmann::json::parse(read_text(folder / "s.json"));
   CHECK(stats["labels_in"] == 3);
+  CHECK(stats["background_rule"] == "touching_groups");
   CHECK(stats["labels_out"] == 2);
   CHECK(cv::imread(folder / "ov.png", cv::IMREAD_UNCHANGED).type() == CV_8UC3);
 

@@ -58,6 +58,7 @@ struct LabelResult {
   int width = 0;
   int height = 0;
   int background_label = 0;
+  BackgroundRule background_rule = BackgroundRule::TouchingGroups;  // the rule the background's phi came from
   double lambda = 0.0;   // normalized units (longer image side = 1)
   double seconds = 0.0;  // wall time of the whole call
 };
@@ -98,8 +99,9 @@ std::string label_contours_to_json(const LabelResult& result, int precision = -1
 std::string label_contours_to_geojson(const LabelResult& result, int precision = -1);
 
 /// Per-label statistics as JSON: {"width", "height", "lambda", "radius_px", "seconds", "background_label",
-/// "labels_in", "labels_out", "labels": [{"label", "input_pixels", "output_pixels", "crop": [x, y, w, h],
-/// "energy", "vertices", "cycles", "stop", "seconds"}, ...]}.
+/// "background_rule" ("touching_groups", "own_level_set" or "complement"), "labels_in", "labels_out", "labels":
+/// [{"label", "input_pixels", "output_pixels", "crop": [x, y, w, h], "energy", "vertices", "cycles", "stop",
+/// "seconds"}, ...]}.
 std::string label_stats_to_json(const LabelResult& result);
 
 /// A colour per label (BGR), fixed by the label id (golden-ratio hues), never the background's grey.

@@ -124,11 +124,11 @@ py::tuple labels_state(const LabelsOutput& output) {
                                     py::make_tuple(s.crop.x, s.crop.y, s.crop.width, s.crop.height),
                                     report_state(s.report)));
   return py::make_tuple(image_state(r.labels), contours, per_label, r.width, r.height, r.background_label, r.lambda,
-                        r.seconds, output.dtype);
+                        r.seconds, output.dtype, static_cast<int>(r.background_rule));
 }
 
 LabelsOutput labels_from_state(const py::tuple& state) {
-  check_size(state, 9, "LabelResult");
+  check_size(state, 10, "LabelResult");
   LabelsOutput output;
   LabelResult& r = output.result;
   r.labels = image_from_state(state[0]);
@@ -149,6 +149,10 @@ LabelsOutput labels_from_state(const py::tuple& state) {
   r.lambda = state[6].cast<double>();
   r.seconds = state[7].cast<double>();
   output.dtype = state[8];
+  const int rule = state[9].cast<int>();
+  if (rule < 0 || rule > static_cast<int>(BackgroundRule::TouchingGroups))
+    throw py::value_error("LabelResult state: unknown background rule " + std::to_string(rule));
+  r.background_rule = static_cast<BackgroundRule>(rule);
   return output;
 }
 

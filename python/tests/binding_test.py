@@ -224,6 +224,8 @@ def test_results_pickle_and_come_back_the_same(reference):
     assert back.labels.dtype == np.int64 and np.array_equal(back.labels, labelled.labels)
     assert back.report == labelled.report and back.to_json() == labelled.to_json()
     assert [c.label for c in back.contours] == [c.label for c in labelled.contours]
+    other = curvesmooth.smooth_labels(labels, radius=2, background_rule="complement")  # the rule comes back too
+    assert pickle.loads(pickle.dumps(other)).report == other.report
 
 
 def test_two_threads_smooth_at_once_and_get_the_serial_answers():

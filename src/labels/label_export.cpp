@@ -81,6 +81,7 @@ std::string label_stats_to_json(const LabelResult& result) {
                                         {"radius_px", critical_radius_px(result.lambda, pixel)},
                                         {"seconds", result.seconds},
                                         {"background_label", result.background_label},
+                                        {"background_rule", result.background_rule},
                                         {"labels_in", result.per_label.size()},
                                         {"labels_out", labels_out},
                                         {"labels", std::move(labels)}};

@@ -119,6 +119,7 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   result.width = width;
   result.height = height;
   result.background_label = background;
+  result.background_rule = options.background_rule;
   result.lambda = effective_lambda(options.smoothing, width, height);
   if (reads_radius(options.smoothing)) {  // one radius for the whole image, read from the union of the labels
     SmoothReport estimate;
