@@ -40,7 +40,9 @@ SegmentDistance::SegmentDistance(const std::vector<Vec2>& a, const std::vector<V
 // Cells of at least twice the mean segment length, and no more cells than 16 per segment: an occupied cell
 // then lists a few segments, and the grid's memory follows the segments, not the extent. Each segment is listed in
 // the cells its piece within each column of cells meets (the y-range of that piece, widened by a margin far above
-// its rounding), so a long oblique segment costs the cells it crosses, not its bounding box.
+// its rounding), so a long oblique segment costs the cells it crosses, not its bounding box. The listed segments'
+// ends are copied in the listing's order, so that a cell's search reads one run of memory (CPU time, alternated
+// runs: the labels 11.4 -> 10.7 s, scene-2048 0.47 -> 0.44 s; the tile's peak +6 MB).
 void SegmentDistance::build_grid() {
   const Node& root = nodes_[0];
   const double width = root.max_x - root.min_x, height = root.max_y - root.min_y;
@@ -85,6 +87,9 @@ void SegmentDistance::build_grid() {
   std::vector<int> filled(cell_first_.begin(), cell_first_.end() - 1);
   for (std::size_t k = 0; k < a_.size(); ++k)
     for_cells_of(k, [&](int cell) { cell_segment_[filled[cell]++] = static_cast<int>(k); });
+  cell_a_.resize(cell_segment_.size());
+  cell_b_.resize(cell_segment_.size());
+  for (std::size_t e = 0; e < cell_segment_.size(); ++e) cell_a_[e] = a_[cell_segment_[e]], cell_b_[e] = b_[cell_segment_[e]];
   occupied_.assign((cell_first_.size() - 1 + 63) / 64, 0);
   for (std::size_t c = 0; c + 1 < cell_first_.size(); ++c)
     if (cell_first_[c + 1] > cell_first_[c]) occupied_[c / 64] |= std::uint64_t{1} << (c % 64);
@@ -107,9 +112,8 @@ double SegmentDistance::grid_search(Vec2 p, double best, int& nearest) const {
   const int first_row = clamped_cell(bottom, rows_), last_row = clamped_cell(top, rows_);
   const auto search_cell = [&](int cell) {
     for (int e = cell_first_[cell]; e < cell_first_[cell + 1]; ++e) {
-      const int k = cell_segment_[e];
-      const double d = squared_distance_to_segment(p, a_[k], b_[k]);
-      if (d < best) best = d, nearest = k;
+      const double d = squared_distance_to_segment(p, cell_a_[e], cell_b_[e]);
+      if (d < best) best = d, nearest = cell_segment_[e];
     }
   };
   // The cell holding p first, where the nearest segment usually is; then the others in the square, each skipped

@@ -57,6 +57,7 @@ class SegmentDistance {
   double grid_reach2_ = -1.0;  // the squared search radius up to which the grid answers (-1: no grid)
   int columns_ = 0, rows_ = 0;
   std::vector<int> cell_first_, cell_segment_;  // cell c's segments: cell_segment_[cell_first_[c] .. [c + 1])
+  std::vector<Vec2> cell_a_, cell_b_;            // their ends, in the same order (the search reads them in a row)
   std::vector<std::uint64_t> occupied_;         // bit c: cell c lists a segment
 };
 
