@@ -24,6 +24,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -503,19 +504,29 @@ TEST_CASE("label mode (--labels) smooths a 16-bit label image label by label, an
 
   check_one_error_line(folder.run("labels.png -o x.png --background-label 3"), "--background-label");
 
-  // --background-rule picks the library's rule: the labels smooth_labels gives with it, byte for byte.
-  const std::pair<std::string, curvesmooth::BackgroundRule> rules[] = {
-      {"touching-groups", curvesmooth::BackgroundRule::TouchingGroups},
-      {"own", curvesmooth::BackgroundRule::OwnLevelSet},
-      {"complement", curvesmooth::BackgroundRule::Complement}};
-  for (const auto& [name, rule] : rules) {
+  // --background-rule picks the library's rule: the stats name it, and the labels are those smooth_labels gives
+  // with it, byte for byte, on two squares with a zigzag shared edge (where Complement opens background at the
+  // edge's ends and the other rules do not).
+  cv::Mat zigzag(80, 100, CV_16UC1, cv::Scalar(0));
+  zigzag(cv::Rect(16, 16, 66, 48)).setTo(2);
+  zigzag(cv::Rect(16, 16, 32, 48)).setTo(1);
+  for (int r = 16; r < 64; r += 2) zigzag.at<unsigned short>(r, 48) = 1;
+  REQUIRE(cv::imwrite(folder / "zigzag.png", zigzag));
+  const std::tuple<std::string, curvesmooth::BackgroundRule, std::string> rules[] = {
+      {"touching-groups", curvesmooth::BackgroundRule::TouchingGroups, "touching_groups"},
+      {"own", curvesmooth::BackgroundRule::OwnLevelSet, "own_level_set"},
+      {"complement", curvesmooth::BackgroundRule::Complement, "complement"}};
+  std::vector<cv::Mat> outputs;
+  for (const auto& [name, rule, stats_name] : rules) {
     INFO("--background-rule " << name);
-    REQUIRE(folder.run("labels.png --labels --background-rule " + name + " -o rule.png -q").status == 0);
+    REQUIRE(folder.run("zigzag.png --labels --background-rule " + name + " -o rule.png --stats rule.json -q").status == 0);
+    CHECK(nlohmann::json::parse(read_text(folder / "rule.json"))["background_rule"] == stats_name);
     curvesmooth::LabelOptions options;
     options.background_rule = rule;
-    const cv::Mat expected = curvesmooth::smooth_labels(labels, options).labels;
-    CHECK(cv::countNonZero(cv::imread(folder / "rule.png", cv::IMREAD_UNCHANGED) != expected) == 0);
+    outputs.push_back(cv::imread(folder / "rule.png", cv::IMREAD_UNCHANGED));
+    CHECK(cv::countNonZero(outputs.back() != curvesmooth::smooth_labels(zigzag, options).labels) == 0);
   }
+  CHECK(cv::countNonZero(outputs[0] != outputs[2]) > 0);  // the flag reached the library
   check_one_error_line(folder.run("labels.png -o x.png --background-rule own"), "--background-rule");
   check_one_error_line(folder.run("labels.png --labels -o x.png --background-rule none"), "--background-rule");
   cv::Mat colour(8, 8, CV_8UC3, cv::Scalar(1, 2, 3));

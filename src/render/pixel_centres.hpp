@@ -31,8 +31,9 @@ void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi,
       const TriangleVertices& v = mesh.triangle[t];
       const Vec2 a = mesh.point[v[0]] / pixel, b = mesh.point[v[1]] / pixel, c = mesh.point[v[2]] / pixel;
       // The centres (c + 0.5, r + 0.5) in the triangle's box grown by kBoxSlack px, which holds every centre the
-      // tolerance admits (1e-12 of barycentric coordinates is 1e-12 of the triangle's size off it, and no triangle
-      // is a million pixels long); a sub-pixel triangle then tries the one or two centres near it, not four.
+      // tolerance admits (two weights of -1e-12 put a centre at most about 2e-12 of the box's side outside it, and
+      // no triangle is half a million pixels long); a sub-pixel triangle then tries the one or two centres near it,
+      // not four.
       const int r0 = std::max(band_first, static_cast<int>(std::ceil(std::min({a.y, b.y, c.y}) - 0.5 - kBoxSlack)));
       const int r1 = std::min(band_last, static_cast<int>(std::floor(std::max({a.y, b.y, c.y}) - 0.5 + kBoxSlack)));
       if (r0 > r1) continue;
