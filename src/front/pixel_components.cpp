@@ -1,5 +1,7 @@
 #include "front/pixel_components.hpp"
 
+#include "union_find.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <cstdint>
@@ -61,13 +63,8 @@ RunComponents run_components(const cv::Mat& image, int connectivity, RunPixels p
   }
   row_first[image.rows] = static_cast<int>(runs.size());
   // Union-find over the runs, each joined to the runs of the row above that it touches (8-connectivity: diagonal
-  // neighbours too, so a run reaches one column further each way). A root is its component's first run.
-  std::vector<int> parent(runs.size());
-  for (std::size_t k = 0; k < runs.size(); ++k) parent[k] = static_cast<int>(k);
-  const auto root = [&](int k) {
-    while (parent[k] != k) k = parent[k] = parent[parent[k]];
-    return k;
-  };
+  // neighbours too, so a run reaches one column further each way); components numbered in run order.
+  UnionFind sets(static_cast<int>(runs.size()));
   const int reach = connectivity == 8 ? 1 : 0;
   for (int y = 1; y < image.rows; ++y) {
     int above = row_first[y - 1];
@@ -75,20 +72,10 @@ RunComponents run_components(const cv::Mat& image, int connectivity, RunPixels p
     for (int k = row_first[y]; k < row_first[y + 1]; ++k) {
       // The runs above that end before this one's reach are behind every later run of this row too.
       while (above < above_end && runs[above].x1 + reach <= runs[k].x0) ++above;
-      for (int a = above; a < above_end && runs[a].x0 < runs[k].x1 + reach; ++a) {
-        const int ra = root(a), rk = root(k);
-        if (ra != rk) parent[std::max(ra, rk)] = std::min(ra, rk);
-      }
+      for (int a = above; a < above_end && runs[a].x0 < runs[k].x1 + reach; ++a) sets.join(a, k);
     }
   }
-  // Roots to component numbers, in run order: a root is the first run of its component.
-  found.component.resize(runs.size());
-  std::vector<int> number(runs.size(), -1);
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const int r = root(static_cast<int>(k));
-    if (number[r] < 0) number[r] = found.count++;
-    found.component[k] = number[r];
-  }
+  found.component = sets.numbered(found.count);
   return found;
 }
 

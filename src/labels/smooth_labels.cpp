@@ -7,6 +7,7 @@
 #include "labels/smooth_crop.hpp"
 #include "pixel_budget.hpp"
 #include "seconds_since.hpp"
+#include "union_find.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -74,18 +75,10 @@ std::unordered_map<int, LabelBox> label_boxes(const cv::Mat& labels, int backgro
 // The groups of touching labels, as a group number per label index (into the sorted `ids`), numbered in the order
 // of their smallest label: a union-find over the labels, joined wherever two different labels are 4-neighbours.
 std::vector<int> touching_groups(const cv::Mat& labels, int background, const std::vector<int>& ids, int& count) {
-  const int n = static_cast<int>(ids.size());
-  std::vector<int> parent(n);
-  for (int k = 0; k < n; ++k) parent[k] = k;
-  const auto root = [&](int k) {
-    while (parent[k] != k) k = parent[k] = parent[parent[k]];
-    return k;
-  };
+  UnionFind groups(static_cast<int>(ids.size()));
   const auto index = [&](int id) { return static_cast<int>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin()); };
   const auto join = [&](int a, int b) {
-    if (a == b || a == background || b == background) return;
-    const int ra = root(index(a)), rb = root(index(b));
-    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    if (a != b && a != background && b != background) groups.join(index(a), index(b));
   };
   for (int r = 0; r < labels.rows; ++r) {
     const int* row = labels.ptr<int>(r);
@@ -95,14 +88,7 @@ std::vector<int> touching_groups(const cv::Mat& labels, int background, const st
       if (below) join(row[c], below[c]);
     }
   }
-  std::vector<int> group(n), number(n, -1);
-  count = 0;
-  for (int k = 0; k < n; ++k) {
-    const int r = root(k);
-    if (number[r] < 0) number[r] = count++;
-    group[k] = number[r];
-  }
-  return group;
+  return groups.numbered(count);
 }
 
 }  // namespace
