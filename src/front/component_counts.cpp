@@ -3,28 +3,22 @@
 
 #include "front/pixel_components.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace curvesmooth {
 
 namespace {
 
-// The components of `image`'s `pixels` by runs (no label image: at 4096 px OpenCV's four labellings touched
-// 170 MB and took 0.08 s warm, 0.5 s cold).
-struct Regions {
-  RunComponents found;
-  std::vector<char> on_border;  // per component: one of its pixels is on the image's border
-};
-
-Regions regions(const cv::Mat& image, int connectivity, RunPixels pixels) {
-  Regions regions{run_components(image, connectivity, pixels), {}};
-  regions.on_border.assign(regions.found.count, 0);
-  for (std::size_t k = 0; k < regions.found.runs.size(); ++k) {
-    const RunComponents::Run& run = regions.found.runs[k];
-    if (run.y == 0 || run.y == image.rows - 1 || run.x0 == 0 || run.x1 == image.cols)
-      regions.on_border[regions.found.component[k]] = 1;
+// Per background component (by runs, no label image: at 4096 px OpenCV's four labellings touched 170 MB and took
+// 0.08 s warm, 0.5 s cold): whether it is a hole, touching no side of the image.
+std::vector<char> holes(const RunComponents& background, const cv::Mat& image) {
+  std::vector<char> hole(static_cast<std::size_t>(background.count), 1);
+  for (std::size_t k = 0; k < background.runs.size(); ++k) {
+    const RunComponents::Run& run = background.runs[k];
+    if (run.y == 0 || run.y == image.rows - 1 || run.x0 == 0 || run.x1 == image.cols) hole[background.component[k]] = 0;
   }
-  return regions;
+  return hole;
 }
 
 // How many of the `counted` components have none of `kept`'s `pixels`.
@@ -40,12 +34,6 @@ int without(const RunComponents& found, const std::vector<char>& counted, const 
   return missing;
 }
 
-int holes(const Regions& background) {
-  int count = 0;
-  for (const char border : background.on_border) count += !border;
-  return count;
-}
-
 }  // namespace
 
 ComponentCounts count_components(const cv::Mat& input, const cv::Mat& output) {
@@ -55,12 +43,13 @@ ComponentCounts count_components(const cv::Mat& input, const cv::Mat& output) {
   const RunComponents foreground = run_components(input, 4);
   counts.components_in = foreground.count;
   counts.components_removed = without(foreground, std::vector<char>(foreground.count, 1), output, RunPixels::NonZero);
-  Regions background = regions(input, 8, RunPixels::Zero);
-  counts.holes_in = holes(background);
-  for (char& border : background.on_border) border = !border;  // now: is a hole
-  counts.holes_filled = without(background.found, background.on_border, output, RunPixels::Zero);
+  const RunComponents background = run_components(input, 8, RunPixels::Zero);
+  const std::vector<char> hole = holes(background, input);
+  counts.holes_in = static_cast<int>(std::count(hole.begin(), hole.end(), 1));
+  counts.holes_filled = without(background, hole, output, RunPixels::Zero);
   counts.components_out = run_components(output, 4).count;
-  counts.holes_out = holes(regions(output, 8, RunPixels::Zero));
+  const std::vector<char> hole_out = holes(run_components(output, 8, RunPixels::Zero), output);
+  counts.holes_out = static_cast<int>(std::count(hole_out.begin(), hole_out.end(), 1));
   return counts;
 }
 
