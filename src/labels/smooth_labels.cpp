@@ -3,6 +3,7 @@
 
 #include "model/auto_radius.hpp"
 #include "critical_radius.hpp"
+#include "first_exception.hpp"
 #include "labels/partition_contours.hpp"
 #include "labels/smooth_crop.hpp"
 #include "pixel_budget.hpp"
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -161,17 +161,17 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
     phi_background = smooth_crop(input == background, pixel, result.lambda, options.smoothing).phi;
   };
   if (background_first) smooth_background();
-  std::exception_ptr failure;
+  FirstException failure;
   // The tasks: the background's own level set when it is one, then the groups (the larger tasks first, so that
   // none is left for the end), then the labels.
   const int first_group = background_task ? 1 : 0, first_label = first_group + joint_count;
   const int tasks = first_label + count;
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int task = 0; task < tasks; ++task) {
-    try {
+  for (int task = 0; task < tasks; ++task)
+    failure.run([&] {
       if (task < first_group) {
         smooth_background();
-        continue;
+        return;
       }
       if (task < first_label) {  // a group of touching labels, as one region
         const int j = task - first_group;
@@ -186,7 +186,7 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
         }
         phi_group[j] = smooth_crop(binary, pixel, result.lambda, options.smoothing).phi;
         group_crop[j] = crop;
-        continue;
+        return;
       }
       const int n = task - first_label;
       const LabelBox& box = boxes.at(ids[n]);
@@ -199,12 +199,8 @@ LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
       stats.input_pixels = box.pixels;
       stats.crop = crop;
       stats.report = std::move(level_set.report);
-    } catch (...) {
-#pragma omp critical(curvesmooth_label_failure)
-      if (!failure) failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
+    });
+  failure.rethrow();
 
   // Reassembly as a partition. Per pixel: the smallest phi (m1), whose it is (winner: index into ids,
   // `count` = background), and the second smallest (m2). Labels are visited in increasing order with a
