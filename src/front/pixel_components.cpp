@@ -12,13 +12,14 @@ namespace curvesmooth {
 
 namespace {
 
-// Eight pixels at a time where they allow: the first x at or after `x` whose pixel is non-zero (or zero), else width.
 std::uint64_t eight_at(const unsigned char* row, int x) {
   std::uint64_t word;
   std::memcpy(&word, row + x, sizeof word);
   return word;
 }
 
+// The first x at or after `x` whose pixel is non-zero (skip_zeros) or zero (skip_non_zeros), else width: eight
+// pixels at a time where they allow, then one at a time.
 int skip_zeros(const unsigned char* row, int x, int width) {
   while (x + 8 <= width && eight_at(row, x) == 0) x += 8;
   while (x < width && row[x] == 0) ++x;
