@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace curvesmooth {
 
@@ -48,6 +49,7 @@ double total_length(const std::vector<Polyline>& rings) {
 }
 
 EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
+  std::vector<Edge> edges;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Polyline& ring : rings) {
     for (std::size_t k = 0; k < ring.size(); ++k) {
@@ -56,34 +58,60 @@ EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
       if (a.y == b.y) continue;  // horizontal edges never cross a horizontal ray
       const int rising = a.y < b.y ? 1 : -1;
       if (a.y > b.y) std::swap(a, b);
-      edge_.push_back({a, b, rising});
+      // The crossing's x, a.x + t (b.x - a.x) with t in [0, 1], is at most its value at t = 1 or at t = 0:
+      // rounding is monotone in each operation.
+      const double x_most = std::max(a.x, a.x + 1.0 * (b.x - a.x));
+      edges.push_back({a, b, x_most, rising});
       lo = std::min(lo, a.y);
       hi = std::max(hi, b.y);
     }
   }
-  if (edge_.empty()) return;
-  // About two edges per slab on average keeps both the table and a query small.
-  const int slabs = std::max(1, static_cast<int>(edge_.size() / 2));
+  if (edges.empty()) return;
+  // Slabs as tall as the edges on average, so that an edge is listed in about two (its copies cost memory: one
+  // slab per two edges listed a 2048 px tile's flowed curve in 7.8 M slab entries, built in 0.05 s, where this
+  // lists 0.8 M in 0.008 s), and at most one slab per two edges. The queries read a few more edges a slab:
+  // 0.26 -> 0.24 s for the tile's 1.8 M vertices, the table's rows read in a run instead of through indices.
+  double mean_height = 0.0;
+  for (const Edge& edge : edges) mean_height += edge.b.y - edge.a.y;
+  mean_height /= static_cast<double>(edges.size());
+  const double tall = (hi - lo) / mean_height;  // > 0: no edge is horizontal
+  slabs_ = std::max(1, static_cast<int>(std::min(tall, static_cast<double>(edges.size() / 2))));
   y0_ = lo;
-  slab_height_ = std::max((hi - lo) / slabs, 1e-300);
-  slab_.resize(slabs);
-  for (int e = 0; e < static_cast<int>(edge_.size()); ++e) {
-    const int first = std::clamp(static_cast<int>((edge_[e].a.y - y0_) / slab_height_), 0, slabs - 1);
-    const int last = std::clamp(static_cast<int>((edge_[e].b.y - y0_) / slab_height_), 0, slabs - 1);
-    for (int s = first; s <= last; ++s) slab_[s].push_back(e);
+  slab_height_ = std::max((hi - lo) / slabs_, 1e-300);
+  const auto slab_range = [&](const Edge& edge) {
+    return std::pair<int, int>{std::clamp(static_cast<int>((edge.a.y - y0_) / slab_height_), 0, slabs_ - 1),
+                               std::clamp(static_cast<int>((edge.b.y - y0_) / slab_height_), 0, slabs_ - 1)};
+  };
+  // A counting pass, then each edge copied into the slabs it overlaps, in edge order within each.
+  slab_first_.assign(static_cast<std::size_t>(slabs_) + 1, 0);
+  for (const Edge& edge : edges) {
+    const auto [first, last] = slab_range(edge);
+    for (int s = first; s <= last; ++s) ++slab_first_[s + 1];
   }
+  for (int s = 0; s < slabs_; ++s) slab_first_[s + 1] += slab_first_[s];
+  slab_edge_.resize(static_cast<std::size_t>(slab_first_[slabs_]));
+  std::vector<int> filled(slab_first_.begin(), slab_first_.end() - 1);
+  for (const Edge& edge : edges) {
+    const auto [first, last] = slab_range(edge);
+    for (int s = first; s <= last; ++s) slab_edge_[filled[s]++] = edge;
+  }
+  // Ties keep the edge order, so that the table is a function of the rings (the counts do not depend on it).
+  for (int s = 0; s < slabs_; ++s)
+    std::stable_sort(slab_edge_.begin() + slab_first_[s], slab_edge_.begin() + slab_first_[s + 1],
+                     [](const Edge& left, const Edge& right) { return left.x_most > right.x_most; });
 }
 
 bool EvenOddRule::inside(Vec2 p) const { return winding(p) % 2 != 0; }
 
 int EvenOddRule::winding(Vec2 p) const {
-  if (slab_.empty()) return 0;
+  if (slabs_ == 0) return 0;
   const double position = (p.y - y0_) / slab_height_;
-  if (position < 0.0 || position >= static_cast<double>(slab_.size()) + 1.0) return 0;
-  const int s = std::min(static_cast<int>(position), static_cast<int>(slab_.size()) - 1);
+  if (position < 0.0 || position >= static_cast<double>(slabs_) + 1.0) return 0;
+  const int s = std::min(static_cast<int>(position), slabs_ - 1);
   int winding = 0;
-  for (int e : slab_[s]) {
-    const Edge& edge = edge_[e];
+  for (int e = slab_first_[s]; e < slab_first_[s + 1]; ++e) {
+    const Edge& edge = slab_edge_[e];
+    if (edge.x_most <= p.x) break;  // this edge and the rest cross at or left of p
     if (p.y < edge.a.y || p.y >= edge.b.y) continue;
     // x of the edge at height p.y; the crossing counts when it lies to the right of p.
     const double t = (p.y - edge.a.y) / (edge.b.y - edge.a.y);

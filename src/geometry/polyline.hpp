@@ -27,7 +27,7 @@ double ring_length(const Polyline& ring);
 double total_length(const std::vector<Polyline>& rings);
 
 /// Even-odd inside test against closed polylines, with the segments bucketed into horizontal slabs
-/// so a query costs the segments of one slab.
+/// so a query costs the segments of one slab. The slabs are a flat table, each listing copies of its edges in a row.
 class EvenOddRule {
  public:
   explicit EvenOddRule(const std::vector<Polyline>& rings);
@@ -41,11 +41,15 @@ class EvenOddRule {
 
  private:
   struct Edge {
-    Vec2 a, b;   // a.y < b.y
-    int rising;  // +1 when the ring runs from a to b, -1 when from b to a
+    Vec2 a, b;      // a.y < b.y
+    double x_most;  // the largest x the crossing formula can give on the edge, rounding included
+    int rising;     // +1 when the ring runs from a to b, -1 when from b to a
   };
-  std::vector<Edge> edge_;
-  std::vector<std::vector<int>> slab_;  // edges overlapping each slab
+  // Slab s's edges (those overlapping its height): slab_edge_[slab_first_[s] .. slab_first_[s + 1]), by
+  // decreasing x_most, so that a query stops at the first edge that cannot cross to the right of it.
+  std::vector<int> slab_first_;
+  std::vector<Edge> slab_edge_;
+  int slabs_ = 0;
   double y0_ = 0.0, slab_height_ = 1.0;
 };
 
