@@ -1,11 +1,12 @@
 #include "geometry/polyline.hpp"
 
+#include "bucket_table.hpp"
+
 #include <curvesmooth/errors.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 namespace curvesmooth {
 
@@ -78,23 +79,16 @@ EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
   slabs_ = std::max(1, static_cast<int>(std::min(tall, static_cast<double>(edges.size() / 2))));
   y0_ = lo;
   slab_height_ = std::max((hi - lo) / slabs_, 1e-300);
-  const auto slab_range = [&](const Edge& edge) {
-    return std::pair<int, int>{std::clamp(static_cast<int>((edge.a.y - y0_) / slab_height_), 0, slabs_ - 1),
-                               std::clamp(static_cast<int>((edge.b.y - y0_) / slab_height_), 0, slabs_ - 1)};
-  };
-  // A counting pass, then each edge copied into the slabs it overlaps, in edge order within each.
-  slab_first_.assign(static_cast<std::size_t>(slabs_) + 1, 0);
-  for (const Edge& edge : edges) {
-    const auto [first, last] = slab_range(edge);
-    for (int s = first; s <= last; ++s) ++slab_first_[s + 1];
-  }
-  for (int s = 0; s < slabs_; ++s) slab_first_[s + 1] += slab_first_[s];
-  slab_edge_.resize(static_cast<std::size_t>(slab_first_[slabs_]));
-  std::vector<int> filled(slab_first_.begin(), slab_first_.end() - 1);
-  for (const Edge& edge : edges) {
-    const auto [first, last] = slab_range(edge);
-    for (int s = first; s <= last; ++s) slab_edge_[filled[s]++] = edge;
-  }
+  // Each edge copied into the slabs it overlaps.
+  bucket_table<Edge>(
+      slabs_, static_cast<int>(edges.size()),
+      [&](int e, auto&& add) {
+        const Edge& edge = edges[e];
+        const int first = std::clamp(static_cast<int>((edge.a.y - y0_) / slab_height_), 0, slabs_ - 1);
+        const int last = std::clamp(static_cast<int>((edge.b.y - y0_) / slab_height_), 0, slabs_ - 1);
+        for (int s = first; s <= last; ++s) add(s, edge);
+      },
+      slab_first_, slab_edge_);
   // Ties keep the edge order, so that the table is a function of the rings (the counts do not depend on it).
   for (int s = 0; s < slabs_; ++s)
     std::stable_sort(slab_edge_.begin() + slab_first_[s], slab_edge_.begin() + slab_first_[s + 1],

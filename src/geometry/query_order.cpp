@@ -1,5 +1,6 @@
 #include "geometry/query_order.hpp"
 
+#include "bucket_table.hpp"
 #include "geometry/cell_index.hpp"
 
 #include <algorithm>
@@ -37,10 +38,8 @@ std::vector<int> query_order(const std::vector<Vec2>& points) {
     const int column = std::isfinite(p.x) ? clamped_cell((p.x - min_x) / cell, columns) : 0;
     bucket[i] = row * columns + (row % 2 == 0 ? column : columns - 1 - column);  // every other row reversed
   }
-  std::vector<int> start(static_cast<std::size_t>(rows) * columns + 1, 0);
-  for (int b : bucket) ++start[b + 1];
-  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-  for (int i = 0; i < n; ++i) order[start[bucket[i]]++] = i;
+  std::vector<int> start;
+  bucket_table<int>(rows * columns, n, [&](int i, auto&& add) { add(bucket[i], i); }, start, order);
   return order;
 }
 

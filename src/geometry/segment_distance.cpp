@@ -1,5 +1,6 @@
 #include "geometry/segment_distance.hpp"
 
+#include "bucket_table.hpp"
 #include "geometry/cell_index.hpp"
 
 #include <algorithm>
@@ -80,13 +81,9 @@ void SegmentDistance::build_grid() {
         visit(row * columns_ + column);
     }
   };
-  cell_first_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
-  for (std::size_t k = 0; k < a_.size(); ++k) for_cells_of(k, [&](int cell) { ++cell_first_[cell + 1]; });
-  for (std::size_t c = 1; c < cell_first_.size(); ++c) cell_first_[c] += cell_first_[c - 1];
-  cell_segment_.resize(static_cast<std::size_t>(cell_first_.back()));
-  std::vector<int> filled(cell_first_.begin(), cell_first_.end() - 1);
-  for (std::size_t k = 0; k < a_.size(); ++k)
-    for_cells_of(k, [&](int cell) { cell_segment_[filled[cell]++] = static_cast<int>(k); });
+  bucket_table<int>(
+      columns_ * rows_, static_cast<int>(a_.size()),
+      [&](int k, auto&& add) { for_cells_of(k, [&](int cell) { add(cell, k); }); }, cell_first_, cell_segment_);
   cell_a_.resize(cell_segment_.size());
   cell_b_.resize(cell_segment_.size());
   for (std::size_t e = 0; e < cell_segment_.size(); ++e) cell_a_[e] = a_[cell_segment_[e]], cell_b_[e] = b_[cell_segment_[e]];

@@ -1,5 +1,6 @@
 #include "model/clear_subcritical.hpp"
 
+#include "bucket_table.hpp"
 #include "geometry/cell_index.hpp"
 #include "geometry/rings.hpp"
 #include "geometry/subcritical_rings.hpp"
@@ -27,13 +28,10 @@ int clear_subcritical_regions(const FlatMesh& mesh, const std::vector<Polyline>&
   const double cell_x = std::max(width, 1e-300) / side, cell_y = std::max(height, 1e-300) / side;
   auto column_of = [&](double x) { return clamped_cell(x / cell_x, side); };
   auto row_of = [&](double y) { return clamped_cell(y / cell_y, side); };
-  std::vector<int> cell_first(static_cast<std::size_t>(side) * side + 1, 0), cell_vertex(n);
-  for (const Vec2& p : mesh.point) ++cell_first[row_of(p.y) * side + column_of(p.x) + 1];
-  for (std::size_t c = 1; c < cell_first.size(); ++c) cell_first[c] += cell_first[c - 1];
-  {
-    std::vector<int> next(cell_first.begin(), cell_first.end() - 1);
-    for (int i = 0; i < n; ++i) cell_vertex[next[row_of(mesh.point[i].y) * side + column_of(mesh.point[i].x)]++] = i;
-  }
+  std::vector<int> cell_first, cell_vertex;
+  bucket_table<int>(
+      side * side, n, [&](int i, auto&& add) { add(row_of(mesh.point[i].y) * side + column_of(mesh.point[i].x), i); },
+      cell_first, cell_vertex);
 
   // Smallest first: a ring nested in a larger doomed ring is overwritten by it, so everything inside
   // the outermost one ends with that ring's outside sign.
