@@ -64,6 +64,9 @@ std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector
 /// cap[i]. \pre cap is per vertex.
 std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
                                                 const std::vector<double>& cap);
+/// The same, asked in the given order of the vertices (query_order(mesh.point), for a caller that has it).
+std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
+                                                const std::vector<double>& cap, const std::vector<int>& order);
 
 /// The same at the listed vertices only: min(exact distance, cap[k]) at vertices[k].
 std::vector<double> distance_to_zero_set_at(const FlatMesh& mesh, const std::vector<double>& phi,

@@ -9,14 +9,15 @@
 namespace curvesmooth {
 
 namespace {
-// min(exact distance to phi's zero set, cap[k]) at each of `points`; without a cap, +infinity: the exact distance.
+// min(exact distance to phi's zero set, cap[k]) at each of `points`, asked in `order`; without a cap, +infinity: the
+// exact distance.
 std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<double>& phi,
-                                      const std::vector<Vec2>& points, const std::vector<double>* cap) {
+                                      const std::vector<Vec2>& points, const std::vector<double>* cap,
+                                      const std::vector<int>& order) {
   // Exact distance to the piecewise-linear zero level set, the same segment tree as psi0 (SPEC.md section 4).
   const ZeroSegments segments = zero_segments(mesh, phi);
   const SegmentDistance distance(segments.a, segments.b);  // +infinity everywhere when empty
   std::vector<double> d(points.size());
-  const std::vector<int> order = query_order(points);  // the distances do not depend on it, only the time
   const long n = static_cast<long>(points.size());
 #pragma omp parallel
   {
@@ -29,6 +30,11 @@ std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<do
   }
   return d;
 }
+// The same in query_order(points), the order the distances do not depend on, only the time.
+std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<double>& phi,
+                                      const std::vector<Vec2>& points, const std::vector<double>* cap) {
+  return zero_set_distance(mesh, phi, points, cap, query_order(points));
+}
 }  // namespace
 
 std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector<double>& phi) {
@@ -38,6 +44,11 @@ std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector
 std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
                                                 const std::vector<double>& cap) {
   return zero_set_distance(mesh, phi, mesh.point, &cap);
+}
+
+std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
+                                                const std::vector<double>& cap, const std::vector<int>& order) {
+  return zero_set_distance(mesh, phi, mesh.point, &cap, order);
 }
 
 std::vector<double> distance_to_zero_set_at(const FlatMesh& mesh, const std::vector<double>& phi,

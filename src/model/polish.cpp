@@ -54,7 +54,7 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
   for (;;) {
     // The old distance within the reach (the search looks no further), and the new distance within the old one
     // plus max_shift, which is all the clamp reads: the same values as the searches without a bound.
-    const std::vector<double> before = distance_to_zero_set_within(mesh, old_phi, std::vector<double>(n, reach));
+    const std::vector<double> before = distance_to_zero_set_within(mesh, old_phi, std::vector<double>(n, reach), order);
 #pragma omp parallel
     {
       // Each thread walks a contiguous range of the order: the last answer bounds the next search, and the last
