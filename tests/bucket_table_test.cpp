@@ -1,0 +1,42 @@
+#include "bucket_table.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <vector>
+
+using curvesmooth::bucket_table;
+
+TEST_CASE("bucket_table lists every entry in its bucket, in item order, as lists per bucket would", "[bucket_table]") {
+  // 500 items, each with 0 to 3 entries in random buckets of 40 (some repeated, some buckets left empty).
+  std::mt19937 random(5);
+  std::uniform_int_distribution<int> bucket_of(0, 39), entries_of(0, 3);
+  std::vector<std::vector<std::pair<int, long>>> item_entries(500);
+  for (int item = 0; item < 500; ++item)
+    for (int k = entries_of(random); k > 0; --k) item_entries[item].push_back({bucket_of(random), 1000L * item + k});
+  std::vector<std::vector<long>> expected(40);
+  for (const auto& entries : item_entries)
+    for (const auto& [bucket, entry] : entries) expected[bucket].push_back(entry);
+
+  std::vector<int> first;
+  std::vector<long> table;
+  bucket_table<long>(
+      40, 500,
+      [&](int item, auto&& add) {
+        for (const auto& [bucket, entry] : item_entries[item]) add(bucket, entry);
+      },
+      first, table);
+  REQUIRE(first.size() == 41);
+  CHECK(first.front() == 0);
+  CHECK(first.back() == static_cast<int>(table.size()));
+  for (int bucket = 0; bucket < 40; ++bucket)
+    CHECK(std::vector<long>(table.begin() + first[bucket], table.begin() + first[bucket + 1]) == expected[bucket]);
+}
+
+TEST_CASE("bucket_table of no items is a table of empty buckets", "[bucket_table]") {
+  std::vector<int> first{7, 7};
+  std::vector<int> table{1, 2, 3};
+  bucket_table<int>(3, 0, [](int, auto&&) {}, first, table);
+  CHECK(first == std::vector<int>{0, 0, 0, 0});
+  CHECK(table.empty());
+}
