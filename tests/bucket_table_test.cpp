@@ -18,25 +18,24 @@ TEST_CASE("bucket_table lists every entry in its bucket, in item order, as lists
   for (const auto& entries : item_entries)
     for (const auto& [bucket, entry] : entries) expected[bucket].push_back(entry);
 
-  std::vector<int> first;
-  std::vector<long> table;
-  bucket_table<long>(
-      40, 500,
-      [&](int item, auto&& add) {
-        for (const auto& [bucket, entry] : item_entries[item]) add(bucket, entry);
-      },
-      first, table);
+  const auto table = bucket_table<long>(40, 500, [&](int item, auto&& add) {
+    for (const auto& [bucket, entry] : item_entries[item]) add(bucket, entry);
+  });
+  const std::vector<int>& first = table.first;
   REQUIRE(first.size() == 41);
   CHECK(first.front() == 0);
-  CHECK(first.back() == static_cast<int>(table.size()));
-  for (int bucket = 0; bucket < 40; ++bucket)
-    CHECK(std::vector<long>(table.begin() + first[bucket], table.begin() + first[bucket + 1]) == expected[bucket]);
+  CHECK(first.back() == static_cast<int>(table.entries.size()));
+  for (int bucket = 0; bucket < 40; ++bucket) {
+    INFO("bucket " << bucket);
+    CHECK(std::vector<long>(table.entries.begin() + first[bucket], table.entries.begin() + first[bucket + 1]) ==
+          expected[bucket]);
+  }
 }
 
 TEST_CASE("bucket_table of no items is a table of empty buckets", "[bucket_table]") {
-  std::vector<int> first{7, 7};
-  std::vector<int> table{1, 2, 3};
-  bucket_table<int>(3, 0, [](int, auto&&) {}, first, table);
-  CHECK(first == std::vector<int>{0, 0, 0, 0});
-  CHECK(table.empty());
+  const auto table = bucket_table<int>(3, 0, [](int, auto&&) {});
+  CHECK(table.first == std::vector<int>{0, 0, 0, 0});
+  CHECK(table.entries.empty());
+  const auto none = bucket_table<int>(0, 0, [](int, auto&&) {});
+  CHECK(none.first == std::vector<int>{0});
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -70,15 +71,44 @@ TEST_CASE("EvenOddRule's winding is the count over every edge, at random points,
       points.push_back({a.x + 0.5 * (b.x - a.x), a.y + 0.5 * (b.y - a.y)});  // on an edge
       points.push_back({a.x - 1e-12, a.y});                       // just left of a vertex
     }
-  int mismatches = 0, nonzero = 0;
+  int nonzero = 0;
   for (const Vec2 p : points) {
     const int expected = winding_of_every_edge(rings, p);
-    if (rule.winding(p) != expected) ++mismatches;
-    if (rule.inside(p) != (expected % 2 != 0)) ++mismatches;
+    INFO("at (" << p.x << ", " << p.y << ")");
+    REQUIRE(rule.winding(p) == expected);
+    REQUIRE(rule.inside(p) == (expected % 2 != 0));
     if (expected != 0) ++nonzero;
   }
-  CHECK(mismatches == 0);
   CHECK(nonzero > 1000);  // the points do probe the inside, not only the empty plane around the rings
+}
+
+TEST_CASE("EvenOddRule counts a crossing that rounding puts past the edge's right end", "[even_odd_rule]") {
+  // On this edge (found by a random search), just below its top, b.x - a.x rounds up and the crossing's x comes out
+  // at -1.49e-8, right of both ends (b.x = -1.82e-8): a query at x = b.x counts it. A slab that stopped at the
+  // ends' largest x would not.
+  const Vec2 a{-129950025.23591354, -0.35135270915631589}, b{-1.8231763575816897e-08, 0.36896982367224551};
+  const Polyline ring{a, b, {-2e8, 0.5}};
+  const Vec2 p{b.x, 0.36896982367224546};
+  REQUIRE(winding_of_every_edge({ring}, p) == 1);  // the case this test is for
+  CHECK(EvenOddRule({ring}).winding(p) == 1);
+}
+
+TEST_CASE("EvenOddRule with a few tall edges, huge coordinates and non-finite queries", "[even_odd_rule]") {
+  // Four tall edges: one slab per two edges, fewer than the heights ask for.
+  const std::vector<Polyline> square{Polyline{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}};
+  const EvenOddRule rule(square);
+  for (const Vec2 p : {Vec2{0.5, 0.5}, Vec2{0.5, 0.999}, Vec2{1.5, 0.5}, Vec2{-0.5, 0.0}, Vec2{0.5, 1.0}})
+    CHECK(rule.winding(p) == winding_of_every_edge(square, p));
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  CHECK(rule.winding({0.5, nan}) == 0);
+  CHECK(rule.winding({0.5, inf}) == 0);
+  CHECK(rule.winding({0.5, -inf}) == 0);
+  CHECK(rule.winding({nan, 0.5}) == winding_of_every_edge(square, {nan, 0.5}));
+  // An extent that overflows (hi - lo = inf): one slab, the same counts.
+  const std::vector<Polyline> huge{Polyline{{0.0, -1e308}, {1.0, -1e308}, {1.0, 1e308}, {0.0, 1e308}}};
+  const EvenOddRule wide(huge);
+  for (const Vec2 p : {Vec2{0.5, 0.0}, Vec2{2.0, 0.0}, Vec2{0.5, 1e307}, Vec2{0.5, -1e308}})
+    CHECK(wide.winding(p) == winding_of_every_edge(huge, p));
 }
 
 TEST_CASE("EvenOddRule with no crossing edge is outside everywhere", "[even_odd_rule]") {

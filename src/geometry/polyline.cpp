@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace curvesmooth {
 
@@ -68,27 +69,26 @@ EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
     }
   }
   if (edges.empty()) return;
-  // Slabs as tall as the edges on average, so that an edge is listed in about two (its copies cost memory: one
-  // slab per two edges listed a 2048 px tile's flowed curve in 7.8 M slab entries, built in 0.05 s, where this
-  // lists 0.8 M in 0.008 s), and at most one slab per two edges. The queries read a few more edges a slab:
-  // 0.26 -> 0.24 s for the tile's 1.8 M vertices, the table's rows read in a run instead of through indices.
+  // Slabs as tall as the edges on average, so that an edge is listed in about two: a slab per two edges, as it was,
+  // listed each short edge of a fine curve in some twenty thin slabs. At most one slab per two edges; one slab when
+  // the extent overflows (inf / inf).
   double mean_height = 0.0;
   for (const Edge& edge : edges) mean_height += edge.b.y - edge.a.y;
   mean_height /= static_cast<double>(edges.size());
-  const double tall = (hi - lo) / mean_height;  // > 0: no edge is horizontal
-  slabs_ = std::max(1, static_cast<int>(std::min(tall, static_cast<double>(edges.size() / 2))));
+  double tall = std::min((hi - lo) / mean_height, static_cast<double>(edges.size() / 2));
+  if (!(tall >= 1.0)) tall = 1.0;
+  slabs_ = static_cast<int>(tall);
   y0_ = lo;
   slab_height_ = std::max((hi - lo) / slabs_, 1e-300);
   // Each edge copied into the slabs it overlaps.
-  bucket_table<Edge>(
-      slabs_, static_cast<int>(edges.size()),
-      [&](int e, auto&& add) {
-        const Edge& edge = edges[e];
-        const int first = std::clamp(static_cast<int>((edge.a.y - y0_) / slab_height_), 0, slabs_ - 1);
-        const int last = std::clamp(static_cast<int>((edge.b.y - y0_) / slab_height_), 0, slabs_ - 1);
-        for (int s = first; s <= last; ++s) add(s, edge);
-      },
-      slab_first_, slab_edge_);
+  BucketTable<Edge> slabs = bucket_table<Edge>(slabs_, static_cast<int>(edges.size()), [&](int e, auto&& add) {
+    const Edge& edge = edges[e];
+    const int first = std::clamp(static_cast<int>((edge.a.y - y0_) / slab_height_), 0, slabs_ - 1);
+    const int last = std::clamp(static_cast<int>((edge.b.y - y0_) / slab_height_), 0, slabs_ - 1);
+    for (int s = first; s <= last; ++s) add(s, edge);
+  });
+  slab_first_ = std::move(slabs.first);
+  slab_edge_ = std::move(slabs.entries);
   // Ties keep the edge order, so that the table is a function of the rings (the counts do not depend on it).
   for (int s = 0; s < slabs_; ++s)
     std::stable_sort(slab_edge_.begin() + slab_first_[s], slab_edge_.begin() + slab_first_[s + 1],
@@ -100,7 +100,7 @@ bool EvenOddRule::inside(Vec2 p) const { return winding(p) % 2 != 0; }
 int EvenOddRule::winding(Vec2 p) const {
   if (slabs_ == 0) return 0;
   const double position = (p.y - y0_) / slab_height_;
-  if (position < 0.0 || position >= static_cast<double>(slabs_) + 1.0) return 0;
+  if (!(position >= 0.0) || position >= static_cast<double>(slabs_) + 1.0) return 0;  // outside the slabs, or NaN
   const int s = std::min(static_cast<int>(position), slabs_ - 1);
   int winding = 0;
   for (int e = slab_first_[s]; e < slab_first_[s + 1]; ++e) {

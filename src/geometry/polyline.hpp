@@ -27,7 +27,7 @@ double ring_length(const Polyline& ring);
 double total_length(const std::vector<Polyline>& rings);
 
 /// Even-odd inside test against closed polylines, with the segments bucketed into horizontal slabs
-/// so a query costs the segments of one slab. The slabs are a flat table, each listing copies of its edges in a row.
+/// so a query reads at most the segments of one slab.
 class EvenOddRule {
  public:
   explicit EvenOddRule(const std::vector<Polyline>& rings);

@@ -38,9 +38,7 @@ std::vector<int> query_order(const std::vector<Vec2>& points) {
     const int column = std::isfinite(p.x) ? clamped_cell((p.x - min_x) / cell, columns) : 0;
     bucket[i] = row * columns + (row % 2 == 0 ? column : columns - 1 - column);  // every other row reversed
   }
-  std::vector<int> start;
-  bucket_table<int>(rows * columns, n, [&](int i, auto&& add) { add(bucket[i], i); }, start, order);
-  return order;
+  return bucket_table<int>(rows * columns, n, [&](int i, auto&& add) { add(bucket[i], i); }).entries;
 }
 
 }  // namespace curvesmooth

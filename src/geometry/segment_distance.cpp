@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace curvesmooth {
 
@@ -81,9 +82,11 @@ void SegmentDistance::build_grid() {
         visit(row * columns_ + column);
     }
   };
-  bucket_table<int>(
-      columns_ * rows_, static_cast<int>(a_.size()),
-      [&](int k, auto&& add) { for_cells_of(k, [&](int cell) { add(cell, k); }); }, cell_first_, cell_segment_);
+  BucketTable<int> cells = bucket_table<int>(columns_ * rows_, static_cast<int>(a_.size()), [&](int k, auto&& add) {
+    for_cells_of(k, [&](int cell) { add(cell, k); });
+  });
+  cell_first_ = std::move(cells.first);
+  cell_segment_ = std::move(cells.entries);
   cell_a_.resize(cell_segment_.size());
   cell_b_.resize(cell_segment_.size());
   for (std::size_t e = 0; e < cell_segment_.size(); ++e) cell_a_[e] = a_[cell_segment_[e]], cell_b_[e] = b_[cell_segment_[e]];

@@ -65,6 +65,7 @@ std::vector<double> distance_to_zero_set(const FlatMesh& mesh, const std::vector
 std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
                                                 const std::vector<double>& cap);
 /// The same, asked in the given order of the vertices (query_order(mesh.point), for a caller that has it).
+/// \pre order is a permutation of 0 .. vertex_count - 1.
 std::vector<double> distance_to_zero_set_within(const FlatMesh& mesh, const std::vector<double>& phi,
                                                 const std::vector<double>& cap, const std::vector<int>& order);
 

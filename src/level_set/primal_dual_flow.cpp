@@ -183,10 +183,9 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   // K^T y gathered per vertex (CSR over the (triangle, corner) pairs at each vertex, as 4 t + k, in triangle order),
   // so that the per-vertex loop runs in parallel with no races and sums in the same order for every thread count.
   // 4 t + k must fit an int: below 2^29 triangles (some 50 GB of mesh and solver; refused, not wrapped).
-  std::vector<int> first, corner;
-  bucket_table<int>(
-      n, triangles, [&](int t, auto&& add) { for (int k = 0; k < 3; ++k) add(mesh.triangle[t][k], 4 * t + k); },
-      first, corner);
+  BucketTable<int> corners = bucket_table<int>(
+      n, triangles, [&](int t, auto&& add) { for (int k = 0; k < 3; ++k) add(mesh.triangle[t][k], 4 * t + k); });
+  std::vector<int> first = std::move(corners.first), corner = std::move(corners.entries);
   // sum over T at i of |T| |grad(hat_i)_T|, in triangle order: |phi_i| times it bounds vertex i's share of the TV
   // terms' magnitudes, for the gap's rounding floor; tau_i = c_i over it.
 #pragma omp parallel for num_threads(team_size) schedule(static)

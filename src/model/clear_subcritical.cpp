@@ -28,10 +28,9 @@ int clear_subcritical_regions(const FlatMesh& mesh, const std::vector<Polyline>&
   const double cell_x = std::max(width, 1e-300) / side, cell_y = std::max(height, 1e-300) / side;
   auto column_of = [&](double x) { return clamped_cell(x / cell_x, side); };
   auto row_of = [&](double y) { return clamped_cell(y / cell_y, side); };
-  std::vector<int> cell_first, cell_vertex;
-  bucket_table<int>(
-      side * side, n, [&](int i, auto&& add) { add(row_of(mesh.point[i].y) * side + column_of(mesh.point[i].x), i); },
-      cell_first, cell_vertex);
+  const BucketTable<int> cells = bucket_table<int>(
+      side * side, n, [&](int i, auto&& add) { add(row_of(mesh.point[i].y) * side + column_of(mesh.point[i].x), i); });
+  const std::vector<int>&cell_first = cells.first, &cell_vertex = cells.entries;
 
   // Smallest first: a ring nested in a larger doomed ring is overwritten by it, so everything inside
   // the outermost one ends with that ring's outside sign.
