@@ -1,6 +1,7 @@
 #include "geometry/polyline.hpp"
 
 #include "bucket_table.hpp"
+#include "geometry/cell_index.hpp"
 
 #include <curvesmooth/errors.hpp>
 
@@ -83,8 +84,9 @@ EvenOddRule::EvenOddRule(const std::vector<Polyline>& rings) {
   // Each edge copied into the slabs it overlaps.
   BucketTable<Edge> slabs = bucket_table<Edge>(slabs_, static_cast<int>(edges.size()), [&](int e, auto&& add) {
     const Edge& edge = edges[e];
-    const int first = std::clamp(static_cast<int>((edge.a.y - y0_) / slab_height_), 0, slabs_ - 1);
-    const int last = std::clamp(static_cast<int>((edge.b.y - y0_) / slab_height_), 0, slabs_ - 1);
+    // Clamped as doubles: an extent that overflows gives inf / inf.
+    const int first = clamped_cell((edge.a.y - y0_) / slab_height_, slabs_);
+    const int last = clamped_cell((edge.b.y - y0_) / slab_height_, slabs_);
     for (int s = first; s <= last; ++s) add(s, edge);
   });
   slab_first_ = std::move(slabs.first);
