@@ -2,6 +2,7 @@
 // The part of the mesh the primal-dual solver steps between two checks of the duality gap (issue 15).
 #include "mesh/flat_mesh.hpp"
 #include "mesh/vec2.hpp"
+#include "uninitialized_vector.hpp"
 
 #include <array>
 #include <cstdint>
@@ -102,11 +103,14 @@ class ActivePart {
   std::vector<std::uint8_t> triangle_in_;  // per triangle of the whole mesh
   std::vector<int> vertex_, triangle_;    // the part's vertices (stepped first) and triangles, whole-mesh indices
   int stepped_ = 0;
-  std::vector<TriangleVertices> local_triangle_;
-  std::vector<TriangleDual> record_;
-  std::vector<double> dual_step_;
-  std::vector<int> first_, corner_, scratch_;
-  std::vector<double> phi_, xi_, phi_bar_, psi0_, tau_, shrink_;
+  // The copies start unwritten (copy_in writes them on the team's threads, which then read them): a zeroing resize
+  // wrote them twice, the first time on one thread, where the kernel clears their fresh pages.
+  UninitializedVector<TriangleVertices> local_triangle_;
+  UninitializedVector<TriangleDual> record_;
+  UninitializedVector<double> dual_step_;
+  std::vector<int> first_, scratch_;
+  UninitializedVector<int> corner_;
+  UninitializedVector<double> phi_, xi_, phi_bar_, psi0_, tau_, shrink_;
   StepArrays arrays_;
 };
 
