@@ -1,6 +1,9 @@
 #include "front/mask_boundary.hpp"
 
+#include "uninitialized_vector.hpp"
+
 #include <cstdint>
+#include <cstring>
 
 namespace curvesmooth {
 
@@ -8,29 +11,81 @@ namespace {
 // Directions of a crack edge, counter-clockwise in x-right / y-up axes: +x, +y, -x, -y.
 constexpr int kDx[4] = {1, 0, -1, 0};
 constexpr int kDy[4] = {0, 1, 0, -1};
+
+// Below this many pixels the edges are marked on the calling thread (a label's crop): a team costs more.
+constexpr long kParallelPixels = 1L << 18;
+
+// The outgoing crack edges at the lattice vertices of row y (x = 0 .. w), bit d for direction d, from the pixel
+// rows above (y - 1) and below (y), as 0/1 bytes padded with a background pixel at both ends (above[0] is x = -1).
+// With A(x) = above, B(x) = below: the top edge of pixel (x, y) leaves (x, y) along +x when B(x) and not A(x); the
+// right edge of pixel (x - 1, y) along +y when B(x - 1) and not B(x); the bottom edge of pixel (x - 1, y - 1) along
+// -x when A(x - 1) and not B(x - 1); the left edge of pixel (x, y - 1) along -y when A(x) and not A(x - 1). That is
+// each pixel's four edges with the foreground on their left, the rule that gives outer rings a positive area.
+// Returns the number of edges.
+long mark_vertex_row(const std::uint8_t* above, const std::uint8_t* below, int w, std::uint8_t* out) {
+  long edges = 0;
+  for (int x = 0; x <= w; ++x) {
+    const unsigned a = above[x + 1], a_left = above[x], b = below[x + 1], b_left = below[x];
+    const unsigned bits = (b & (a ^ 1u)) | ((b_left & (b ^ 1u)) << 1) | ((a_left & (b_left ^ 1u)) << 2) |
+                          ((a & (a_left ^ 1u)) << 3);
+    out[x] = static_cast<std::uint8_t>(bits);
+    edges += (bits & 1u) + ((bits >> 1) & 1u) + ((bits >> 2) & 1u) + (bits >> 3);
+  }
+  return edges;
+}
+
+// Pixel row r as 0/1 bytes with a background pixel at both ends; a row outside the image is all background.
+void padded_row(const cv::Mat& mask, int r, std::uint8_t* row) {
+  const int w = mask.cols;
+  row[0] = row[w + 1] = 0;
+  if (r < 0 || r >= mask.rows) {
+    std::memset(row + 1, 0, static_cast<std::size_t>(w));
+    return;
+  }
+  const std::uint8_t* pixels = mask.ptr<std::uint8_t>(r);
+  for (int c = 0; c < w; ++c) row[c + 1] = pixels[c] != 0;
+}
+
+// The first x in [x, end) of a row with out[x] != 0, else end: eight bytes at a time over the empty stretches.
+int next_start(const std::uint8_t* row, int x, int end) {
+  for (; x + 8 <= end; x += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, row + x, 8);
+    if (word != 0) break;
+  }
+  while (x < end && row[x] == 0) ++x;
+  return x;
+}
 }  // namespace
 
 std::vector<Polyline> mask_boundary(const cv::Mat& mask) {
   const int w = mask.cols, h = mask.rows;
-  auto fg = [&](int c, int r) { return c >= 0 && r >= 0 && c < w && r < h && mask.at<std::uint8_t>(r, c) != 0; };
   const int stride = w + 1;
-  // Each lattice vertex has at most two outgoing edges; bit d of out[v] marks direction d.
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(stride) * (h + 1), 0);
+  // Each lattice vertex has at most two outgoing edges; bit d of out[v] marks direction d. Every vertex row is
+  // written from the two pixel rows beside it, so the rows are independent: all threads on a large mask.
+  UninitializedVector<std::uint8_t> out(static_cast<std::size_t>(stride) * (h + 1));
   auto vertex = [&](int x, int y) { return static_cast<std::size_t>(y) * stride + x; };
-  std::size_t edges = 0;
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) {
-      if (!fg(c, r)) continue;
-      // Foreground on the left in x-right/y-up axes gives outer rings a positive shoelace area.
-      if (!fg(c, r - 1)) out[vertex(c, r)] |= 1 << 0, ++edges;              // top: (c,r) -> (c+1,r)
-      if (!fg(c + 1, r)) out[vertex(c + 1, r)] |= 1 << 1, ++edges;          // right: (c+1,r) -> (c+1,r+1)
-      if (!fg(c, r + 1)) out[vertex(c + 1, r + 1)] |= 1 << 2, ++edges;      // bottom: (c+1,r+1) -> (c,r+1)
-      if (!fg(c - 1, r)) out[vertex(c, r + 1)] |= 1 << 3, ++edges;          // left: (c,r+1) -> (c,r)
+  long edges = 0;
+#pragma omp parallel if (static_cast<long>(w) * h >= kParallelPixels) reduction(+ : edges)
+  {
+    std::vector<std::uint8_t> above(static_cast<std::size_t>(w) + 2), below(static_cast<std::size_t>(w) + 2);
+    int next_row = -2;  // the pixel row `below` holds, so that a thread's consecutive vertex rows read each row once
+#pragma omp for schedule(static)
+    for (int y = 0; y <= h; ++y) {
+      if (next_row == y - 1) {
+        above.swap(below);
+      } else {
+        padded_row(mask, y - 1, above.data());
+      }
+      padded_row(mask, y, below.data());
+      next_row = y;
+      edges += mark_vertex_row(above.data(), below.data(), w, &out[vertex(0, y)]);
     }
   }
   std::vector<Polyline> rings;
   for (int y0 = 0; y0 <= h && edges > 0; ++y0) {
-    for (int x0 = 0; x0 <= w; ++x0) {
+    const std::uint8_t* row = &out[vertex(0, y0)];
+    for (int x0 = next_start(row, 0, stride); x0 < stride; x0 = next_start(row, x0 + 1, stride)) {
       while (out[vertex(x0, y0)] != 0) {
         // Trace one ring from its first edge (x0, y0, d0) until the turn rule picks that edge again.
         int d0 = 0;
