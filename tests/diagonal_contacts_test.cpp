@@ -101,3 +101,40 @@ TEST_CASE("squares meeting at a corner stay two components in the mask", "[rende
   CHECK(result.mask.at<unsigned char>(15, 15) == 255);
   CHECK(mask_topology(result.mask) == std::pair<int, int>{2, 0});
 }
+
+TEST_CASE("the sweeps clear the pixels that sweeps over every block clear", "[render][topology]") {
+  // The sweeps skip the blocks whose top row does not change; on checkerboard-rich noise, with corners inside and
+  // outside by a hash of the point, they must clear the same pixels, in the same number, as reading every block.
+  const PhiAtPixel phi = [](double x, double y) {
+    const double h = std::sin(12.9898 * x + 78.233 * y) * 43758.5453;
+    return h - std::floor(h) - 0.3;  // in [-0.3, 0.7): most corners outside
+  };
+  const auto every_block = [&](cv::Mat& mask) {
+    int cleared = 0;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (int r = 0; r + 1 < mask.rows; ++r)
+        for (int c = 0; c + 1 < mask.cols; ++c) {
+          const unsigned char a = mask.at<unsigned char>(r, c), b = mask.at<unsigned char>(r, c + 1);
+          const unsigned char d = mask.at<unsigned char>(r + 1, c), e = mask.at<unsigned char>(r + 1, c + 1);
+          if (a != e || b != d || a == b || phi(c + 1.0, r + 1.0) < 0.0) continue;
+          const cv::Point p = a ? cv::Point(c, r) : cv::Point(c + 1, r);
+          const cv::Point q = a ? cv::Point(c + 1, r + 1) : cv::Point(c, r + 1);
+          mask.at<unsigned char>(phi(p.x + 0.5, p.y + 0.5) >= phi(q.x + 0.5, q.y + 0.5) ? p : q) = 0;
+          ++cleared, changed = true;
+        }
+    }
+    return cleared;
+  };
+  for (const cv::Size size : {cv::Size(1, 5), cv::Size(5, 1), cv::Size(2, 2), cv::Size(9, 7), cv::Size(61, 43)})
+    for (int trial = 0; trial < 4; ++trial) {
+      cv::Mat noise(size, CV_8UC1);
+      cv::RNG(40 + trial).fill(noise, cv::RNG::UNIFORM, 0, 256);
+      cv::Mat mask = noise > 128, expected = mask.clone();
+      INFO(size << " trial " << trial);
+      const int cleared = clear_diagonal_contacts(mask, phi);
+      CHECK(cleared == every_block(expected));
+      CHECK(cv::countNonZero(mask != expected) == 0);
+      if (size.area() > 1000) CHECK(cleared > 20);  // the noise has contacts to clear
+    }
+}

@@ -1,5 +1,8 @@
 #include "render/diagonal_contacts.hpp"
 
+#include <cstdint>
+#include <cstring>
+
 namespace curvesmooth {
 
 namespace {
@@ -19,6 +22,20 @@ bool clear_block(cv::Mat& mask, const PhiAtPixel& phi_at, int r, int c) {
   return true;
 }
 
+// The first c in [c, last) with row[c] != row[c + 1], else last: a checkerboard block at (r, c) needs one, and a
+// mask's rows are mostly long runs, so the runs are skipped eight pixels at a time. Reads the row as it is now,
+// after any pixel the sweep cleared before c.
+int next_change(const unsigned char* row, int c, int last) {
+  for (; c + 8 <= last; c += 8) {
+    std::uint64_t here, right;
+    std::memcpy(&here, row + c, 8);
+    std::memcpy(&right, row + c + 1, 8);
+    if (here != right) break;
+  }
+  while (c < last && row[c] == row[c + 1]) ++c;
+  return c;
+}
+
 }  // namespace
 
 int clear_diagonal_contacts(cv::Mat& mask, const PhiAtPixel& phi_at) {
@@ -28,9 +45,12 @@ int clear_diagonal_contacts(cv::Mat& mask, const PhiAtPixel& phi_at) {
   // every sweep but the last clears a pixel, so this ends.
   for (bool changed = true; changed;) {
     changed = false;
-    for (int r = 0; r + 1 < mask.rows; ++r)
-      for (int c = 0; c + 1 < mask.cols; ++c)
+    const int last = mask.cols - 1;  // blocks start at columns [0, last)
+    for (int r = 0; r + 1 < mask.rows; ++r) {
+      const unsigned char* row = mask.ptr<unsigned char>(r);
+      for (int c = next_change(row, 0, last); c < last; c = next_change(row, c + 1, last))
         if (clear_block(mask, phi_at, r, c)) ++cleared, changed = true;
+    }
   }
   return cleared;
 }
