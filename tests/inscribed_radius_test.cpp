@@ -40,6 +40,8 @@ TEST_CASE("largest_squared_distance is OpenCV's precise distance transform's lar
           if (labels.at<int>(y, x) == label) expected = std::max(expected, distance.at<float>(y, x));
       const long squared = largest_squared_distance(inside, labels == label);
       INFO("seed " << seed << ", " << w << " x " << h << ", label " << label);
+      CHECK(largest_squared_distance(inside, labels == label, 2) == squared);  // a team shares one transform
+      CHECK(largest_squared_distance(inside, labels == label, 3) == squared);
       if (!has_zero) {
         CHECK(squared == -1);
         continue;
@@ -123,5 +125,6 @@ TEST_CASE("smallest_squared_distance is the least squared distance to a zero pix
       }
     INFO("seed " << seed << ", " << w << " x " << h);
     CHECK(smallest_squared_distance(zeros, region) == expected);
+    CHECK(smallest_squared_distance(zeros, region, 2) == expected);
   }
 }

@@ -9,91 +9,109 @@ namespace curvesmooth {
 namespace {
 
 // The largest (or with `smallest`, the smallest) of the squared distances at the region's pixels; -1 when there is
-// none.
-long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool smallest) {
+// none. The columns, then the rows, are independent: `threads` share them (the same integers for any team).
+long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool smallest, int threads) {
   CV_Assert(inside.type() == CV_8UC1 && region.type() == CV_8UC1 && inside.size() == region.size());
   const int w = inside.cols, h = inside.rows;
-  // Column pass, row by row: g = the distance along the column to its nearest zero pixel, `far` (beyond any
-  // distance in the image) when the column has none.
+  // Column pass, in strips of columns walked row by row: g = the distance along the column to its nearest zero
+  // pixel, `far` (beyond any distance in the image) when the column has none.
   const int far = w + h + 1;
-  thread_local std::vector<int> g;
+  thread_local std::vector<int> buffer;  // the caller's, shared by its team
+  std::vector<int>& g = buffer;
   g.resize(static_cast<std::size_t>(w) * h);
+  int* const values = g.data();
+  const int strips = threads > 1 ? std::min(w, 4 * threads) : 1;
   bool any_zero = false;
-  for (int y = 0; y < h; ++y) {
-    const unsigned char* in = inside.ptr<unsigned char>(y);
-    int* here = &g[static_cast<std::size_t>(y) * w];
-    const int* above = y > 0 ? here - w : nullptr;
-    for (int x = 0; x < w; ++x) {
-      here[x] = in[x] == 0 ? 0 : above ? std::min(far, above[x] + 1) : far;
-      any_zero = any_zero || in[x] == 0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(|| : any_zero) if (threads > 1)
+  for (int strip = 0; strip < strips; ++strip) {
+    const int x0 = static_cast<int>(static_cast<long>(w) * strip / strips);
+    const int x1 = static_cast<int>(static_cast<long>(w) * (strip + 1) / strips);
+    for (int y = 0; y < h; ++y) {
+      const unsigned char* in = inside.ptr<unsigned char>(y);
+      int* here = values + static_cast<std::size_t>(y) * w;
+      const int* above = y > 0 ? here - w : nullptr;
+      for (int x = x0; x < x1; ++x) {
+        here[x] = in[x] == 0 ? 0 : above ? std::min(far, above[x] + 1) : far;
+        any_zero = any_zero || in[x] == 0;
+      }
+    }
+    for (int y = h - 2; y >= 0; --y) {
+      int* here = values + static_cast<std::size_t>(y) * w;
+      const int* below = here + w;
+      for (int x = x0; x < x1; ++x) here[x] = std::min(here[x], below[x] + 1);
     }
   }
   if (!any_zero) return -1;
-  for (int y = h - 2; y >= 0; --y) {
-    int* here = &g[static_cast<std::size_t>(y) * w];
-    const int* below = here + w;
-    for (int x = 0; x < w; ++x) here[x] = std::min(here[x], below[x] + 1);
-  }
   // Row pass: the lower envelope of the parabolas (x - u)^2 + g(u)^2 over the columns u, read at the region's
   // pixels only. The intersections are floors of quotients of integers below 2^31 by at most 2^15 when the sides are
   // below 2^14: in doubles the quotient is then within 2^-22 of the true one, never across an integer from it (at
   // least 2^-15 away, or on one). Longer sides (a strip) take the integer division.
   const bool in_doubles = w < (1 << 14) && h < (1 << 14);
-  thread_local std::vector<int> site, start;
-  site.resize(w);
-  start.resize(w);
+  const auto better = [smallest](long value, long than) {
+    return than < 0 || (value >= 0 && (smallest ? value < than : value > than));
+  };
   long extreme = -1;
-  for (int y = 0; y < h; ++y) {
-    const unsigned char* in_region = region.ptr<unsigned char>(y);
-    if (std::all_of(in_region, in_region + w, [](unsigned char v) { return v == 0; })) continue;
-    const int* gy = &g[static_cast<std::size_t>(y) * w];
-    const auto f = [&](long x, int u) { return (x - u) * (x - u) + static_cast<long>(gy[u]) * gy[u]; };
-    const auto separation = [&](int i, int u) {  // the last x at which i's parabola is below u's
-      if (in_doubles) {
-        const double numerator = double(u) * u - double(i) * i + double(gy[u]) * gy[u] - double(gy[i]) * gy[i];
-        return static_cast<long>(std::floor(numerator / (2.0 * (u - i))));
-      }
-      const long numerator = static_cast<long>(u) * u - static_cast<long>(i) * i + static_cast<long>(gy[u]) * gy[u] -
-                             static_cast<long>(gy[i]) * gy[i];
-      const long denominator = 2L * (u - i);  // > 0
-      return numerator / denominator - (numerator % denominator < 0);
-    };
-    int q = 0;
-    site[0] = 0;
-    start[0] = 0;
-    for (int u = 1; u < w; ++u) {
-      while (q >= 0 && f(start[q], site[q]) > f(start[q], u)) --q;
-      if (q < 0) {
-        q = 0;
-        site[0] = u;
-      } else {
-        const long next = 1 + separation(site[q], u);
-        if (next < w) {
-          ++q;
-          site[q] = u;
-          start[q] = static_cast<int>(next);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    thread_local std::vector<int> site, start;
+    site.resize(w);
+    start.resize(w);
+    long own = -1;  // this thread's rows' extreme
+#pragma omp for schedule(static)
+    for (int y = 0; y < h; ++y) {
+      const unsigned char* in_region = region.ptr<unsigned char>(y);
+      if (std::all_of(in_region, in_region + w, [](unsigned char v) { return v == 0; })) continue;
+      const int* gy = values + static_cast<std::size_t>(y) * w;
+      const auto f = [&](long x, int u) { return (x - u) * (x - u) + static_cast<long>(gy[u]) * gy[u]; };
+      const auto separation = [&](int i, int u) {  // the last x at which i's parabola is below u's
+        if (in_doubles) {
+          const double numerator = double(u) * u - double(i) * i + double(gy[u]) * gy[u] - double(gy[i]) * gy[i];
+          return static_cast<long>(std::floor(numerator / (2.0 * (u - i))));
+        }
+        const long numerator = static_cast<long>(u) * u - static_cast<long>(i) * i + static_cast<long>(gy[u]) * gy[u] -
+                               static_cast<long>(gy[i]) * gy[i];
+        const long denominator = 2L * (u - i);  // > 0
+        return numerator / denominator - (numerator % denominator < 0);
+      };
+      int q = 0;
+      site[0] = 0;
+      start[0] = 0;
+      for (int u = 1; u < w; ++u) {
+        while (q >= 0 && f(start[q], site[q]) > f(start[q], u)) --q;
+        if (q < 0) {
+          q = 0;
+          site[0] = u;
+        } else {
+          const long next = 1 + separation(site[q], u);
+          if (next < w) {
+            ++q;
+            site[q] = u;
+            start[q] = static_cast<int>(next);
+          }
         }
       }
-    }
-    for (int x = w - 1; x >= 0; --x) {
-      if (in_region[x] != 0) {
-        const long value = f(x, site[q]);
-        if (extreme < 0 || (smallest ? value < extreme : value > extreme)) extreme = value;
+      for (int x = w - 1; x >= 0; --x) {
+        if (in_region[x] != 0) {
+          const long value = f(x, site[q]);
+          if (better(value, own)) own = value;
+        }
+        if (x == start[q]) --q;
       }
-      if (x == start[q]) --q;
     }
+#pragma omp critical(curvesmooth_extreme_squared_distance)
+    if (better(own, extreme)) extreme = own;
   }
   return extreme;
 }
 
 }  // namespace
 
-long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
-  return extreme_squared_distance(inside, region, false);
+long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region, int threads) {
+  return extreme_squared_distance(inside, region, false, std::max(1, threads));
 }
 
-long smallest_squared_distance(const cv::Mat& inside, const cv::Mat& region) {
-  return extreme_squared_distance(inside, region, true);
+long smallest_squared_distance(const cv::Mat& inside, const cv::Mat& region, int threads) {
+  return extreme_squared_distance(inside, region, true, std::max(1, threads));
 }
 
 }  // namespace curvesmooth

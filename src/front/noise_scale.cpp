@@ -10,9 +10,14 @@
 #include <cmath>
 #include <vector>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
+
+// A region's box of fewer pixels is not worth a team for its one transform.
+constexpr long kTeamPixels = 1L << 16;
 
 // Median distance of the chain points to their degree-2 Savitzky-Golay fit over +-h samples (closed chains of at
 // least 4 h + 4 points). The fit's centre weights: (3 (3h^2 + 3h - 1) - 15 k^2) / ((2h + 3)(2h + 1)(2h - 1)).
@@ -82,13 +87,23 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
   } else {
     // Each region's mask on its box. Exact squared distances in integers, rounded to float as
     // cv::distanceTransform's (the same values; about 3 times faster on the large boxes). Regions on all threads.
+    // A region whose box is more than a thread's share of them all (one large shape) would keep one thread busy
+    // while the others wait: those go first, each on the whole team.
+    const int team = omp_get_max_threads();
+    const auto measure = [&](int c, int threads) {
+      const long squared = largest_squared_distance(inside(boxes[c]), grouped.mask(parts, c, boxes[c]), threads);
+      found[c].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
+    };
+    const auto large = [&](int c) {
+      return team > 1 && boxes[c].area() >= kTeamPixels && boxes[c].area() > covered / (2L * team);
+    };
+    for (int c = 0; c < count; ++c)
+      if (c != skipped && large(c)) measure(c, team);
     FirstException failure;
 #pragma omp parallel for schedule(dynamic, 16)
     for (int c = 0; c < count; ++c)
       failure.run([&] {
-        if (c == skipped) return;
-        const long squared = largest_squared_distance(inside(boxes[c]), grouped.mask(parts, c, boxes[c]));
-        found[c].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
+        if (c != skipped && !large(c)) measure(c, 1);
       });
     failure.rethrow();
   }
