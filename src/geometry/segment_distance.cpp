@@ -200,19 +200,32 @@ void SegmentDistance::build(const std::vector<Vec2>& centre) {
       node.first = 1 + 2 * rank;
       node.count = 0;
       const int right_rank = rank + 1 + inner_nodes(half);
-#pragma omp task if (count > kTaskSegments) default(shared) firstprivate(node, rank, first, half)
-      build_node(node.first, rank + 1, first, half);
-      build_node(node.first + 1, right_rank, first + half, count - half);
+      if (count > kTaskSegments) {
+#pragma omp task default(shared) firstprivate(node, rank, first, half)
+        build_node(node.first, rank + 1, first, half);
+        build_node(node.first + 1, right_rank, first + half, count - half);
 #pragma omp taskwait
+      } else {  // no task at all: even an undeferred one costs a call into the runtime (a crop's tree: most of it)
+        build_node(node.first, rank + 1, first, half);
+        build_node(node.first + 1, right_rank, first + half, count - half);
+      }
     }
     nodes_[id] = node;
   };
-#pragma omp parallel if (n > kTaskSegments)
+  if (n > kTaskSegments) {
+#pragma omp parallel
 #pragma omp single
-  build_node(0, 0, 0, n);
+    build_node(0, 0, 0, n);
+  } else {
+    build_node(0, 0, 0, n);
+  }
   std::vector<Vec2> a(a_.size()), b(b_.size());
-#pragma omp parallel for schedule(static) if (n > kTaskSegments)
-  for (int k = 0; k < n; ++k) a[k] = a_[order[k]], b[k] = b_[order[k]];
+  if (n > kTaskSegments) {
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < n; ++k) a[k] = a_[order[k]], b[k] = b_[order[k]];
+  } else {
+    for (int k = 0; k < n; ++k) a[k] = a_[order[k]], b[k] = b_[order[k]];
+  }
   a_.swap(a);
   b_.swap(b);
 }
