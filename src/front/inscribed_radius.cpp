@@ -13,19 +13,15 @@ namespace {
 long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool smallest, int threads) {
   CV_Assert(inside.type() == CV_8UC1 && region.type() == CV_8UC1 && inside.size() == region.size());
   const int w = inside.cols, h = inside.rows;
-  // Column pass, in strips of columns walked row by row: g = the distance along the column to its nearest zero
-  // pixel, `far` (beyond any distance in the image) when the column has none.
+  // g = the distance along the column to its nearest zero pixel, `far` (beyond any distance in the image) when the
+  // column has none.
   const int far = w + h + 1;
-  thread_local std::vector<int> buffer;  // the caller's, shared by its team
-  std::vector<int>& g = buffer;
+  thread_local std::vector<int> g;  // the caller's, shared by its team
   g.resize(static_cast<std::size_t>(w) * h);
   int* const values = g.data();
-  const int strips = threads > 1 ? std::min(w, 4 * threads) : 1;
-  bool any_zero = false;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(|| : any_zero) if (threads > 1)
-  for (int strip = 0; strip < strips; ++strip) {
-    const int x0 = static_cast<int>(static_cast<long>(w) * strip / strips);
-    const int x1 = static_cast<int>(static_cast<long>(w) * (strip + 1) / strips);
+  // The column pass over the columns [x0, x1), walked row by row; true when one of them holds a zero pixel.
+  const auto column_pass = [&](int x0, int x1) {
+    bool any_zero = false;
     for (int y = 0; y < h; ++y) {
       const unsigned char* in = inside.ptr<unsigned char>(y);
       int* here = values + static_cast<std::size_t>(y) * w;
@@ -40,6 +36,18 @@ long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool
       const int* below = here + w;
       for (int x = x0; x < x1; ++x) here[x] = std::min(here[x], below[x] + 1);
     }
+    return any_zero;
+  };
+  bool any_zero = false;
+  if (threads > 1) {  // strips of columns (one thread's: no parallel region, which costs a call per region)
+    const int strips = std::min(w, 4 * threads);
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(|| : any_zero)
+    for (int strip = 0; strip < strips; ++strip)
+      any_zero = column_pass(static_cast<int>(static_cast<long>(w) * strip / strips),
+                             static_cast<int>(static_cast<long>(w) * (strip + 1) / strips)) ||
+                 any_zero;
+  } else {
+    any_zero = column_pass(0, w);
   }
   if (!any_zero) return -1;
   // Row pass: the lower envelope of the parabolas (x - u)^2 + g(u)^2 over the columns u, read at the region's
@@ -50,56 +58,64 @@ long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool
   const auto better = [smallest](long value, long than) {
     return than < 0 || (value >= 0 && (smallest ? value < than : value > than));
   };
-  long extreme = -1;
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-    thread_local std::vector<int> site, start;
-    site.resize(w);
-    start.resize(w);
-    long own = -1;  // this thread's rows' extreme
-#pragma omp for schedule(static)
-    for (int y = 0; y < h; ++y) {
-      const unsigned char* in_region = region.ptr<unsigned char>(y);
-      if (std::all_of(in_region, in_region + w, [](unsigned char v) { return v == 0; })) continue;
-      const int* gy = values + static_cast<std::size_t>(y) * w;
-      const auto f = [&](long x, int u) { return (x - u) * (x - u) + static_cast<long>(gy[u]) * gy[u]; };
-      const auto separation = [&](int i, int u) {  // the last x at which i's parabola is below u's
-        if (in_doubles) {
-          const double numerator = double(u) * u - double(i) * i + double(gy[u]) * gy[u] - double(gy[i]) * gy[i];
-          return static_cast<long>(std::floor(numerator / (2.0 * (u - i))));
-        }
-        const long numerator = static_cast<long>(u) * u - static_cast<long>(i) * i + static_cast<long>(gy[u]) * gy[u] -
-                               static_cast<long>(gy[i]) * gy[i];
-        const long denominator = 2L * (u - i);  // > 0
-        return numerator / denominator - (numerator % denominator < 0);
-      };
-      int q = 0;
-      site[0] = 0;
-      start[0] = 0;
-      for (int u = 1; u < w; ++u) {
-        while (q >= 0 && f(start[q], site[q]) > f(start[q], u)) --q;
-        if (q < 0) {
-          q = 0;
-          site[0] = u;
-        } else {
-          const long next = 1 + separation(site[q], u);
-          if (next < w) {
-            ++q;
-            site[q] = u;
-            start[q] = static_cast<int>(next);
-          }
-        }
+  // Row y's extreme into `extreme`, with the envelope's sites and starts in the scratch given.
+  const auto row_pass = [&](int y, std::vector<int>& site, std::vector<int>& start, long& extreme) {
+    const unsigned char* in_region = region.ptr<unsigned char>(y);
+    if (std::all_of(in_region, in_region + w, [](unsigned char v) { return v == 0; })) return;
+    const int* gy = values + static_cast<std::size_t>(y) * w;
+    const auto f = [&](long x, int u) { return (x - u) * (x - u) + static_cast<long>(gy[u]) * gy[u]; };
+    const auto separation = [&](int i, int u) {  // the last x at which i's parabola is below u's
+      if (in_doubles) {
+        const double numerator = double(u) * u - double(i) * i + double(gy[u]) * gy[u] - double(gy[i]) * gy[i];
+        return static_cast<long>(std::floor(numerator / (2.0 * (u - i))));
       }
-      for (int x = w - 1; x >= 0; --x) {
-        if (in_region[x] != 0) {
-          const long value = f(x, site[q]);
-          if (better(value, own)) own = value;
+      const long numerator = static_cast<long>(u) * u - static_cast<long>(i) * i + static_cast<long>(gy[u]) * gy[u] -
+                             static_cast<long>(gy[i]) * gy[i];
+      const long denominator = 2L * (u - i);  // > 0
+      return numerator / denominator - (numerator % denominator < 0);
+    };
+    int q = 0;
+    site[0] = 0;
+    start[0] = 0;
+    for (int u = 1; u < w; ++u) {
+      while (q >= 0 && f(start[q], site[q]) > f(start[q], u)) --q;
+      if (q < 0) {
+        q = 0;
+        site[0] = u;
+      } else {
+        const long next = 1 + separation(site[q], u);
+        if (next < w) {
+          ++q;
+          site[q] = u;
+          start[q] = static_cast<int>(next);
         }
-        if (x == start[q]) --q;
       }
     }
+    for (int x = w - 1; x >= 0; --x) {
+      if (in_region[x] != 0) {
+        const long value = f(x, site[q]);
+        if (better(value, extreme)) extreme = value;
+      }
+      if (x == start[q]) --q;
+    }
+  };
+  thread_local std::vector<int> site, start;  // each thread's scratch
+  long extreme = -1;
+  if (threads > 1) {
+#pragma omp parallel num_threads(threads)
+    {
+      site.resize(w);
+      start.resize(w);
+      long own = -1;  // this thread's rows' extreme
+#pragma omp for schedule(dynamic, 16)  // the region's rows may lie in one part of the box
+      for (int y = 0; y < h; ++y) row_pass(y, site, start, own);
 #pragma omp critical(curvesmooth_extreme_squared_distance)
-    if (better(own, extreme)) extreme = own;
+      if (better(own, extreme)) extreme = own;
+    }
+  } else {
+    site.resize(w);
+    start.resize(w);
+    for (int y = 0; y < h; ++y) row_pass(y, site, start, extreme);
   }
   return extreme;
 }
