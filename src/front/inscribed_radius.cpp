@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
@@ -99,20 +101,21 @@ long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool
       if (x == start[q]) --q;
     }
   };
-  thread_local std::vector<int> site, start;  // each thread's scratch
   long extreme = -1;
   if (threads > 1) {
+    // Each member's scratch, made before the region (an allocation that failed inside it would terminate).
+    std::vector<std::vector<int>> site(threads, std::vector<int>(w)), start(threads, std::vector<int>(w));
 #pragma omp parallel num_threads(threads)
     {
-      site.resize(w);
-      start.resize(w);
-      long own = -1;  // this thread's rows' extreme
+      const int member = omp_get_thread_num();
+      long own = -1;  // this member's rows' extreme
 #pragma omp for schedule(dynamic, 16)  // the region's rows may lie in one part of the box
-      for (int y = 0; y < h; ++y) row_pass(y, site, start, own);
+      for (int y = 0; y < h; ++y) row_pass(y, site[member], start[member], own);
 #pragma omp critical(curvesmooth_extreme_squared_distance)
       if (better(own, extreme)) extreme = own;
     }
   } else {
+    thread_local std::vector<int> site, start;  // kept from call to call: the small regions are many
     site.resize(w);
     start.resize(w);
     for (int y = 0; y < h; ++y) row_pass(y, site, start, extreme);

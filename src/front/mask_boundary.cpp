@@ -4,6 +4,9 @@
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
+
+#include <omp.h>
 
 namespace curvesmooth {
 
@@ -66,9 +69,15 @@ std::vector<Polyline> mask_boundary(const cv::Mat& mask) {
   UninitializedVector<std::uint8_t> out(static_cast<std::size_t>(stride) * (h + 1));
   auto vertex = [&](int x, int y) { return static_cast<std::size_t>(y) * stride + x; };
   long edges = 0;
-#pragma omp parallel if (static_cast<long>(w) * h >= kParallelPixels) reduction(+ : edges)
+  const bool team = static_cast<long>(w) * h >= kParallelPixels;
+  const int members = team ? omp_get_max_threads() : 1;
+  // Each member's two padded pixel rows, made before the region (an allocation that failed inside would terminate).
+  std::vector<std::vector<std::uint8_t>> rows(2 * static_cast<std::size_t>(members),
+                                              std::vector<std::uint8_t>(static_cast<std::size_t>(w) + 2));
+#pragma omp parallel num_threads(members) if (team) reduction(+ : edges)
   {
-    std::vector<std::uint8_t> above(static_cast<std::size_t>(w) + 2), below(static_cast<std::size_t>(w) + 2);
+    std::vector<std::uint8_t>& above = rows[2 * omp_get_thread_num()];
+    std::vector<std::uint8_t>& below = rows[2 * omp_get_thread_num() + 1];
     int next_row = -2;  // the pixel row `below` holds, so that a thread's consecutive vertex rows read each row once
 #pragma omp for schedule(static)
     for (int y = 0; y <= h; ++y) {
