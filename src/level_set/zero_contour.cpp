@@ -106,18 +106,33 @@ BoundaryKey boundary_key(Vec2 p, Vec2 inside_vertex, double w, double h) {
 }  // namespace
 
 ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi) {
+  // The first pair is written (inside, outside) or (outside, inside); normalize.
+  const auto point = [&](int p, int q) {
+    return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
+                             : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
+  };
   ZeroSegments segments;
-  for_each_crossed_triangle(mesh, phi, [&](int t) {
-    zero_segment_of(mesh.triangle[t], phi, [&](int i0, int o0, int i1, int o1) {
-      // The first pair is written (inside, outside) or (outside, inside); normalize.
-      auto point = [&](int p, int q) {
-        return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
-                                 : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
-      };
-      segments.a.push_back(point(i0, o0));
-      segments.b.push_back(point(i1, o1));
+  if (mesh.triangle_count() <= (1 << 14)) {
+    for_each_crossed_triangle(mesh, phi, [&](int t) {
+      zero_segment_of(mesh.triangle[t], phi, [&](int i0, int o0, int i1, int o1) {
+        segments.a.push_back(point(i0, o0));
+        segments.b.push_back(point(i1, o1));
+      });
     });
-  });
+    return segments;
+  }
+  // A crossed triangle holds one segment: listed first, the segments are computed on all threads, in the same order.
+  std::vector<int> crossed;
+  for_each_crossed_triangle(mesh, phi, [&](int t) { crossed.push_back(t); });
+  const long count = static_cast<long>(crossed.size());
+  segments.a.resize(crossed.size());
+  segments.b.resize(crossed.size());
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < count; ++k)
+    zero_segment_of(mesh.triangle[crossed[k]], phi, [&](int i0, int o0, int i1, int o1) {
+      segments.a[k] = point(i0, o0);
+      segments.b[k] = point(i1, o1);
+    });
   return segments;
 }
 
