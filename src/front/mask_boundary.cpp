@@ -1,5 +1,6 @@
 #include "front/mask_boundary.hpp"
 
+#include "front/pixel_components.hpp"
 #include "uninitialized_vector.hpp"
 
 #include <cstdint>
@@ -49,16 +50,6 @@ void padded_row(const cv::Mat& mask, int r, std::uint8_t* row) {
   for (int c = 0; c < w; ++c) row[c + 1] = pixels[c] != 0;
 }
 
-// The first x in [x, end) of a row with out[x] != 0, else end: eight bytes at a time over the empty stretches.
-int next_start(const std::uint8_t* row, int x, int end) {
-  for (; x + 8 <= end; x += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, row + x, 8);
-    if (word != 0) break;
-  }
-  while (x < end && row[x] == 0) ++x;
-  return x;
-}
 }  // namespace
 
 std::vector<Polyline> mask_boundary(const cv::Mat& mask) {
@@ -78,23 +69,25 @@ std::vector<Polyline> mask_boundary(const cv::Mat& mask) {
   {
     std::vector<std::uint8_t>& above = rows[2 * omp_get_thread_num()];
     std::vector<std::uint8_t>& below = rows[2 * omp_get_thread_num() + 1];
-    int next_row = -2;  // the pixel row `below` holds, so that a thread's consecutive vertex rows read each row once
+    int below_row = -2;  // the pixel row `below` holds, so that a thread's consecutive vertex rows read each row once
 #pragma omp for schedule(static)
     for (int y = 0; y <= h; ++y) {
-      if (next_row == y - 1) {
+      if (below_row == y - 1) {
         above.swap(below);
       } else {
         padded_row(mask, y - 1, above.data());
       }
       padded_row(mask, y, below.data());
-      next_row = y;
+      below_row = y;
       edges += mark_vertex_row(above.data(), below.data(), w, &out[vertex(0, y)]);
     }
   }
   std::vector<Polyline> rings;
   for (int y0 = 0; y0 <= h && edges > 0; ++y0) {
     const std::uint8_t* row = &out[vertex(0, y0)];
-    for (int x0 = next_start(row, 0, stride); x0 < stride; x0 = next_start(row, x0 + 1, stride)) {
+    // The vertices with edges left, skipping the empty stretches eight at a time.
+    for (int x0 = next_pixel(row, 0, stride, RunPixels::NonZero); x0 < stride;
+         x0 = next_pixel(row, x0 + 1, stride, RunPixels::NonZero)) {
       while (out[vertex(x0, y0)] != 0) {
         // Trace one ring from its first edge (x0, y0, d0) until the turn rule picks that edge again.
         int d0 = 0;

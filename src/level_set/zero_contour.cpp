@@ -111,23 +111,15 @@ ZeroSegments zero_segments(const FlatMesh& mesh, const std::vector<double>& phi)
     return is_inside(phi[p]) ? crossing(mesh.point[p], mesh.point[q], phi[p], phi[q], {0.0, 0.0})
                              : crossing(mesh.point[q], mesh.point[p], phi[q], phi[p], {0.0, 0.0});
   };
-  ZeroSegments segments;
-  if (mesh.triangle_count() <= (1 << 14)) {
-    for_each_crossed_triangle(mesh, phi, [&](int t) {
-      zero_segment_of(mesh.triangle[t], phi, [&](int i0, int o0, int i1, int o1) {
-        segments.a.push_back(point(i0, o0));
-        segments.b.push_back(point(i1, o1));
-      });
-    });
-    return segments;
-  }
-  // A crossed triangle holds one segment: listed first, the segments are computed on all threads, in the same order.
+  // A crossed triangle holds one segment: listed first, the segments are computed on all threads of a large mesh,
+  // in the same order.
   std::vector<int> crossed;
   for_each_crossed_triangle(mesh, phi, [&](int t) { crossed.push_back(t); });
   const long count = static_cast<long>(crossed.size());
+  ZeroSegments segments;
   segments.a.resize(crossed.size());
   segments.b.resize(crossed.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (mesh.triangle_count() > (1 << 14))
   for (long k = 0; k < count; ++k)
     zero_segment_of(mesh.triangle[crossed[k]], phi, [&](int i0, int o0, int i1, int o1) {
       segments.a[k] = point(i0, o0);
