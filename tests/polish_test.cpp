@@ -3,6 +3,8 @@
 #include "model/clear_subcritical.hpp"
 #include "model/curve_flow.hpp"
 #include "model/polish.hpp"
+#include "geometry/segment_distance.hpp"
+#include "level_set/flow.hpp"
 #include "level_set/zero_contour.hpp"
 #include "mesh/triangulation.hpp"
 #include "synthetic/noisy_shapes.hpp"
@@ -95,6 +97,71 @@ TEST_CASE("polish: a finite reach gives the exact signs everywhere and the exact
     }
     CHECK(crossed > 0);
     CHECK(far > 0);  // the far vertices did take the shortcut
+  }
+}
+
+// The definition of phi_from_rings' values everywhere, computed the long way: the exact distances to the rings
+// (sides left out) and to the old zero set over every segment, the winding number at every vertex, the clamp.
+std::vector<double> clamped_by_definition(const FlatMesh& mesh, const std::vector<double>& old_phi,
+                                          const std::vector<Polyline>& rings, double max_shift, int& clamped) {
+  const ZeroSegments old = zero_segments(mesh, old_phi);
+  std::vector<Vec2> a, b;
+  for (const Polyline& ring : rings)
+    for (std::size_t k = 0; k < ring.size(); ++k) a.push_back(ring[k]), b.push_back(ring[(k + 1) % ring.size()]);
+  const auto nearest = [](Vec2 p, const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < from.size(); ++k)
+      if (from[k].x != to[k].x || from[k].y != to[k].y) best = std::min(best, squared_distance_to_segment(p, from[k], to[k]));
+    return std::sqrt(best);
+  };
+  const EvenOddRule crossings(rings);
+  std::vector<double> phi(old_phi.size());
+  clamped = 0;
+  for (int i = 0; i < mesh.vertex_count(); ++i) {
+    const Vec2 p = mesh.point[i];
+    const double before = nearest(p, old.a, old.b), d = std::min(nearest(p, a, b), before + max_shift);
+    const double o = signed_distance_at(old_phi[i], before), value = crossings.winding(p) > 0 ? -d : d;
+    phi[i] = std::clamp(value, o - max_shift, o + max_shift);
+    clamped += phi[i] != value;
+  }
+  return phi;
+}
+
+// Where the rings lie within max_shift of the old zero set (by the Hausdorff bound), most values need no old
+// distance: they are the new signed distance, which the clamp leaves as it is. The values are still the clamp's,
+// bit for bit, at the vertices between the curves and where the clamp binds (a tip pulled back too far) too.
+TEST_CASE("polish: values everywhere are the clamp's bit for bit with or without the old distance", "[polish]") {
+  const double h = 1.0 / 128.0, r = 0.25, shift = 1.2 * h;
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
+  const Vec2 c{0.5 + 0.3 * h, 0.5 - 0.1 * h};
+  const std::vector<double> solved = circle_phi(mesh, c, r);
+  // A wiggly ring around the solve's circle, within 0.5 h of it; then the same with a dent of 3 h, where the clamp
+  // binds and the bound is above the shift (the path with the old distance everywhere).
+  for (const double dent : {0.0, 3.0 * h}) {
+    Polyline ring;
+    for (int k = 0; k < 3000; ++k) {
+      const double angle = 2.0 * M_PI * k / 3000.0, bump = std::max(0.0, std::cos(angle) - 0.95) / 0.05;
+      const double radius = r + 0.4 * h * std::sin(23.0 * angle) - dent * bump;
+      ring.push_back(c + Vec2{radius * std::cos(angle), radius * std::sin(angle)});
+    }
+    const ZeroSegments old = zero_segments(mesh, solved);
+    std::vector<Vec2> a, b;
+    for (std::size_t k = 0; k < ring.size(); ++k) a.push_back(ring[k]), b.push_back(ring[(k + 1) % ring.size()]);
+    const double bound = hausdorff_bound(SegmentDistance(a, b), a, b, SegmentDistance(old.a, old.b), old.a, old.b);
+    CHECK((bound < shift) == (dent == 0.0));
+    std::vector<double> phi = solved;
+    phi_from_rings(mesh, phi, {ring}, shift, 1.0, 1.0, 1e-12);
+    int clamped = 0;
+    const std::vector<double> expected = clamped_by_definition(mesh, solved, {ring}, shift, clamped);
+    int differ = 0, between = 0;
+    for (int i = 0; i < mesh.vertex_count(); ++i) {
+      differ += phi[i] != expected[i];
+      between += (phi[i] < 0.0) != (solved[i] < 0.0);
+    }
+    INFO("dent " << dent / h << " h: " << between << " vertices between the curves, " << clamped << " clamped");
+    CHECK(differ == 0);
+    CHECK(between > 0);
+    CHECK((clamped > 0) == (dent > 0.0));
   }
 }
 

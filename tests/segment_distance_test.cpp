@@ -153,3 +153,33 @@ TEST_CASE("the tree built on several threads is the one built on one: the same n
   CHECK(answers(3) == one);
   omp_set_num_threads(threads);
 }
+
+// Two circles r apart in radius: the bound is at least the Hausdorff distance, r, and at most r plus half the
+// longest segment and the chords' sag; and it bounds the difference of the two distances at any point.
+TEST_CASE("segment distance: the Hausdorff bound of two polygons", "[geometry]") {
+  const auto polygon = [](double radius, int n) {
+    std::vector<Vec2> a, b;
+    for (int k = 0; k < n; ++k) {
+      const double t0 = 2.0 * M_PI * k / n, t1 = 2.0 * M_PI * (k + 1) / n;
+      a.push_back({0.5 + radius * std::cos(t0), 0.5 + radius * std::sin(t0)});
+      b.push_back({0.5 + radius * std::cos(t1), 0.5 + radius * std::sin(t1)});
+    }
+    return std::make_pair(a, b);
+  };
+  const auto [a_from, a_to] = polygon(0.3, 400);
+  const auto [b_from, b_to] = polygon(0.27, 300);
+  const SegmentDistance to_a(a_from, a_to), to_b(b_from, b_to);
+  const double bound = hausdorff_bound(to_a, a_from, a_to, to_b, b_from, b_to);
+  const double half_chord = 0.3 * std::sin(M_PI / 300.0) + 1e-12, sag = 0.3 * (1.0 - std::cos(M_PI / 300.0));
+  CHECK(bound >= 0.03 - 1e-12);
+  CHECK(bound <= 0.03 + half_chord + 2.0 * sag);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-0.5, 1.5);
+  for (int k = 0; k < 2000; ++k) {
+    const Vec2 p{coordinate(random), coordinate(random)};
+    CHECK(std::abs(to_a(p) - to_b(p)) <= bound);
+  }
+  const SegmentDistance none({{0.5, 0.5}}, {{0.5, 0.5}});
+  CHECK(std::isinf(hausdorff_bound(to_a, a_from, a_to, none, {{0.5, 0.5}}, {{0.5, 0.5}})));
+}
+

@@ -276,4 +276,44 @@ double SegmentDistance::within(Vec2 p, double cap, int& nearest) const {
   return best < cap * cap ? std::sqrt(best) : cap;
 }
 
+std::vector<double> distances_within(const SegmentDistance& segments, const std::vector<Vec2>& points,
+                                     const std::vector<double>* cap, const std::vector<int>& order) {
+  std::vector<double> d(points.size());
+  const long n = static_cast<long>(points.size());
+#pragma omp parallel
+  {
+    int nearest = -1;
+#pragma omp for schedule(static)
+    for (long k = 0; k < n; ++k) {
+      const int i = order[k];
+      d[i] = segments.within(points[i], cap ? (*cap)[i] : std::numeric_limits<double>::infinity(), nearest);
+    }
+  }
+  return d;
+}
+
+namespace {
+// The largest of max(d(u), d(v)) + |u - v| / 2 over the segments u -> v, d the distance to `other`.
+double farthest_segment(const std::vector<Vec2>& from, const std::vector<Vec2>& to, const SegmentDistance& other) {
+  double worst = 0.0;
+  const long n = static_cast<long>(from.size());
+#pragma omp parallel reduction(max : worst)
+  {
+    int nearest = -1;  // the segments come in chains: the last answer bounds the next search
+#pragma omp for schedule(static)
+    for (long k = 0; k < n; ++k) {
+      const double ends = std::max(other(from[k], nearest), other(to[k], nearest));
+      worst = std::max(worst, ends + 0.5 * distance(from[k], to[k]));
+    }
+  }
+  return worst;
+}
+}  // namespace
+
+double hausdorff_bound(const SegmentDistance& to_a, const std::vector<Vec2>& a_from, const std::vector<Vec2>& a_to,
+                       const SegmentDistance& to_b, const std::vector<Vec2>& b_from, const std::vector<Vec2>& b_to) {
+  if (to_a.empty() || to_b.empty()) return std::numeric_limits<double>::infinity();
+  return std::max(farthest_segment(a_from, a_to, to_b), farthest_segment(b_from, b_to, to_a));
+}
+
 }  // namespace curvesmooth

@@ -61,6 +61,19 @@ class SegmentDistance {
   std::vector<std::uint64_t> occupied_;         // bit c: cell c lists a segment
 };
 
+/// min(distance to the segments, cap[i]) at every point (no cap: the distance), asked in `order` on all threads,
+/// each walking a contiguous range of the order so that its last answer bounds the next search. The values do not
+/// depend on the order or the threads, only the time: query_order(points) is a fast one.
+std::vector<double> distances_within(const SegmentDistance& segments, const std::vector<Vec2>& points,
+                                     const std::vector<double>* cap, const std::vector<int>& order);
+
+/// An upper bound of the Hausdorff distance between two sets of segments, a_from[k] -> a_to[k] and b_from[k] ->
+/// b_to[k], each given with its SegmentDistance: the largest over either set's segments u -> v of max(d(u), d(v)) +
+/// |u - v| / 2, d the distance to the other set (1-Lipschitz, so no point of the segment is farther). Then
+/// |dist(p, A) - dist(p, B)| <= the bound at every point p. +infinity when either set is empty.
+double hausdorff_bound(const SegmentDistance& to_a, const std::vector<Vec2>& a_from, const std::vector<Vec2>& a_to,
+                       const SegmentDistance& to_b, const std::vector<Vec2>& b_from, const std::vector<Vec2>& b_to);
+
 /// Squared distance from p to the segment a -> b (a != b). Inline: the searches call it for every segment they read.
 inline double squared_distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 along = b - a, from_a = p - a;

@@ -16,19 +16,7 @@ std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<do
                                       const std::vector<int>& order) {
   // Exact distance to the piecewise-linear zero level set, the same segment tree as psi0 (SPEC.md section 4).
   const ZeroSegments segments = zero_segments(mesh, phi);
-  const SegmentDistance distance(segments.a, segments.b);  // +infinity everywhere when empty
-  std::vector<double> d(points.size());
-  const long n = static_cast<long>(points.size());
-#pragma omp parallel
-  {
-    int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
-#pragma omp for schedule(static)
-    for (long k = 0; k < n; ++k) {
-      const int i = order[k];
-      d[i] = distance.within(points[i], cap ? (*cap)[i] : std::numeric_limits<double>::infinity(), nearest);
-    }
-  }
-  return d;
+  return distances_within(SegmentDistance(segments.a, segments.b), points, cap, order);  // +infinity when empty
 }
 // The same in query_order(points), the order the distances do not depend on, only the time.
 std::vector<double> zero_set_distance(const FlatMesh& mesh, const std::vector<double>& phi,

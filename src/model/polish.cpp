@@ -4,6 +4,7 @@
 #include "geometry/query_order.hpp"
 #include "level_set/flow.hpp"
 #include "level_set/signed_distance.hpp"
+#include "level_set/zero_contour.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -49,20 +50,71 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
   const std::vector<int> order = query_order(mesh.point);  // the values do not depend on it, only the time
   const int n = mesh.vertex_count();
   const std::vector<double> old_phi = phi;
+  const ZeroSegments old_set = zero_segments(mesh, old_phi);
+  const SegmentDistance to_old(old_set.a, old_set.b);  // the solve's zero set, which the clamp measures from
+  // A vertex's winding number, asked just inside the image when it lies on a side (the rings' closing pieces there,
+  // where the crossing rule's half-open test may say either). Inside the sides by the nudge, the segment between two
+  // vertices stays off the side pieces, which the distance leaves out; so a vertex inside the disk around the last
+  // one that is free of the rings (its distance) has the same winding.
+  struct WindingCache {
+    Vec2 last{std::numeric_limits<double>::quiet_NaN(), 0.0};
+    double last_distance = 0.0;
+    int last_winding = 0;
+  };
+  const auto winding_at = [&](Vec2 p, double d, WindingCache& cache) {
+    const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
+    const bool interior = inner.x == p.x && inner.y == p.y;
+    const int winding =
+        interior && in_free_disk(p, cache.last, cache.last_distance) ? cache.last_winding : crossings.winding(inner);
+    if (interior) cache.last = p, cache.last_distance = d, cache.last_winding = winding;
+    return winding;
+  };
+  // Values everywhere: where the clamp provably does not bind, the old distance is not needed. With H a bound of
+  // the Hausdorff distance between the solve's zero set and the rings, |d_new - d_old| <= H at every point, so a
+  // vertex on the same side of both curves moves by at most H, one between them by d_new + d_old <= 2 d_new + H;
+  // at most max_shift (less a margin far above the rounding), phi is the new signed distance, the clamp's own
+  // value. Elsewhere (an old phi of exactly 0 included), the old distance as below.
+  const double safe_shift = (1.0 - 1e-6) * max_shift;
+  if (!std::isfinite(reach) && std::isfinite(max_shift)) {
+    const double hausdorff = hausdorff_bound(to_curve, a, b, to_old, old_set.a, old_set.b);
+    if (hausdorff <= safe_shift) {
+#pragma omp parallel
+      {
+        int nearest = -1, nearest_old = -1;  // each thread walks a contiguous range of the order
+        WindingCache cache;
+#pragma omp for schedule(static)
+        for (int k = 0; k < n; ++k) {
+          const int i = order[k];
+          const Vec2 p = mesh.point[i];
+          const double d = to_curve(p, nearest);
+          const int winding = winding_at(p, d, cache);
+          const double o = old_phi[i];
+          const bool same_side = winding > 0 ? o < 0.0 : o > 0.0;
+          const double moved = same_side ? hausdorff : o != 0.0 ? 2.0 * d + hausdorff : max_shift;
+          if (moved <= safe_shift) {
+            phi[i] = winding > 0 ? -d : d;
+            continue;
+          }
+          const double before = to_old(p, nearest_old);
+          const double old = signed_distance_at(o, before);
+          const double capped = to_curve.within(p, before + max_shift, nearest);  // as the loop below reads it
+          phi[i] = std::clamp(winding > 0 ? -capped : capped, old - max_shift, old + max_shift);
+        }
+      }
+      return;
+    }
+  }
   reach = std::max(reach, 2.0 * max_shift);  // beyond the reach the clamp must keep the old sign
   const bool finite = std::isfinite(reach);
   for (;;) {
     // The old distance within the reach (the search looks no further), and the new distance within the old one
     // plus max_shift, which is all the clamp reads: the same values as the searches without a bound.
-    const std::vector<double> before = distance_to_zero_set_within(mesh, old_phi, std::vector<double>(n, reach), order);
+    const std::vector<double> caps(n, reach);
+    const std::vector<double> before = distances_within(to_old, mesh.point, &caps, order);
 #pragma omp parallel
     {
-      // Each thread walks a contiguous range of the order: the last answer bounds the next search, and the last
-      // vertex inside the sides gives its winding to the next when that lies in its disk free of the rings.
-      int nearest = -1;
-      Vec2 last{std::numeric_limits<double>::quiet_NaN(), 0.0};
-      double last_distance = 0.0;
-      int last_winding = 0;
+      int nearest = -1;  // each thread walks a contiguous range of the order: the last answer bounds the next search
+      WindingCache cache;
 #pragma omp for schedule(static)
       for (int k = 0; k < n; ++k) {
         const int i = order[k];
@@ -73,14 +125,7 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
         }
         const Vec2 p = mesh.point[i];
         const double d = to_curve.within(p, before[i] + max_shift, nearest);
-        // A vertex on a side lies on the rings' closing pieces, where the crossing rule's half-open test may say
-        // either: it is asked just inside the image instead.
-        const Vec2 inner{std::clamp(p.x, nudge, width - nudge), std::clamp(p.y, nudge, height - nudge)};
-        // (Inside the sides by the nudge, the segment between two vertices stays off the side pieces, which the
-        // distance leaves out.)
-        const bool interior = inner.x == p.x && inner.y == p.y;
-        const int winding = interior && in_free_disk(p, last, last_distance) ? last_winding : crossings.winding(inner);
-        if (interior) last = p, last_distance = d, last_winding = winding;
+        const int winding = winding_at(p, d, cache);
         phi[i] = std::clamp(winding > 0 ? -d : d, old - max_shift, old + max_shift);
       }
     }
