@@ -100,10 +100,12 @@ TEST_CASE("polish: a finite reach gives the exact signs everywhere and the exact
   }
 }
 
-// The definition of phi_from_rings' values everywhere, computed the long way: the exact distances to the rings
-// (sides left out) and to the old zero set over every segment, the winding number at every vertex, the clamp.
+// The definition of phi_from_rings' values, computed the long way: the exact distances to the rings and to the old
+// zero set over every segment, the winding number at every vertex, the clamp; beyond a reach (which the rings'
+// crossed triangles are taken to lie within) the reach with the old sign.
 std::vector<double> clamped_by_definition(const FlatMesh& mesh, const std::vector<double>& old_phi,
-                                          const std::vector<Polyline>& rings, double max_shift, int& clamped) {
+                                          const std::vector<Polyline>& rings, double max_shift, int& clamped,
+                                          double reach = std::numeric_limits<double>::infinity()) {
   const ZeroSegments old = zero_segments(mesh, old_phi);
   std::vector<Vec2> a, b;
   for (const Polyline& ring : rings)
@@ -119,7 +121,12 @@ std::vector<double> clamped_by_definition(const FlatMesh& mesh, const std::vecto
   clamped = 0;
   for (int i = 0; i < mesh.vertex_count(); ++i) {
     const Vec2 p = mesh.point[i];
-    const double before = nearest(p, old.a, old.b), d = std::min(nearest(p, a, b), before + max_shift);
+    const double before = std::min(nearest(p, old.a, old.b), reach);
+    if (before >= reach) {
+      phi[i] = signed_distance_at(old_phi[i], reach);
+      continue;
+    }
+    const double d = std::min(nearest(p, a, b), before + max_shift);
     const double o = signed_distance_at(old_phi[i], before), value = crossings.winding(p) > 0 ? -d : d;
     phi[i] = std::clamp(value, o - max_shift, o + max_shift);
     clamped += phi[i] != value;
@@ -162,6 +169,26 @@ TEST_CASE("polish: values everywhere are the clamp's bit for bit with or without
     CHECK(differ == 0);
     CHECK(between > 0);
     CHECK((clamped > 0) == (dent > 0.0));
+    // Within a reach (what smooth() asks for; the crossed triangles lie well inside it here), the vertices beyond
+    // the reach found by the bound too.
+    const double reach = shift + 2.0 * h;  // above 2 shift, the least reach phi_from_rings takes
+    std::vector<double> near = solved;
+    phi_from_rings(mesh, near, {ring}, shift, 1.0, 1.0, 1e-12, reach);
+    const std::vector<double> expected_near = clamped_by_definition(mesh, solved, {ring}, shift, clamped, reach);
+    int far = 0, crossed = 0;
+    for (int i = 0; i < mesh.vertex_count(); ++i) {
+      CHECK(near[i] == expected_near[i]);
+      far += std::abs(near[i]) == reach;
+    }
+    for (const TriangleVertices& t : mesh.triangle) {
+      if (!((expected[t[0]] < 0.0 || expected[t[1]] < 0.0 || expected[t[2]] < 0.0) &&
+            (expected[t[0]] > 0.0 || expected[t[1]] > 0.0 || expected[t[2]] > 0.0)))
+        continue;
+      ++crossed;
+      for (int k = 0; k < 3; ++k) CHECK(near[t[k]] == expected[t[k]]);
+    }
+    CHECK(crossed > 0);
+    CHECK(far > 0);
   }
 }
 
