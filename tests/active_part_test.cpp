@@ -91,6 +91,14 @@ TEST_CASE("the active part holds its seeds' ring and every triangle at a stepped
   CHECK(stepped == expected);
   for (int i = 0; i < mesh.vertex_count(); ++i)
     CHECK(part.steps(i) == std::binary_search(expected.begin(), expected.end(), i));
+  // Its triangles: every triangle with a stepped corner, and no other, in the mesh's order.
+  std::vector<int> expected_triangles;
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const TriangleVertices& v = mesh.triangle[t];
+    if (std::any_of(v.begin(), v.end(), [&](int i) { return std::binary_search(expected.begin(), expected.end(), i); }))
+      expected_triangles.push_back(t);
+  }
+  CHECK(part.triangles() == expected_triangles);
 
   // Each stepped vertex's pairs, read back to the whole mesh's numbers, are its pairs there, in the same order.
   std::vector<double> phi(mesh.vertex_count()), xi(mesh.vertex_count()), phi_bar(mesh.vertex_count()),

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 double class_bound(int c) {
@@ -32,45 +34,50 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<std::uint8_t>& t
                         const std::vector<std::uint8_t>& vertex_class, int hot) {
   const int vertices = mesh.vertex_count(), triangles = mesh.triangle_count();
   const TriangleVertices* const corners = mesh.triangle.data();
+  const int member = omp_get_thread_num(), team = omp_get_num_threads();
 #pragma omp single
   {
     for (const int v : vertex_) local_[v] = -1, vertex_in_[v] = 0;
-    for (const int t : triangle_) triangle_in_[t] = 0;
+    member_triangles_.resize(team);
   }
-  // Each pass shared among the team (orphaned worksharing loops, each ending with a barrier).
-  const auto mark_corners_of = [&](auto&& taken) {  // the vertices of the triangles taken(t)
+  // Three passes over the triangles, each shared among the team (orphaned worksharing loops, each ending with a
+  // barrier). The seeds: the hot vertices and the corners of the hot triangles.
 #pragma omp for schedule(static)
-    for (int t = 0; t < triangles; ++t)
-      if (taken(t))
-        for (const int v : corners[t]) mark(vertex_in_[v]);
-  };
-  const auto take_triangles_at_marked = [&] {  // every triangle with a marked corner
+  for (int t = 0; t < triangles; ++t)
+    if (triangle_class[t] >= hot)
+      for (const int v : corners[t]) mark(seed_[v]);
+  // The ring: the corners of every triangle at a seed.
 #pragma omp for schedule(static)
-    for (int t = 0; t < triangles; ++t) {
+  for (int t = 0; t < triangles; ++t) {
+    const TriangleVertices& v = corners[t];
+    const auto seed = [&](int k) { return seed_[v[k]] != 0 || vertex_class[v[k]] >= hot; };
+    if (seed(0) || seed(1) || seed(2))
+      for (const int c : v) mark(vertex_in_[c]);
+  }
+  // The part's triangles, every one at a ring vertex, each member listing its own range of the mesh's order.
+  {
+    const auto [first, last] = share_of(triangles, member, team);
+    std::vector<int>& found = member_triangles_[member];
+    found.clear();
+    for (int t = first; t < last; ++t) {
       const TriangleVertices& v = corners[t];
-      if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) triangle_in_[t] = 1;
+      if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) found.push_back(t);
     }
-  };
-  // The seeds: the hot vertices and the vertices of the hot triangles.
-#pragma omp for schedule(static)
-  for (int v = 0; v < vertices; ++v)
-    if (vertex_class[v] >= hot) vertex_in_[v] = 1;
-  mark_corners_of([&](int t) { return triangle_class[t] >= hot; });
-  // The triangles at a seed, then all their vertices (the ring), then every triangle at one of those.
-  take_triangles_at_marked();
-  mark_corners_of([&](int t) { return triangle_in_[t] != 0; });
-  take_triangles_at_marked();
+  }
+#pragma omp barrier
   // On the team's first thread, whose heap the part's arrays then always come from (another thread's arena would
   // keep them from the rest of the solve when freed: the tile's peak on two threads varied by 140 MB).
 #pragma omp master
   {
-    // In the whole mesh's order, read off the marks.
-    vertex_.clear();
-    for (int v = 0; v < vertices; ++v)
-      if (vertex_in_[v]) vertex_.push_back(v);
+    // In the whole mesh's order: the members' ranges in turn, and the ring read off its marks (the seeds' cleared
+    // on the way).
     triangle_.clear();
-    for (int t = 0; t < triangles; ++t)
-      if (triangle_in_[t]) triangle_.push_back(t);
+    for (const std::vector<int>& found : member_triangles_) triangle_.insert(triangle_.end(), found.begin(), found.end());
+    vertex_.clear();
+    for (int v = 0; v < vertices; ++v) {
+      seed_[v] = 0;
+      if (vertex_in_[v]) vertex_.push_back(v);
+    }
     build_arrays(mesh);
   }
 #pragma omp barrier

@@ -73,7 +73,7 @@ int hot_class(const ClassCounts& counts, double budget);
 /// phi_bar = xi). The copies keep their capacity from one check to the next.
 class ActivePart {
  public:
-  ActivePart(int vertices, int triangles) : local_(vertices, -1), vertex_in_(vertices, 0), triangle_in_(triangles, 0) {}
+  ActivePart(int vertices, int /*triangles*/) : local_(vertices, -1), seed_(vertices, 0), vertex_in_(vertices, 0) {}
 
   /// Picks the part from the classes of the local gaps at the last check. Called by every thread of the enclosing
   /// parallel region (or outside one): its passes over the mesh are shared among them, and it ends with a barrier.
@@ -99,8 +99,9 @@ class ActivePart {
   void build_arrays(const FlatMesh& mesh);
 
   std::vector<int> local_;                // per vertex of the whole mesh: its index in the part, or -1
-  std::vector<std::uint8_t> vertex_in_;    // per vertex of the whole mesh: stepped by the part
-  std::vector<std::uint8_t> triangle_in_;  // per triangle of the whole mesh
+  std::vector<std::uint8_t> seed_;       // per vertex of the whole mesh: a corner of a hot triangle
+  std::vector<std::uint8_t> vertex_in_;  // per vertex of the whole mesh: stepped by the part
+  std::vector<std::vector<int>> member_triangles_;  // the part's triangles each team member found, in its range
   std::vector<int> vertex_, triangle_;    // the part's vertices (stepped first) and triangles, whole-mesh indices
   int stepped_ = 0;
   // The copies start unwritten (copy_in writes them on the team's threads, which then read them): a zeroing resize
