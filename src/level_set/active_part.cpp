@@ -1,5 +1,6 @@
 #include "level_set/active_part.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -7,19 +8,32 @@
 
 namespace curvesmooth {
 
-double class_bound(int c) {
-  if (c == 0) return 0x1p-63;
-  if (c == kGapClasses - 1) return std::numeric_limits<double>::infinity();
-  if (c > 252) return 1.0;  // classes 253 and 254 hold no term
-  return std::ldexp(1.0 + ((c - 1) % 4 + 1) / 4.0, (c - 1) / 4 - 63);
+namespace {
+// The bounds of the classes, once: the hot class is sought on every check (a crop's solve checks some fifteen times).
+const std::array<double, kGapClasses>& class_bounds() {
+  static const std::array<double, kGapClasses> bounds = [] {
+    std::array<double, kGapClasses> bound{};
+    bound[0] = 0x1p-63;
+    for (int c = 1; c <= 252; ++c) bound[c] = std::ldexp(1.0 + ((c - 1) % 4 + 1) / 4.0, (c - 1) / 4 - 63);
+    bound[253] = bound[254] = 1.0;  // classes 253 and 254 hold no term
+    bound[kGapClasses - 1] = std::numeric_limits<double>::infinity();
+    return bound;
+  }();
+  return bounds;
 }
+}  // namespace
+
+double class_bound(int c) { return class_bounds()[c]; }
 
 int hot_class(const ClassCounts& counts, double budget) {
+  const std::array<double, kGapClasses>& bound = class_bounds();
   double below = 0.0;
   int hot = 0;
   for (int c = 0; c < kGapClasses; ++c) {
-    below += static_cast<double>(counts[c]) * class_bound(c);
-    if (below > budget) break;
+    if (counts[c] != 0) {  // (an empty class adds nothing, and 0 times the last bound would be NaN)
+      below += static_cast<double>(counts[c]) * bound[c];
+      if (below > budget) break;
+    }
     hot = c + 1;
   }
   return hot;
