@@ -62,6 +62,12 @@ TEST_CASE("the hot class leaves at most the budget in the classes below it", "[a
   CHECK(hot_class(counts, 0.5 * (below_100 + below_180)) == 100);
   CHECK(hot_class(counts, below_180) == 180);
   CHECK(hot_class(counts, 1e300) == kGapClasses);  // every element may rest
+  CHECK(hot_class(counts, -1.0) == 0);
+  ClassCounts only_high{};
+  only_high[100] = 1;
+  CHECK(hot_class(only_high, -1.0) == 0);  // a budget below 0 lets nothing rest, empty classes included
+  CHECK(hot_class(only_high, 0.0) == 100);
+  CHECK(hot_class(ClassCounts{}, 0.0) == kGapClasses);
 }
 
 TEST_CASE("the active part holds its seeds' ring and every triangle at a stepped vertex, summed in the whole "
@@ -171,6 +177,14 @@ TEST_CASE("an active part selected again forgets the last one", "[active]") {
   CHECK(part.stepped_count() == 0);
   CHECK(part.triangle_count() == 0);
   for (int i = 0; i < mesh.vertex_count(); ++i) CHECK_FALSE(part.steps(i));
+  // A hot triangle's seeds too.
+  triangle_class[5] = 50;
+  part.select(mesh, triangle_class, vertex_class, 10);
+  REQUIRE(part.steps(mesh.triangle[5][0]));
+  triangle_class[5] = 0;
+  part.select(mesh, triangle_class, vertex_class, 10);
+  CHECK(part.stepped_count() == 0);
+  CHECK(part.triangle_count() == 0);
 }
 
 TEST_CASE("the active part chosen by a team of threads is the one chosen by one", "[active]") {

@@ -101,8 +101,9 @@ TEST_CASE("polish: a finite reach gives the exact signs everywhere and the exact
 }
 
 // The definition of phi_from_rings' values, computed the long way: the exact distances to the rings and to the old
-// zero set over every segment, the winding number at every vertex, the clamp; beyond a reach (which the rings'
-// crossed triangles are taken to lie within) the reach with the old sign.
+// zero set over every segment (capped as SegmentDistance::within caps them: the cap where the squared distance is
+// not below its square), the winding number at every vertex, the clamp; beyond a reach (which the rings' crossed
+// triangles are taken to lie within) the reach with the old sign.
 std::vector<double> clamped_by_definition(const FlatMesh& mesh, const std::vector<double>& old_phi,
                                           const std::vector<Polyline>& rings, double max_shift, int& clamped,
                                           double reach = std::numeric_limits<double>::infinity()) {
@@ -110,23 +111,23 @@ std::vector<double> clamped_by_definition(const FlatMesh& mesh, const std::vecto
   std::vector<Vec2> a, b;
   for (const Polyline& ring : rings)
     for (std::size_t k = 0; k < ring.size(); ++k) a.push_back(ring[k]), b.push_back(ring[(k + 1) % ring.size()]);
-  const auto nearest = [](Vec2 p, const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
+  const auto within = [](Vec2 p, const std::vector<Vec2>& from, const std::vector<Vec2>& to, double cap) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < from.size(); ++k)
       if (from[k].x != to[k].x || from[k].y != to[k].y) best = std::min(best, squared_distance_to_segment(p, from[k], to[k]));
-    return std::sqrt(best);
+    return best < cap * cap ? std::sqrt(best) : cap;
   };
   const EvenOddRule crossings(rings);
   std::vector<double> phi(old_phi.size());
   clamped = 0;
   for (int i = 0; i < mesh.vertex_count(); ++i) {
     const Vec2 p = mesh.point[i];
-    const double before = std::min(nearest(p, old.a, old.b), reach);
+    const double before = within(p, old.a, old.b, reach);
     if (before >= reach) {
       phi[i] = signed_distance_at(old_phi[i], reach);
       continue;
     }
-    const double d = std::min(nearest(p, a, b), before + max_shift);
+    const double d = within(p, a, b, before + max_shift);
     const double o = signed_distance_at(old_phi[i], before), value = crossings.winding(p) > 0 ? -d : d;
     phi[i] = std::clamp(value, o - max_shift, o + max_shift);
     clamped += phi[i] != value;
@@ -134,28 +135,44 @@ std::vector<double> clamped_by_definition(const FlatMesh& mesh, const std::vecto
   return phi;
 }
 
-// Where the rings lie within max_shift of the old zero set (by the Hausdorff bound), most values need no old
-// distance: they are the new signed distance, which the clamp leaves as it is. The values are still the clamp's,
-// bit for bit, at the vertices between the curves and where the clamp binds (a tip pulled back too far) too.
+// Values everywhere (the label path): where a Hausdorff bound of the rings' distance from the old zero set is below
+// max_shift, a vertex on the same side of both curves takes the new signed distance with no old distance, one
+// between them or with an old phi of exactly 0 its old distance and the clamp. Every value is the definition's, bit
+// for bit: with the bound below the shift and the clamp nowhere binding (a wiggly ring), binding wherever the old
+// signs are the other way round (the same zero set, so the same bound), binding at old zeros; and with the bound
+// above the shift (a dent of 3 h: the old distance everywhere).
 TEST_CASE("polish: values everywhere are the clamp's bit for bit with or without the old distance", "[polish]") {
   const double h = 1.0 / 128.0, r = 0.25, shift = 1.2 * h;
   const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, h);
   const Vec2 c{0.5 + 0.3 * h, 0.5 - 0.1 * h};
-  const std::vector<double> solved = circle_phi(mesh, c, r);
-  // A wiggly ring around the solve's circle, within 0.5 h of it; then the same with a dent of 3 h, where the clamp
-  // binds and the bound is above the shift (the path with the old distance everywhere).
-  for (const double dent : {0.0, 3.0 * h}) {
+  const std::vector<double> circle = circle_phi(mesh, c, r);
+  enum class Old { Circle, Flipped, Zeros };
+  struct Case {
+    const char* name;
+    Old old;
+    double dent;
+    bool bounded, clamps;
+  };
+  for (const Case& test : {Case{"wiggle", Old::Circle, 0.0, true, false}, Case{"flipped", Old::Flipped, 0.0, true, true},
+                           Case{"zeros", Old::Zeros, 0.0, true, true}, Case{"dent", Old::Circle, 3.0 * h, false, true}}) {
+    INFO(test.name);
+    std::vector<double> solved = circle;
+    int zeros = 0;
+    for (int i = 0; i < mesh.vertex_count(); ++i) {
+      if (test.old == Old::Flipped) solved[i] = -circle[i];
+      if (test.old == Old::Zeros && circle[i] > 4.0 * h && i % 7 == 0) solved[i] = 0.0, ++zeros;
+    }
     Polyline ring;
     for (int k = 0; k < 3000; ++k) {
       const double angle = 2.0 * M_PI * k / 3000.0, bump = std::max(0.0, std::cos(angle) - 0.95) / 0.05;
-      const double radius = r + 0.4 * h * std::sin(23.0 * angle) - dent * bump;
+      const double radius = r + 0.4 * h * std::sin(23.0 * angle) - test.dent * bump;
       ring.push_back(c + Vec2{radius * std::cos(angle), radius * std::sin(angle)});
     }
     const ZeroSegments old = zero_segments(mesh, solved);
     std::vector<Vec2> a, b;
     for (std::size_t k = 0; k < ring.size(); ++k) a.push_back(ring[k]), b.push_back(ring[(k + 1) % ring.size()]);
     const double bound = hausdorff_bound(SegmentDistance(a, b), a, b, SegmentDistance(old.a, old.b), old.a, old.b);
-    CHECK((bound < shift) == (dent == 0.0));
+    REQUIRE((bound < (1.0 - 1e-6) * shift) == test.bounded);
     std::vector<double> phi = solved;
     phi_from_rings(mesh, phi, {ring}, shift, 1.0, 1.0, 1e-12);
     int clamped = 0;
@@ -165,12 +182,13 @@ TEST_CASE("polish: values everywhere are the clamp's bit for bit with or without
       differ += phi[i] != expected[i];
       between += (phi[i] < 0.0) != (solved[i] < 0.0);
     }
-    INFO("dent " << dent / h << " h: " << between << " vertices between the curves, " << clamped << " clamped");
+    INFO(between << " vertices between the curves, " << clamped << " clamped, " << zeros << " old zeros");
     CHECK(differ == 0);
     CHECK(between > 0);
-    CHECK((clamped > 0) == (dent > 0.0));
-    // Within a reach (what smooth() asks for; the crossed triangles lie well inside it here), the vertices beyond
-    // the reach found by the bound too.
+    CHECK((clamped > 0) == test.clamps);
+    if (test.old != Old::Circle) continue;
+    // Within a reach (what smooth() asks for; the crossed triangles lie well inside it here): every value is the
+    // definition's with the reach, the reach with the old sign beyond it.
     const double reach = shift + 2.0 * h;  // above 2 shift, the least reach phi_from_rings takes
     std::vector<double> near = solved;
     phi_from_rings(mesh, near, {ring}, shift, 1.0, 1.0, 1e-12, reach);

@@ -181,5 +181,26 @@ TEST_CASE("segment distance: the Hausdorff bound of two polygons", "[geometry]")
   }
   const SegmentDistance none({{0.5, 0.5}}, {{0.5, 0.5}});
   CHECK(std::isinf(hausdorff_bound(to_a, a_from, a_to, none, {{0.5, 0.5}}, {{0.5, 0.5}})));
+  // A long segment against two short pieces at its ends: its middle is 0.4 from them, though its ends lie on them
+  // (a bound from the ends alone would say 0).
+  const std::vector<Vec2> long_from{{0.0, 0.0}}, long_to{{1.0, 0.0}}, ends_from{{0.0, 0.0}, {0.9, 0.0}},
+      ends_to{{0.1, 0.0}, {1.0, 0.0}};
+  const double ends = hausdorff_bound(SegmentDistance(long_from, long_to), long_from, long_to,
+                                      SegmentDistance(ends_from, ends_to), ends_from, ends_to);
+  CHECK(ends >= 0.4);
+  CHECK(ends <= 0.5 + 1e-12);
+  // The far piece in the second set only: the bound looks both ways.
+  const std::vector<Vec2> with_far_from{{0.0, 0.0}, {0.0, 1.0}}, with_far_to{{1.0, 0.0}, {1.0, 1.0}};
+  for (const bool swapped : {false, true}) {
+    const SegmentDistance near_set(long_from, long_to), far_set(with_far_from, with_far_to);
+    const double both = swapped ? hausdorff_bound(far_set, with_far_from, with_far_to, near_set, long_from, long_to)
+                                : hausdorff_bound(near_set, long_from, long_to, far_set, with_far_from, with_far_to);
+    CHECK(both >= 1.0);
+  }
+  // A non-finite end claims no bound.
+  const std::vector<Vec2> bad_from{{0.0, 0.0}}, bad_to{{std::numeric_limits<double>::quiet_NaN(), 0.0}};
+  const double bad = hausdorff_bound(SegmentDistance(long_from, long_to), long_from, long_to,
+                                     SegmentDistance(bad_from, bad_to), bad_from, bad_to);
+  CHECK_FALSE(bad <= 1e300);
 }
 

@@ -11,6 +11,8 @@
 #include <numeric>
 #include <utility>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
@@ -293,19 +295,25 @@ std::vector<double> distances_within(const SegmentDistance& segments, const std:
 }
 
 namespace {
-// The largest of max(d(u), d(v)) + |u - v| / 2 over the segments u -> v, d the distance to `other`.
+// The largest of max(d(u), d(v)) + |u - v| / 2 over the segments u -> v, d the distance to `other`; NaN when a term is
+// (a non-finite end), so that no bound is claimed then.
 double farthest_segment(const std::vector<Vec2>& from, const std::vector<Vec2>& to, const SegmentDistance& other) {
-  double worst = 0.0;
+  const auto take = [](double& worst, double term) {
+    if (!std::isnan(worst) && !(term <= worst)) worst = term;  // a NaN, once taken, stays
+  };
   const long n = static_cast<long>(from.size());
-#pragma omp parallel reduction(max : worst)
+  std::vector<double> worst_of(static_cast<std::size_t>(omp_get_max_threads()), 0.0);
+#pragma omp parallel
   {
+    double worst = 0.0;
     int nearest = -1;  // the segments come in chains: the last answer bounds the next search
 #pragma omp for schedule(static)
-    for (long k = 0; k < n; ++k) {
-      const double ends = std::max(other(from[k], nearest), other(to[k], nearest));
-      worst = std::max(worst, ends + 0.5 * distance(from[k], to[k]));
-    }
+    for (long k = 0; k < n; ++k)
+      take(worst, std::max(other(from[k], nearest), other(to[k], nearest)) + 0.5 * distance(from[k], to[k]));
+    worst_of[omp_get_thread_num()] = worst;
   }
+  double worst = 0.0;
+  for (const double w : worst_of) take(worst, w);
   return worst;
 }
 }  // namespace

@@ -30,10 +30,9 @@ int hot_class(const ClassCounts& counts, double budget) {
   double below = 0.0;
   int hot = 0;
   for (int c = 0; c < kGapClasses; ++c) {
-    if (counts[c] != 0) {  // (an empty class adds nothing, and 0 times the last bound would be NaN)
-      below += static_cast<double>(counts[c]) * bound[c];
-      if (below > budget) break;
-    }
+    // An empty class adds nothing (0 times the last class's infinite bound would be NaN, which no test passes).
+    if (counts[c] != 0) below += static_cast<double>(counts[c]) * bound[c];
+    if (below > budget) break;
     hot = c + 1;
   }
   return hot;
@@ -71,12 +70,14 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<std::uint8_t>& t
   // The part's triangles, every one at a ring vertex, each member listing its own range of the mesh's order.
   {
     const auto [first, last] = share_of(triangles, member, team);
-    std::vector<int>& found = member_triangles_[member];
+    std::vector<int> found;  // on this thread's stack while it grows (the members' vectors share cache lines)
+    found.swap(member_triangles_[member]);  // with the capacity of the last choice
     found.clear();
     for (int t = first; t < last; ++t) {
       const TriangleVertices& v = corners[t];
       if (vertex_in_[v[0]] | vertex_in_[v[1]] | vertex_in_[v[2]]) found.push_back(t);
     }
+    member_triangles_[member].swap(found);
   }
 #pragma omp barrier
   // On the team's first thread, whose heap the part's arrays then always come from (another thread's arena would

@@ -75,7 +75,7 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
   // at most max_shift (less a margin far above the rounding), phi is the new signed distance, the clamp's own
   // value. Elsewhere (an old phi of exactly 0 included), the old distance as below.
   const double safe_shift = (1.0 - 1e-6) * max_shift;
-  if (!std::isfinite(reach) && std::isfinite(max_shift)) {
+  if (reach == std::numeric_limits<double>::infinity() && std::isfinite(max_shift)) {
     const double hausdorff = hausdorff_bound(to_curve, a, b, to_old, old_set.a, old_set.b);
     if (hausdorff <= safe_shift) {
 #pragma omp parallel
