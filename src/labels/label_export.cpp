@@ -2,6 +2,7 @@
 #include <curvesmooth/labels.hpp>
 
 #include "critical_radius.hpp"
+#include "io/geojson_polygons.hpp"
 #include "io/rounded_coordinate.hpp"
 #include "io/json_enums.hpp"
 
@@ -31,8 +32,8 @@ std::string label_contours_to_json(const LabelResult& result, int precision) {
 
 std::string label_contours_to_geojson(const LabelResult& result, int precision) {
   check_precision(precision);
-  // One Feature per label, a MultiPolygon of its pieces. Each label's rings go through contours_to_geojson
-  // (one writer of rings, orientation and closure); its polygons are then gathered.
+  // One Feature per label, a MultiPolygon of its pieces: each label's polygons as contours_to_geojson writes them (one
+  // writer of rings, orientation and closure), gathered.
   nlohmann::ordered_json features = nlohmann::ordered_json::array();
   std::size_t begin = 0;
   while (begin < result.contours.size()) {
@@ -45,10 +46,8 @@ std::string label_contours_to_geojson(const LabelResult& result, int precision) 
       local.push_back(std::move(contour));
       ++end;
     }
-    nlohmann::ordered_json part = nlohmann::ordered_json::parse(contours_to_geojson(local, precision));
     nlohmann::ordered_json polygons = nlohmann::ordered_json::array();
-    for (nlohmann::ordered_json& feature : part["features"])
-      polygons.push_back(std::move(feature["geometry"]["coordinates"]));
+    for (auto& polygon : geojson_polygons(local, precision)) polygons.push_back(std::move(polygon.second));
     if (!polygons.empty())
       features.push_back({{"type", "Feature"},
                           {"properties", {{"label", label}}},

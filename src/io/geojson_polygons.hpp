@@ -1,0 +1,19 @@
+#pragma once
+#include <curvesmooth/contours.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace curvesmooth {
+
+/// The GeoJSON Polygon coordinates of each outer contour that is still a polygon after rounding to `precision`
+/// decimals (-1: as they are): its ring counter-clockwise, then those of its holes (contours whose parent it is)
+/// clockwise, each ring closed; with the contour's index. What contours_to_geojson writes as one Feature each and a
+/// label's MultiPolygon gathers.
+std::vector<std::pair<std::size_t, nlohmann::ordered_json>> geojson_polygons(const std::vector<Contour>& contours,
+                                                                             int precision);
+
+}  // namespace curvesmooth
