@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <string>
 
+#include <omp.h>
+
 using namespace curvesmooth;
 using namespace curvesmooth::test;
 namespace fs = std::filesystem;
@@ -82,6 +84,53 @@ TEST_CASE("GeoJSON polygons have counter-clockwise closed exteriors and clockwis
     }
   }
   CHECK(document["features"][0]["geometry"]["coordinates"].size() == 2);
+}
+
+// Written in pieces (each feature on its own, on all threads above 64 of them), the document is the one a single
+// dump of the whole would give: parsed and dumped again it reads the same, its features in the contours' order, for
+// any number of threads; and a label's MultiPolygon gathers the same rings.
+TEST_CASE("GeoJSON written feature by feature is the document's own dump, on any number of threads", "[io][geojson]") {
+  std::vector<Contour> contours;
+  for (int k = 0; k < 150; ++k) {
+    const double x = 3.0 * (k % 15), y = 3.0 * (k / 15);
+    contours.push_back({{{x, y}, {x + 2.0, y + 0.1 * k}, {x + 2.0, y + 2.0}, {x + 1.0 / 3.0, y + 2.0}}, false, -1});
+    if (k % 4 == 0)
+      contours.push_back({{{x + 0.5, y + 0.5}, {x + 0.5, y + 1.5}, {x + 1.5, y + 1.5}}, true,
+                          static_cast<int>(contours.size()) - 1});
+  }
+  LabelResult labelled;
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    Contour contour = contours[k];
+    const int label = contour.hole ? static_cast<int>(labelled.contours.back().label) : static_cast<int>(k) + 1;
+    if (contour.hole) contour.parent = static_cast<int>(labelled.contours.size()) - 1;
+    labelled.contours.push_back(LabelContour{contour, label});
+  }
+  std::string one_thread, labels_one_thread;
+  const int default_threads = omp_get_max_threads();
+  for (const int threads : {1, 3}) {
+    INFO(threads << " threads");
+    omp_set_num_threads(threads);
+    for (const int precision : {-1, 2}) {
+      const std::string text = contours_to_geojson(contours, precision);
+      const nlohmann::ordered_json document = nlohmann::ordered_json::parse(text);
+      CHECK(document.dump() + "\n" == text);
+      REQUIRE(document["features"].size() == 150);
+      for (std::size_t f = 1; f < 150; ++f)
+        CHECK(document["features"][f]["properties"]["contour"] > document["features"][f - 1]["properties"]["contour"]);
+      const std::string labels_text = label_contours_to_geojson(labelled, precision);
+      const nlohmann::ordered_json labels_document = nlohmann::ordered_json::parse(labels_text);
+      CHECK(labels_document.dump() + "\n" == labels_text);
+      REQUIRE(labels_document["features"].size() == 150);
+      for (std::size_t f = 0; f < 150; ++f)
+        CHECK(labels_document["features"][f]["geometry"]["coordinates"][0] ==
+              document["features"][f]["geometry"]["coordinates"]);
+      if (precision != -1) continue;
+      if (threads == 1) one_thread = text, labels_one_thread = labels_text;
+      CHECK(text == one_thread);
+      CHECK(labels_text == labels_one_thread);
+    }
+  }
+  omp_set_num_threads(default_threads);
 }
 
 TEST_CASE("SVG has one evenodd path per outer ring with its holes, and stats JSON has the documented fields",

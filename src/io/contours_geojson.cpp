@@ -2,6 +2,7 @@
 
 #include "io/geojson_polygons.hpp"
 #include "io/rounded_coordinate.hpp"
+#include "first_exception.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -36,27 +37,59 @@ std::vector<std::pair<std::size_t, nlohmann::ordered_json>> geojson_polygons(con
     if (contours[k].hole && parent >= 0 && parent < static_cast<int>(count) && !contours[parent].hole)
       holes[parent].push_back(k);
   }
+  // Each polygon on its own (on all threads when there are many), then the kept ones in the contours' order.
+  std::vector<nlohmann::ordered_json> made(count);
+  std::vector<char> kept(count, 0);
+  FirstException failure;
+#pragma omp parallel for schedule(dynamic, 16) if (count > kManyPolygons)
+  for (std::size_t k = 0; k < count; ++k)
+    failure.run([&] {
+      if (contours[k].hole || !polygon_after_rounding(contours[k].points, precision)) return;
+      nlohmann::ordered_json rings = nlohmann::ordered_json::array();
+      rings.push_back(linear_ring(contours[k].points, true, precision));
+      for (std::size_t hole : holes[k])
+        if (polygon_after_rounding(contours[hole].points, precision))
+          rings.push_back(linear_ring(contours[hole].points, false, precision));
+      made[k] = std::move(rings);
+      kept[k] = 1;
+    });
+  failure.rethrow();
   std::vector<std::pair<std::size_t, nlohmann::ordered_json>> polygons;
-  for (std::size_t k = 0; k < count; ++k) {
-    if (contours[k].hole || !polygon_after_rounding(contours[k].points, precision)) continue;
-    nlohmann::ordered_json rings = nlohmann::ordered_json::array();
-    rings.push_back(linear_ring(contours[k].points, true, precision));
-    for (std::size_t hole : holes[k])
-      if (polygon_after_rounding(contours[hole].points, precision)) rings.push_back(linear_ring(contours[hole].points, false, precision));
-    polygons.emplace_back(k, std::move(rings));
-  }
+  for (std::size_t k = 0; k < count; ++k)
+    if (kept[k]) polygons.emplace_back(k, std::move(made[k]));
   return polygons;
+}
+
+std::string feature_collection(const std::vector<std::string>& features) {
+  std::size_t length = 64;
+  for (const std::string& feature : features) length += feature.size() + 1;
+  std::string document;
+  document.reserve(length);
+  document += R"({"type":"FeatureCollection","features":[)";
+  for (std::size_t k = 0; k < features.size(); ++k) {
+    if (k > 0) document += ',';
+    document += features[k];
+  }
+  document += "]}\n";
+  return document;
 }
 
 std::string contours_to_geojson(const std::vector<Contour>& contours, int precision) {
   check_precision(precision);
-  nlohmann::ordered_json features = nlohmann::ordered_json::array();
-  for (auto& [k, rings] : geojson_polygons(contours, precision))
-    features.push_back({{"type", "Feature"},
-                        {"properties", {{"contour", k}}},
-                        {"geometry", {{"type", "Polygon"}, {"coordinates", std::move(rings)}}}});
-  const nlohmann::ordered_json document{{"type", "FeatureCollection"}, {"features", std::move(features)}};
-  return document.dump() + "\n";
+  std::vector<std::pair<std::size_t, nlohmann::ordered_json>> polygons = geojson_polygons(contours, precision);
+  std::vector<std::string> features(polygons.size());
+  FirstException failure;
+#pragma omp parallel for schedule(dynamic, 16) if (polygons.size() > kManyPolygons)
+  for (std::size_t k = 0; k < polygons.size(); ++k)
+    failure.run([&] {
+      const nlohmann::ordered_json feature{
+          {"type", "Feature"},
+          {"properties", {{"contour", polygons[k].first}}},
+          {"geometry", {{"type", "Polygon"}, {"coordinates", std::move(polygons[k].second)}}}};
+      features[k] = feature.dump();
+    });
+  failure.rethrow();
+  return feature_collection(features);
 }
 
 }  // namespace curvesmooth

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -15,5 +16,12 @@ namespace curvesmooth {
 /// label's MultiPolygon gathers.
 std::vector<std::pair<std::size_t, nlohmann::ordered_json>> geojson_polygons(const std::vector<Contour>& contours,
                                                                              int precision);
+
+/// Above this many polygons (or labels) the GeoJSON writers make their pieces on all threads.
+constexpr std::size_t kManyPolygons = 64;
+
+/// The FeatureCollection of features already written (each one's dump()): the document's dump() with no indent, which
+/// writes a value the same wherever it stands, so the pieces can be written apart (and on all threads).
+std::string feature_collection(const std::vector<std::string>& features);
 
 }  // namespace curvesmooth

@@ -5,6 +5,7 @@
 #include "io/geojson_polygons.hpp"
 #include "io/rounded_coordinate.hpp"
 #include "io/json_enums.hpp"
+#include "first_exception.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -33,29 +34,40 @@ std::string label_contours_to_json(const LabelResult& result, int precision) {
 std::string label_contours_to_geojson(const LabelResult& result, int precision) {
   check_precision(precision);
   // One Feature per label, a MultiPolygon of its pieces: each label's polygons as contours_to_geojson writes them (one
-  // writer of rings, orientation and closure), gathered.
-  nlohmann::ordered_json features = nlohmann::ordered_json::array();
-  std::size_t begin = 0;
-  while (begin < result.contours.size()) {
-    std::size_t end = begin;
-    const int label = result.contours[begin].label;
-    std::vector<Contour> local;
-    while (end < result.contours.size() && result.contours[end].label == label) {
-      Contour contour = result.contours[end].contour;
-      if (contour.parent >= 0) contour.parent -= static_cast<int>(begin);
-      local.push_back(std::move(contour));
-      ++end;
-    }
-    nlohmann::ordered_json polygons = nlohmann::ordered_json::array();
-    for (auto& polygon : geojson_polygons(local, precision)) polygons.push_back(std::move(polygon.second));
-    if (!polygons.empty())
-      features.push_back({{"type", "Feature"},
-                          {"properties", {{"label", label}}},
-                          {"geometry", {{"type", "MultiPolygon"}, {"coordinates", std::move(polygons)}}}});
-    begin = end;
+  // writer of rings, orientation and closure), gathered. The labels' contours come label by label; each label's
+  // feature is written on its own (on all threads when there are many), then the features in the labels' order.
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // each label's contours [begin, end)
+  for (std::size_t begin = 0, end = 0; begin < result.contours.size(); begin = end) {
+    end = begin;
+    while (end < result.contours.size() && result.contours[end].label == result.contours[begin].label) ++end;
+    runs.emplace_back(begin, end);
   }
-  const nlohmann::ordered_json document{{"type", "FeatureCollection"}, {"features", std::move(features)}};
-  return document.dump() + "\n";
+  std::vector<std::string> features(runs.size());
+  FirstException failure;
+#pragma omp parallel for schedule(dynamic, 16) if (runs.size() > kManyPolygons)
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    failure.run([&] {
+      const auto [begin, end] = runs[r];
+      std::vector<Contour> local;
+      for (std::size_t k = begin; k < end; ++k) {
+        Contour contour = result.contours[k].contour;
+        if (contour.parent >= 0) contour.parent -= static_cast<int>(begin);
+        local.push_back(std::move(contour));
+      }
+      nlohmann::ordered_json polygons = nlohmann::ordered_json::array();
+      for (auto& polygon : geojson_polygons(local, precision)) polygons.push_back(std::move(polygon.second));
+      if (polygons.empty()) return;
+      const nlohmann::ordered_json feature{{"type", "Feature"},
+                                           {"properties", {{"label", result.contours[begin].label}}},
+                                           {"geometry", {{"type", "MultiPolygon"}, {"coordinates", std::move(polygons)}}}};
+      features[r] = feature.dump();
+    });
+  failure.rethrow();
+  std::vector<std::string> written;
+  written.reserve(features.size());
+  for (std::string& feature : features)
+    if (!feature.empty()) written.push_back(std::move(feature));
+  return feature_collection(written);
 }
 
 std::string label_stats_to_json(const LabelResult& result) {
