@@ -79,7 +79,7 @@ TEST_CASE("the active part holds its seeds' ring and every triangle at a stepped
   const int seed = mesh.vertex_count() / 2, hot_triangle = mesh.triangle_count() / 5;
   vertex_class[seed] = 200;
   triangle_class[hot_triangle] = 120;
-  ActivePart part(mesh.vertex_count(), mesh.triangle_count());
+  ActivePart part(mesh.vertex_count());
   part.select(mesh, triangle_class, vertex_class, 100);
 
   // The seeds: the hot vertex and the hot triangle's corners; stepped: they and every vertex of a triangle at one.
@@ -168,7 +168,7 @@ TEST_CASE("an active part selected again forgets the last one", "[active]") {
   const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, 0.1);
   const auto [first, corner] = corners_of(mesh);
   std::vector<std::uint8_t> vertex_class(mesh.vertex_count(), 0), triangle_class(mesh.triangle_count(), 0);
-  ActivePart part(mesh.vertex_count(), mesh.triangle_count());
+  ActivePart part(mesh.vertex_count());
   vertex_class[3] = 50;
   part.select(mesh, triangle_class, vertex_class, 10);
   REQUIRE(part.steps(3));
@@ -194,12 +194,12 @@ TEST_CASE("the active part chosen by a team of threads is the one chosen by one"
   std::uniform_int_distribution<int> level(0, 120);
   for (auto& c : vertex_class) c = static_cast<std::uint8_t>(level(random) > 118 ? 150 : 3);
   for (auto& c : triangle_class) c = static_cast<std::uint8_t>(level(random) > 119 ? 140 : 5);
-  ActivePart one(mesh.vertex_count(), mesh.triangle_count());
+  ActivePart one(mesh.vertex_count());
   one.select(mesh, triangle_class, vertex_class, 100);
   REQUIRE(one.triangle_count() > 0);
   REQUIRE(one.triangle_count() < mesh.triangle_count() / 2);
   for (int threads : {2, 3}) {
-    ActivePart team(mesh.vertex_count(), mesh.triangle_count());
+    ActivePart team(mesh.vertex_count());
     // Twice, so that the second choice starts from the first one's marks, as the solver's does.
     std::vector<std::uint8_t> other(triangle_class.size(), 0);
 #pragma omp parallel num_threads(threads)

@@ -38,8 +38,7 @@ std::vector<std::pair<std::size_t, nlohmann::ordered_json>> geojson_polygons(con
       holes[parent].push_back(k);
   }
   // Each polygon on its own (on all threads when there are many), then the kept ones in the contours' order.
-  std::vector<nlohmann::ordered_json> made(count);
-  std::vector<char> kept(count, 0);
+  std::vector<nlohmann::ordered_json> made(count);  // null where no polygon
   FirstException failure;
 #pragma omp parallel for schedule(dynamic, 16) if (count > kManyPolygons)
   for (std::size_t k = 0; k < count; ++k)
@@ -51,12 +50,11 @@ std::vector<std::pair<std::size_t, nlohmann::ordered_json>> geojson_polygons(con
         if (polygon_after_rounding(contours[hole].points, precision))
           rings.push_back(linear_ring(contours[hole].points, false, precision));
       made[k] = std::move(rings);
-      kept[k] = 1;
     });
   failure.rethrow();
   std::vector<std::pair<std::size_t, nlohmann::ordered_json>> polygons;
   for (std::size_t k = 0; k < count; ++k)
-    if (kept[k]) polygons.emplace_back(k, std::move(made[k]));
+    if (!made[k].is_null()) polygons.emplace_back(k, std::move(made[k]));
   return polygons;
 }
 
@@ -66,9 +64,12 @@ std::string feature_collection(const std::vector<std::string>& features) {
   std::string document;
   document.reserve(length);
   document += R"({"type":"FeatureCollection","features":[)";
-  for (std::size_t k = 0; k < features.size(); ++k) {
-    if (k > 0) document += ',';
-    document += features[k];
+  bool first = true;
+  for (const std::string& feature : features) {
+    if (feature.empty()) continue;  // a piece with nothing to write
+    if (!first) document += ',';
+    document += feature;
+    first = false;
   }
   document += "]}\n";
   return document;

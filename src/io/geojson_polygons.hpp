@@ -20,8 +20,9 @@ std::vector<std::pair<std::size_t, nlohmann::ordered_json>> geojson_polygons(con
 /// Above this many polygons (or labels) the GeoJSON writers make their pieces on all threads.
 constexpr std::size_t kManyPolygons = 64;
 
-/// The FeatureCollection of features already written (each one's dump()): the document's dump() with no indent, which
-/// writes a value the same wherever it stands, so the pieces can be written apart (and on all threads).
+/// The FeatureCollection of features already written (each one's dump(); empty strings are left out): the document's
+/// dump() with no indent, which writes a value the same wherever it stands, so the pieces can be written apart (and on
+/// all threads).
 std::string feature_collection(const std::vector<std::string>& features);
 
 }  // namespace curvesmooth

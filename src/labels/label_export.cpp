@@ -63,11 +63,7 @@ std::string label_contours_to_geojson(const LabelResult& result, int precision) 
       features[r] = feature.dump();
     });
   failure.rethrow();
-  std::vector<std::string> written;
-  written.reserve(features.size());
-  for (std::string& feature : features)
-    if (!feature.empty()) written.push_back(std::move(feature));
-  return feature_collection(written);
+  return feature_collection(features);  // (a label with no polygon left an empty piece)
 }
 
 std::string label_stats_to_json(const LabelResult& result) {

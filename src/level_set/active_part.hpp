@@ -73,7 +73,7 @@ int hot_class(const ClassCounts& counts, double budget);
 /// phi_bar = xi). The copies keep their capacity from one check to the next.
 class ActivePart {
  public:
-  ActivePart(int vertices, int /*triangles*/) : local_(vertices, -1), seed_(vertices, 0), vertex_in_(vertices, 0) {}
+  explicit ActivePart(int vertices) : local_(vertices, -1), seed_(vertices, 0), vertex_in_(vertices, 0) {}
 
   /// Picks the part from the classes of the local gaps at the last check. Called by every thread of the enclosing
   /// parallel region (or outside one): its passes over the mesh are shared among them, and it ends with a barrier.

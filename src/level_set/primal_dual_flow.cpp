@@ -205,7 +205,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   UninitializedVector<double> triangle_variation(triangles), vertex_fidelity(n), vertex_dual(n), vertex_magnitude(n);
   // The local gaps' classes at the last check, and the part that steps until the next one.
   std::vector<std::uint8_t> triangle_class(triangles), vertex_class(n);
-  ActivePart part(n, triangles);
+  ActivePart part(n);
   const StepArrays whole{mesh.triangle.data(), record.data(), dual_step.data(), first.data(), corner.data(),
                          phi.data(), xi.data(), phi_bar.data(), problem.psi0.data(), tau.data(), shrink.data()};
 
@@ -430,7 +430,7 @@ FlowResult solve_primal_dual(const FlowProblem& problem, std::vector<double>& ph
   // arrays are 0.3 GB and the copy 0.13 GB: the peak of the solve was there).
   release(corner, first, c, tau, shrink, phi_bar, phi_checked, xi, variation_weight, dual_step, triangle_class,
           vertex_class, triangle_variation, vertex_fidelity, vertex_dual, vertex_magnitude);
-  part = ActivePart(0, 0);
+  part = ActivePart(0);
   if (dual) {
     dual->resize(triangles);
     for (int t = 0; t < triangles; ++t) (*dual)[t] = record[t].y;

@@ -69,6 +69,10 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
     if (interior) cache.last = p, cache.last_distance = d, cache.last_winding = winding;
     return winding;
   };
+  // The clamp: the new signed distance (winding, d) within max_shift of the old one.
+  const auto clamped = [&](int winding, double d, double old) {
+    return std::clamp(winding > 0 ? -d : d, old - max_shift, old + max_shift);
+  };
   // Values everywhere: where the clamp provably does not bind, the old distance is not needed. With H a bound of
   // the Hausdorff distance between the solve's zero set and the rings, |d_new - d_old| <= H at every point, so a
   // vertex on the same side of both curves moves by at most H, one between them by d_new + d_old <= 2 d_new + H;
@@ -98,7 +102,7 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
           const double before = to_old(p, nearest_old);
           const double old = signed_distance_at(o, before);
           const double capped = to_curve.within(p, before + max_shift, nearest);  // as the loop below reads it
-          phi[i] = std::clamp(winding > 0 ? -capped : capped, old - max_shift, old + max_shift);
+          phi[i] = clamped(winding, capped, old);
         }
       }
       return;
@@ -126,7 +130,7 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
         const Vec2 p = mesh.point[i];
         const double d = to_curve.within(p, before[i] + max_shift, nearest);
         const int winding = winding_at(p, d, cache);
-        phi[i] = std::clamp(winding > 0 ? -d : d, old - max_shift, old + max_shift);
+        phi[i] = clamped(winding, d, old);
       }
     }
     if (!finite || !crossing_beyond_reach(mesh, phi, before, reach)) return;
