@@ -1,6 +1,7 @@
 // The CLI's image codecs (tools/cli/image_codecs.hpp) against OpenCV's, which they replace (issue 15): every
 // decoded image equals cv::imdecode(bytes, IMREAD_UNCHANGED) in type, size and every byte, also on truncated
 // and corrupted files, without a line on stderr; PNG, TIFF and JPEG encode to cv::imencode's very bytes.
+#include "gray_png.hpp"
 #include "image_codecs.hpp"
 
 #include <catch2/catch.hpp>
@@ -8,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <png.h>
 #include <tiffio.h>
+#include <zlib.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -294,6 +296,128 @@ TEST_CASE("decode_image reads every PNG variant as cv::imdecode does", "[codecs]
     Bytes bytes;
     cv::imencode(".png", random_image(29, 41, type, 5), bytes);
     check_decodes_as_opencv("PNG by OpenCV of type " + std::to_string(type), bytes);
+  }
+}
+
+namespace {
+
+// A grey PNG as libpng writes it with these choices: the row filters, the IDAT chunks' size (the compression
+// buffer), and ancillary chunks before and after the image data.
+struct GrayPng {
+  int bit_depth = 8;
+  int filters = PNG_ALL_FILTERS;
+  std::size_t idat_bytes = 8192;
+  bool ancillary = false;  // gAMA, sBIT and tEXt before the data, tEXt after it
+};
+
+Bytes gray_png_file(const GrayPng& choice, int width, int height, std::uint64_t seed) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  Bytes out;
+  const std::size_t row_bytes = static_cast<std::size_t>(width) * choice.bit_depth / 8;
+  // Smooth ramps with noise, so that every filter type wins on some row.
+  Bytes pixels = random_bytes(row_bytes * height, seed);
+  for (int y = 0; y < height; ++y)
+    for (std::size_t x = 0; x < row_bytes; ++x)
+      if ((x + y) % 3 != 0) pixels[y * row_bytes + x] = static_cast<unsigned char>(5 * x + 3 * y);
+  std::vector<png_bytep> rows(height);
+  for (int y = 0; y < height; ++y) rows[y] = pixels.data() + y * row_bytes;
+  png_set_write_fn(png, &out, append, nullptr);
+  png_set_compression_buffer_size(png, choice.idat_bytes);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, choice.filters);
+  png_set_IHDR(png, info, width, height, choice.bit_depth, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_text before{}, after{};
+  char key[] = "Comment", first[] = "before the data", last[] = "after the data";
+  before.compression = after.compression = PNG_TEXT_COMPRESSION_NONE;
+  before.key = after.key = key;
+  before.text = first, after.text = last;
+  if (choice.ancillary) {
+    png_set_gAMA(png, info, 0.5);
+    png_color_8 bits{};
+    bits.gray = static_cast<png_byte>(choice.bit_depth - 1);
+    png_set_sBIT(png, info, &bits);
+    png_set_text(png, info, &before, 1);
+  }
+  png_write_info(png, info);
+  png_write_image(png, rows.data());
+  if (choice.ancillary) png_set_text(png, info, &after, 1);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("grey PNGs go by libdeflate and read as libpng reads them, whatever their filters, chunks or damage",
+          "[codecs][png]") {
+  using curvesmooth::cli::decode_gray_png;
+  std::vector<GrayPng> choices;
+  for (const int depth : {8, 16})
+    for (const int filters : {PNG_FILTER_NONE, PNG_FILTER_SUB, PNG_FILTER_UP, PNG_FILTER_AVG, PNG_FILTER_PAETH,
+                              PNG_ALL_FILTERS})
+      for (const bool ancillary : {false, true}) choices.push_back(GrayPng{depth, filters, 8192, ancillary});
+  choices.push_back(GrayPng{8, PNG_ALL_FILTERS, 64, true});  // many IDAT chunks
+  choices.push_back(GrayPng{16, PNG_ALL_FILTERS, 1, false});  // IDAT chunks of a byte each
+  for (const GrayPng& choice : choices) {
+    const Bytes bytes = gray_png_file(choice, 37, 23, static_cast<std::uint64_t>(choice.filters + choice.bit_depth));
+    INFO("depth " << choice.bit_depth << ", filters " << choice.filters << ", IDAT " << choice.idat_bytes
+                  << " bytes, ancillary " << choice.ancillary);
+    const std::optional<cv::Mat> fast = decode_gray_png(bytes);
+    REQUIRE(fast.has_value());  // the fast path takes it
+    CHECK(same_image(*fast, opencv_decode(bytes)));
+    check_decodes_as_opencv("grey PNG", bytes);
+  }
+  // Every byte of a small file changed in four ways, and every prefix: the fast path reads or declines, and the
+  // decoder as a whole gives what OpenCV gives (an image, the same one, or none).
+  const Bytes small = gray_png_file(GrayPng{8, PNG_ALL_FILTERS, 16, true}, 9, 7, 3);
+  for (std::size_t at = 0; at < small.size(); ++at)
+    for (const unsigned char flip : {0x01, 0x20, 0x80, 0xff}) {
+      Bytes changed = small;
+      changed[at] = static_cast<unsigned char>(changed[at] ^ flip);
+      INFO("byte " << at << " ^ " << int(flip));
+      const std::optional<cv::Mat> fast = decode_gray_png(changed);
+      const cv::Mat expected = opencv_decode(changed);
+      if (fast) CHECK(same_image(*fast, expected));
+      CHECK(same_image(quiet_decode(changed), expected));
+    }
+  for (std::size_t length = 0; length < small.size(); ++length) {
+    const Bytes prefix(small.begin(), small.begin() + static_cast<long>(length));
+    INFO("prefix of " << length << " bytes");
+    CHECK_FALSE(decode_gray_png(prefix).has_value());
+    CHECK(same_image(quiet_decode(prefix), opencv_decode(prefix)));
+  }
+  // An ancillary chunk between two IDAT chunks breaks the image data's run: left to libpng.
+  {
+    const Bytes split = gray_png_file(GrayPng{8, PNG_ALL_FILTERS, 64, false}, 37, 23, 11);
+    const auto length_at = [&](std::size_t at) {
+      return (std::size_t{split[at]} << 24) | (std::size_t{split[at + 1]} << 16) | (std::size_t{split[at + 2]} << 8) |
+             split[at + 3];
+    };
+    std::size_t at = 8, second_idat = 0;
+    for (int idats = 0; at + 8 <= split.size(); at += 12 + length_at(at))
+      if (std::memcmp(&split[at + 4], "IDAT", 4) == 0 && ++idats == 2) {
+        second_idat = at;
+        break;
+      }
+    REQUIRE(second_idat > 0);
+    Bytes text = {0, 0, 0, 1, 't', 'E', 'X', 't', 'x'};
+    const unsigned long crc = crc32(crc32(0, nullptr, 0), text.data() + 4, 5);
+    for (const int shift : {24, 16, 8, 0}) text.push_back(static_cast<unsigned char>(crc >> shift));
+    Bytes interrupted(split.begin(), split.begin() + static_cast<long>(second_idat));
+    interrupted.insert(interrupted.end(), text.begin(), text.end());
+    interrupted.insert(interrupted.end(), split.begin() + static_cast<long>(second_idat), split.end());
+    CHECK_FALSE(decode_gray_png(interrupted).has_value());
+    CHECK(same_image(quiet_decode(interrupted), opencv_decode(interrupted)));
+  }
+  // What it leaves to libpng.
+  for (const PngVariant& other : {PngVariant{"gray 16-bit interlaced", 16, PNG_COLOR_TYPE_GRAY, false, true},
+                                  PngVariant{"gray 4-bit", 4, PNG_COLOR_TYPE_GRAY},
+                                  PngVariant{"palette 8-bit", 8, PNG_COLOR_TYPE_PALETTE},
+                                  PngVariant{"RGB 8-bit", 8, PNG_COLOR_TYPE_RGB},
+                                  PngVariant{"gray and alpha 8-bit", 8, PNG_COLOR_TYPE_GRAY_ALPHA}}) {
+    INFO(other.name);
+    CHECK_FALSE(decode_gray_png(png_file(other, 37, 23)).has_value());
   }
 }
 

@@ -22,6 +22,10 @@ find_package(CLI11 REQUIRED)
 find_package(TIFF REQUIRED)  # GeoTIFF tags (--world, georeferenced -o) and TIFF images; Debian's libtiff-dev
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+find_package(ZLIB REQUIRED)
+# libdeflate (Debian's libdeflate-dev, a pkg-config file and no CMake package): the grey PNGs' inflate.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 # OpenCV's codecs for the formats the CLI does not decode itself, in a plugin loaded only when needed
 # (issue 15: libopencv_imgcodecs loads GDAL and 110 more libraries, 0.15 s at every start). It is found next
@@ -39,12 +43,13 @@ install(TARGETS curvesmooth_opencv_codecs LIBRARY DESTINATION ${CURVESMOOTH_PLUG
 add_library(curvesmooth_cli_codecs STATIC
   cli/image_codecs.cpp
   cli/codec_png.cpp
+  cli/gray_png.cpp
   cli/codec_tiff.cpp
   cli/codec_jpeg.cpp
   cli/codec_plugin.cpp)
 target_include_directories(curvesmooth_cli_codecs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(curvesmooth_cli_codecs PUBLIC opencv_core PRIVATE opencv_imgproc PNG::PNG TIFF::TIFF JPEG::JPEG
-                                                                       ${CMAKE_DL_LIBS})
+                                                                       ZLIB::ZLIB PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
 target_compile_features(curvesmooth_cli_codecs PUBLIC cxx_std_17)
 target_compile_definitions(curvesmooth_cli_codecs PRIVATE
                            CURVESMOOTH_PLUGIN_RELATIVE_DIR="${CURVESMOOTH_PLUGIN_RELATIVE_DIR}")
@@ -104,7 +109,7 @@ target_compile_options(bench_convergence PRIVATE -Wall -Wextra -Wpedantic)
 # Issue 15: speed and peak memory of the default pipeline (read, smooth, write) from 512 to 4096 px, on a real
 # mask and on a label image, beside blur + threshold, median and a pixel-grid TV-L1; each row in its own child.
 add_executable(bench_speed bench_speed.cpp)
-target_link_libraries(bench_speed PRIVATE curvesmooth_baselines curvesmooth_synthetic opencv_imgcodecs CLI11::CLI11
+target_link_libraries(bench_speed PRIVATE curvesmooth_baselines curvesmooth_synthetic curvesmooth_cli_codecs opencv_imgcodecs CLI11::CLI11
                                           OpenMP::OpenMP_CXX)
 target_compile_definitions(bench_speed PRIVATE CURVESMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bench_speed PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,7 +1,8 @@
 // Speed and peak memory of the default pipeline against three yardsticks (issue 15, "What must be shown").
 //
-// The pipeline timed is what a user runs: cv::imread of the PNG, the smoothing, cv::imwrite of the mask PNG and,
-// for ours, the contours as GeoJSON, into a temporary folder. Inputs:
+// The pipeline timed is what a user of the command line runs: the PNG decoded by its codecs (tools/cli/
+// image_codecs.hpp, cv::imdecode's pixels), the smoothing, the mask encoded by them (cv::imencode's bytes) and
+// written, and for ours the contours as GeoJSON, into a temporary folder. Inputs:
 //   scene-N     one synthetic scene (a noisy seven-pointed star and three noisy disks, specks and pinholes of
 //               1-2 px) rendered at N px (--sizes); shapes and boundary noise scale with N, specks stay pixel
 //               noise. The clean polylines are the truth: "mean px" is the symmetric mean distance between the
@@ -31,6 +32,7 @@
 #include "baselines/grid_tv_l1.hpp"
 #include "baselines/mask_filters.hpp"
 #include "cli/huge_pages.hpp"
+#include "cli/image_codecs.hpp"
 #include "cli/keep_freed_memory.hpp"
 #include "front/mask_boundary.hpp"
 #include "io/json_enums.hpp"
@@ -233,13 +235,17 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 cv::Mat read_input(const Case& c) {
-  cv::Mat image = cv::imread(c.path, cv::IMREAD_UNCHANGED);
+  std::ifstream in(c.path, std::ios::binary);
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  cv::Mat image = cli::decode_image(bytes);
   if (image.empty()) throw IoError("cannot read " + c.path);
   return image;
 }
 
 void write_mask(const std::string& path, const cv::Mat& mask) {
-  if (!cv::imwrite(path, mask)) throw IoError("cannot write " + path);
+  std::vector<unsigned char> bytes;
+  if (!cli::encode_image(".png", mask, bytes)) throw IoError("cannot encode " + path);
+  write_text(path, std::string(bytes.begin(), bytes.end()));
 }
 
 // A mask smoother applied to a label image label by label, on the crop smooth_labels() would use.

@@ -1,5 +1,6 @@
 // PNG with libpng, as OpenCV 4.6's PngDecoder / PngEncoder (grfmt_png.cpp) call it, so that the pixels and
 // the bytes are the same; errors longjmp to an empty result instead of printing.
+#include "gray_png.hpp"
 #include "native_codecs.hpp"
 
 #include <png.h>
@@ -109,6 +110,7 @@ bool write_png(png_structp png, png_infop info, const cv::Mat& image, std::vecto
 }  // namespace
 
 std::optional<cv::Mat> decode_png(const std::vector<unsigned char>& bytes) {
+  if (std::optional<cv::Mat> gray = decode_gray_png(bytes)) return gray;  // masks and label images, fast
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, jump_on_error, quiet_warning);
   if (!png) return cv::Mat();
   png_infop info = png_create_info_struct(png);
