@@ -1,7 +1,11 @@
+#include "geometry/polyline.hpp"
+#include "level_set/signed_distance.hpp"
 #include "mesh/triangle_locator.hpp"
 #include "mesh/triangulation.hpp"
+#include "render/pixel_centres.hpp"
 #include "render/rasterize_mesh.hpp"
 #include "render/sample_phi.hpp"
+#include "solve/first_mesh.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -57,4 +61,75 @@ TEST_CASE("a pixel's sample is the P1 interpolant at its centre, on any number o
     CHECK(cv::countNonZero(mask_one != mask_many) == 0);
   }
   omp_set_num_threads(threads);
+}
+
+namespace {
+
+Polyline circle(Vec2 centre, double radius, int points) {
+  Polyline ring;
+  for (int k = 0; k < points; ++k) {
+    const double angle = 2.0 * M_PI * k / points;
+    ring.push_back({centre.x + radius * std::cos(angle), centre.y + radius * std::sin(angle)});
+  }
+  return ring;
+}
+
+// The mask as rasterize_phi made it before it filled rows: every centre of every triangle interpolated, in triangle
+// order, the last visit winning; the triangles with only values >= 1e-6 max |phi| skipped (they write zeros).
+cv::Mat interpolated_mask(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height, double pixel) {
+  cv::Mat mask(height, width, CV_8UC1, cv::Scalar(0));
+  double largest = 0.0;
+  for (const double value : phi) largest = std::max(largest, std::abs(value));
+  for_each_pixel_centre(
+      mesh, phi, width, height, pixel,
+      [&](int r, int c, double value) { mask.at<unsigned char>(r, c) = value < 0.0 ? 255 : 0; },
+      [&](int t) {
+        const TriangleVertices& v = mesh.triangle[t];
+        return phi[v[0]] >= 1e-6 * largest && phi[v[1]] >= 1e-6 * largest && phi[v[2]] >= 1e-6 * largest;
+      },
+      [](int) { return false; }, [](int, int, int) {});
+  return mask;
+}
+
+}  // namespace
+
+TEST_CASE("rows filled inside the curves give the very mask that interpolating every centre gives", "[render]") {
+  // A lattice whose horizontal sides lie on the pixel centres' rows (dy = 1/2 px), a graded first mesh of a disk and
+  // a speck, and the rippled circle's fine uniform mesh; on each, fields with their zero sets in several places, one
+  // that is 0 everywhere and one with values of both signs only a hair from 0.
+  struct Mesh {
+    FlatMesh mesh;
+    int width, height;
+  };
+  std::vector<Mesh> meshes;
+  meshes.push_back({uniform_flat_mesh(1.0, 1.0, 0.5774 / 64.0), 64, 64});
+  {
+    const std::vector<Polyline> rings{circle({0.5, 0.5}, 0.25, 400), circle({0.8137, 0.1291}, 0.0015, 8)};
+    const SignedDistance psi{rings};
+    const GradingRule rule{FinestSize::uniform(1.0 / 512.0), 0.5 * (1.0 - 1e-12), 0.5};
+    meshes.push_back({graded_first_mesh(psi, 1.0, 1.0, 1.0 / 32.0, rule, 1e9).mesh, 512, 512});
+  }
+  meshes.push_back({Case().mesh, 512, 384});
+  REQUIRE(meshes[0].mesh.point.size() > 4000);
+  long filled = 0, centres = 0;
+  for (const Mesh& m : meshes) {
+    const double pixel = 1.0 / std::max(m.width, m.height);
+    for (const double radius : {0.05, 0.2, 0.31, 0.7}) {
+      for (const double scale : {1.0, 1e-9}) {
+        std::vector<double> phi;
+        for (const Vec2& p : m.mesh.point) {
+          const double angle = std::atan2(p.y - 0.41, p.x - 0.47);
+          phi.push_back(scale * (std::hypot(p.x - 0.47, p.y - 0.41) - radius - 0.02 * std::sin(5 * angle)));
+        }
+        const cv::Mat expected = interpolated_mask(m.mesh, phi, m.width, m.height, pixel);
+        const cv::Mat mask = rasterize_phi(m.mesh, phi, m.width, m.height, pixel);
+        INFO(m.width << " px, radius " << radius << ", scale " << scale);
+        REQUIRE(cv::countNonZero(mask != expected) == 0);
+        filled += cv::countNonZero(mask), centres += static_cast<long>(mask.total());
+      }
+    }
+    const std::vector<double> zeros(m.mesh.point.size(), 0.0);
+    CHECK(cv::countNonZero(rasterize_phi(m.mesh, zeros, m.width, m.height, pixel)) == 0);
+  }
+  CHECK(filled > centres / 10);  // the fields had insides to fill
 }

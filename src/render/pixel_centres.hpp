@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <omp.h>
@@ -15,9 +16,11 @@ namespace curvesmooth {
 /// round-off; the small tolerance (1e-12 in the barycentric coordinates) makes sure none falls between them. On a
 /// large mesh the threads take bands of rows, each reading every triangle in order, so a centre's visits come in
 /// triangle order from one thread, as on one: visit may write its pixel without a lock, and the last visit wins.
-template <class Visit, class Skip>
+/// A triangle for which solid(t) is true is not interpolated: fill_run(row, first, last) gets, row by row, the
+/// columns whose centres lie in it or within 1e-7 px of it (the caller knows what every such centre reads).
+template <class Visit, class Skip, class Solid, class FillRun>
 void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height,
-                           double pixel, Visit visit, Skip skip) {
+                           double pixel, Visit visit, Skip skip, Solid solid, FillRun fill_run) {
   const double tolerance = 1e-12;
   constexpr double kBoxSlack = 1e-6;
   constexpr int kTrianglesPerThread = 1 << 16;  // below this a second thread's pass costs more than it saves
@@ -39,6 +42,26 @@ void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi,
       if (r0 > r1) continue;
       const int c0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x, b.x, c.x}) - 0.5 - kBoxSlack)));
       const int c1 = std::min(width - 1, static_cast<int>(std::floor(std::max({a.x, b.x, c.x}) - 0.5 + kBoxSlack)));
+      if (solid(t)) {
+        constexpr double kRunSlack = 1e-7;
+        const Vec2 corner[3] = {a, b, c};
+        for (int r = r0; r <= r1; ++r) {
+          // The row's chord: where the centre line y = r + 0.5 crosses the sides. A side along the line is left out:
+          // the two others end on it, exactly at its ends.
+          const double y = r + 0.5;
+          double left = std::numeric_limits<double>::infinity(), right = -left;
+          for (int k = 0; k < 3; ++k) {
+            const Vec2 p = corner[k], q = corner[(k + 1) % 3];
+            if (p.y == q.y || y < std::min(p.y, q.y) || y > std::max(p.y, q.y)) continue;
+            const double x = p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
+            left = std::min(left, x), right = std::max(right, x);
+          }
+          const int first = std::max(c0, static_cast<int>(std::ceil(left - 0.5 - kRunSlack)));
+          const int last = std::min(c1, static_cast<int>(std::floor(right - 0.5 + kRunSlack)));
+          if (left <= right && first <= last) fill_run(r, first, last);
+        }
+        continue;
+      }
       const double twice_area = cross(b - a, c - a);
       for (int r = r0; r <= r1; ++r) {
         for (int col = c0; col <= c1; ++col) {
@@ -58,7 +81,8 @@ void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi,
 template <class Visit>
 void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height,
                            double pixel, Visit visit) {
-  for_each_pixel_centre(mesh, phi, width, height, pixel, visit, [](int) { return false; });
+  for_each_pixel_centre(
+      mesh, phi, width, height, pixel, visit, [](int) { return false; }, [](int) { return false; }, [](int, int, int) {});
 }
 
 }  // namespace curvesmooth
