@@ -128,3 +128,66 @@ TEST_CASE("smallest_squared_distance is the least squared distance to a zero pix
     CHECK(smallest_squared_distance(zeros, region, 2) == expected);
   }
 }
+
+TEST_CASE("no_zero_within and largest_squared_distance_below against brute force: what they prove holds",
+          "[front][noise]") {
+  int disks_proved = 0, regions_proved = 0;
+  for (unsigned seed = 0; seed < 60; ++seed) {
+    std::mt19937 random(seed);
+    const auto next = [&](int n) { return static_cast<int>(random() % n); };
+    const int w = 1 + next(120), h = 1 + next(120);
+    cv::Mat inside(h, w, CV_8UC1, cv::Scalar(0));
+    for (int k = 0; k < 4; ++k) cv::circle(inside, {next(w), next(h)}, next(60), cv::Scalar(255), cv::FILLED);
+    for (int k = 0; k < next(3) * w * h / 400; ++k) inside.at<unsigned char>(next(h), next(w)) = 0;  // pinholes
+    // The squared distance from every pixel to its nearest zero pixel, by brute force (-1: none in the image).
+    std::vector<std::pair<int, int>> zeros;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (inside.at<unsigned char>(y, x) == 0) zeros.push_back({x, y});
+    const auto nearest = [&](int x, int y) {
+      long best = -1;
+      for (const auto& [zx, zy] : zeros) {
+        const long d = long(zx - x) * (zx - x) + long(zy - y) * (zy - y);
+        if (best < 0 || d < best) best = d;
+      }
+      return best;
+    };
+    // A disk at a pixel: no zero pixel at a squared distance below S exactly when its nearest one is at least S away.
+    for (int k = 0; k < 30; ++k) {
+      const int x = next(w), y = next(h);
+      const long squared = 1 + next(2000), d = nearest(x, y);
+      INFO("seed " << seed << ", pixel " << x << ", " << y << ", S " << squared);
+      const bool expected = d < 0 || d >= squared;
+      CHECK(no_zero_within(inside, {x, y}, squared) == expected);
+      disks_proved += expected && d >= 0;
+    }
+    // Each component: proved below S only when its largest squared distance is below S.
+    cv::Mat labels;
+    const int count = cv::connectedComponents(inside, labels, 8, CV_32S);
+    for (int label = 1; label < count; ++label) {
+      long largest = -1;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          if (labels.at<int>(y, x) == label) largest = std::max(largest, nearest(x, y));
+      for (const long squared : {1L, 4L, 50L, 300L, 1000L, 5000L, largest, largest + 1, 4 * largest + 40}) {
+        INFO("seed " << seed << ", label " << label << ", largest " << largest << ", S " << squared);
+        const bool proved = largest_squared_distance_below(inside, labels == label, squared);
+        if (proved) CHECK((largest >= 0 && largest < squared));
+        regions_proved += proved;
+      }
+    }
+  }
+  // A lone zero pixel at every offset of squared length d: the disk of S = d holds it not, S = d + 1 does.
+  for (int dy = -6; dy <= 6; ++dy)
+    for (int dx = -6; dx <= 6; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      cv::Mat inside(15, 15, CV_8UC1, cv::Scalar(255));
+      inside.at<unsigned char>(7 + dy, 7 + dx) = 0;
+      const long d = long(dx) * dx + long(dy) * dy;
+      INFO("zero at " << dx << ", " << dy);
+      CHECK(no_zero_within(inside, {7, 7}, d));
+      CHECK_FALSE(no_zero_within(inside, {7, 7}, d + 1));
+    }
+  CHECK(disks_proved > 100);  // both proofs found what they may
+  CHECK(regions_proved > 100);
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include <omp.h>
@@ -127,6 +128,45 @@ long extreme_squared_distance(const cv::Mat& inside, const cv::Mat& region, bool
 
 long largest_squared_distance(const cv::Mat& inside, const cv::Mat& region, int threads) {
   return extreme_squared_distance(inside, region, false, std::max(1, threads));
+}
+
+bool no_zero_within(const cv::Mat& inside, cv::Point p, long squared) {
+  CV_Assert(inside.type() == CV_8UC1);
+  for (long dy = 0; dy * dy < squared; ++dy) {
+    // The largest dx with dx^2 + dy^2 < squared: the square root's, then exact.
+    long dx = static_cast<long>(std::sqrt(double(squared - 1 - dy * dy)));
+    while (dx > 0 && dx * dx + dy * dy >= squared) --dx;
+    while ((dx + 1) * (dx + 1) + dy * dy < squared) ++dx;
+    const long x0 = std::max(0L, p.x - dx), x1 = std::min<long>(inside.cols, p.x + dx + 1);
+    for (const long y : {p.y - dy, p.y + dy})
+      if (y >= 0 && y < inside.rows && x0 < x1 &&
+          std::memchr(inside.ptr<unsigned char>(static_cast<int>(y)) + x0, 0, static_cast<std::size_t>(x1 - x0)))
+        return false;
+  }
+  return true;
+}
+
+bool largest_squared_distance_below(const cv::Mat& inside, const cv::Mat& region, long squared) {
+  CV_Assert(inside.type() == CV_8UC1 && region.type() == CV_8UC1 && inside.size() == region.size());
+  if (squared <= 0) return false;
+  const int a = std::max(1, static_cast<int>(std::sqrt(double(squared)) / 16.0));
+  const int columns = (inside.cols + a - 1) / a, rows = (inside.rows + a - 1) / a;
+  // Per cell: 0 where it holds a zero pixel of `inside` (255 elsewhere), and 255 where it holds a region pixel.
+  cv::Mat cell_inside(rows, columns, CV_8UC1, cv::Scalar(255)), cell_region(rows, columns, CV_8UC1, cv::Scalar(0));
+  for (int y = 0; y < inside.rows; ++y) {
+    const unsigned char* in = inside.ptr<unsigned char>(y);
+    const unsigned char* mine = region.ptr<unsigned char>(y);
+    unsigned char* zero_cell = cell_inside.ptr<unsigned char>(y / a);
+    unsigned char* region_cell = cell_region.ptr<unsigned char>(y / a);
+    for (int x = 0; x < inside.cols; ++x) {
+      if (in[x] == 0) zero_cell[x / a] = 0;
+      if (mine[x] != 0) region_cell[x / a] = 255;
+    }
+  }
+  const long cells = largest_squared_distance(cell_inside, cell_region);
+  if (cells < 0) return false;  // no zero pixel, or no region pixel
+  const double bound = a * std::sqrt(double(cells)) + (a - 1) * std::sqrt(2.0);
+  return bound * (1.0 + 1e-12) < std::sqrt(double(squared));
 }
 
 long smallest_squared_distance(const cv::Mat& inside, const cv::Mat& region, int threads) {

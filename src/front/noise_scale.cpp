@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <omp.h>
@@ -46,14 +47,68 @@ double median_fit_distance(const cv::Mat& inside, int h) {
 }
 
 struct Region {
-  double inscribed = 0.0;  // largest distance to the other phase, px
+  double inscribed = 0.0;  // largest distance to the other phase, px (for a region too large to be a speck, maybe
+                           // only a value with the same is_compact: see compactness_without_transform)
   int area = 0;
 };
+
+// A region is compact, a speck's shape, when its area is at most compact_fill disks of its inscribed radius (a
+// disk: 1; three disks in a row: 3); longer regions (a band of 4 widths: 5) are pieces of objects, such as twigs
+// that noise cut off, and thin parts keep or remove them (front/thin_parts.hpp), not the radius.
+bool is_compact(const Region& region, const NoiseScaleSettings& settings) {
+  return region.area <= settings.compact_fill * M_PI * region.inscribed * region.inscribed;
+}
+
+// The inscribed radius as regions() records it: the square root of an integer squared distance, rounded to float
+// as cv::distanceTransform's.
+double inscribed_from_squared(long squared) { return squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0; }
+
+// The largest area whose inscribed radius largest_speck reads for more than is_compact: a region below the gap
+// counts only within speck_gap of the median size, sqrt(area / pi) + 1/2, which is at most speck_median_px + 1/2.
+double speck_area_bound(const NoiseScaleSettings& settings) {
+  const double radius = settings.speck_gap * (settings.speck_median_px + 0.5) - 0.5;
+  return M_PI * radius * radius;
+}
+
+// For a region larger than speck_area_bound, only is_compact reads its inscribed radius, and a bound can decide it
+// without the transform over its box (at 4096 px the scene's four shapes took 57 ms of it): with S the least squared
+// distance at which is_compact holds, a pixel of the region with no zero pixel of `inside` at a squared distance below
+// S proves it compact (the middle of the longest run of the box's middle row: a blob's centre), and cells bounding
+// every pixel's distance below sqrt(S) prove it not (pinholes in a large shape). Returns an inscribed radius with
+// is_compact's answer (sqrt S, or the one below it), or -1 when neither proves it and the transform decides.
+double compactness_without_transform(const cv::Mat& inside, const RunComponents& parts, const ComponentRuns& grouped,
+                                     int c, const cv::Rect& box, const NoiseScaleSettings& settings) {
+  Region region;
+  region.area = static_cast<int>(grouped.area[c]);
+  if (static_cast<long>(region.area) == static_cast<long>(inside.total())) return -1.0;  // no zero pixel: radius 0
+  long squared = std::max(1L, static_cast<long>(region.area / (settings.compact_fill * M_PI)));
+  for (region.inscribed = inscribed_from_squared(squared); !is_compact(region, settings);
+       region.inscribed = inscribed_from_squared(++squared)) {
+  }
+  while (squared > 1) {  // the least: is_compact fails one below
+    Region below = region;
+    below.inscribed = inscribed_from_squared(squared - 1);
+    if (!is_compact(below, settings)) break;
+    region = below, --squared;
+  }
+  const cv::Rect& own = grouped.box[c];
+  const int middle = own.y + own.height / 2;
+  const RunComponents::Run* widest = nullptr;
+  for (int e = grouped.begin[c]; e < grouped.begin[c + 1]; ++e) {
+    const RunComponents::Run& run = parts.runs[grouped.order[e]];
+    if (run.y == middle && (!widest || run.x1 - run.x0 > widest->x1 - widest->x0)) widest = &run;
+  }
+  if (widest && no_zero_within(inside, cv::Point((widest->x0 + widest->x1 - 1) / 2, middle), squared))
+    return region.inscribed;
+  if (largest_squared_distance_below(inside(box), grouped.mask(parts, c, box), squared))
+    return inscribed_from_squared(squared - 1);
+  return -1.0;
+}
 
 // The 8-connected regions of `inside` with their inscribed radius and area, in the order of their first pixels; with
 // `drop_largest`, the largest region (the background around the objects; of equal ones the first) is left out, and
 // its inscribed radius is not measured. As runs, with no label image.
-std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
+std::vector<Region> regions(const cv::Mat& inside, bool drop_largest, const NoiseScaleSettings& settings) {
   const RunComponents parts = run_components(inside, 8);
   const ComponentRuns grouped = component_runs(parts);
   const int count = parts.count;
@@ -69,16 +124,26 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
   const cv::Rect image(0, 0, inside.cols, inside.rows);
   std::vector<cv::Rect> boxes(found.size());
   long covered = 0;
+  const double speck_area = speck_area_bound(settings);
+  std::vector<std::uint8_t> proven(static_cast<std::size_t>(count), 0);  // compact by a disk: no transform
   for (int c = 0; c < count; ++c) {
     if (c == skipped) continue;
     const cv::Rect& box = grouped.box[c];
     boxes[c] = cv::Rect(box.x - 1, box.y - 1, box.width + 2, box.height + 2) & image;
+    if (found[c].area > speck_area) {
+      const double inscribed = compactness_without_transform(inside, parts, grouped, c, boxes[c], settings);
+      if (inscribed >= 0.0) {
+        found[c].inscribed = inscribed, proven[c] = 1;
+        continue;
+      }
+    }
     covered += boxes[c].area();
   }
   if (covered > image.area()) {
     cv::Mat distance;
     cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     for (std::size_t k = 0; k < parts.runs.size(); ++k) {
+      if (proven[parts.component[k]]) continue;
       const RunComponents::Run& run = parts.runs[k];
       const float* d = distance.ptr<float>(run.y);
       double& inscribed = found[parts.component[k]].inscribed;
@@ -92,30 +157,23 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest) {
     const int team = omp_get_max_threads();
     const auto measure = [&](int c, int threads) {
       const long squared = largest_squared_distance(inside(boxes[c]), grouped.mask(parts, c, boxes[c]), threads);
-      found[c].inscribed = squared >= 0 ? double(float(std::sqrt(double(squared)))) : 0.0;
+      found[c].inscribed = inscribed_from_squared(squared);
     };
     const auto large = [&](int c) {
       return team > 1 && boxes[c].area() >= kTeamPixels && boxes[c].area() > covered / (2L * team);
     };
     for (int c = 0; c < count; ++c)
-      if (c != skipped && large(c)) measure(c, team);
+      if (c != skipped && !proven[c] && large(c)) measure(c, team);
     FirstException failure;
 #pragma omp parallel for schedule(dynamic, 16)
     for (int c = 0; c < count; ++c)
       failure.run([&] {
-        if (c != skipped && !large(c)) measure(c, 1);
+        if (c != skipped && !proven[c] && !large(c)) measure(c, 1);
       });
     failure.rethrow();
   }
   if (skipped >= 0) found.erase(found.begin() + skipped);
   return found;
-}
-
-// A region is compact, a speck's shape, when its area is at most compact_fill disks of its inscribed radius (a
-// disk: 1; three disks in a row: 3); longer regions (a band of 4 widths: 5) are pieces of objects, such as twigs
-// that noise cut off, and thin parts keep or remove them (front/thin_parts.hpp), not the radius.
-bool is_compact(const Region& region, const NoiseScaleSettings& settings) {
-  return region.area <= settings.compact_fill * M_PI * region.inscribed * region.inscribed;
 }
 
 // The specks: compact regions far smaller than the rest. Sorted by size, the equivalent radius sqrt(area / pi)
@@ -173,7 +231,7 @@ NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings&
   scale.boundary_px = fit > floor ? std::sqrt(fit * fit - floor * floor) : 0.0;
   // Components and holes alike (TV-L1 treats them alike), less the background that holds the objects.
   // The largest background region is what surrounds the objects, not a hole.
-  std::vector<Region> all = regions(inside, false), holes = regions(~inside, true);
+  std::vector<Region> all = regions(inside, false, settings), holes = regions(~inside, true, settings);
   std::sort(holes.begin(), holes.end(), [](const Region& a, const Region& b) { return a.area < b.area; });
   all.insert(all.end(), holes.begin(), holes.end());
   scale.speck_px = largest_speck(all, settings);
