@@ -16,3 +16,14 @@ foreach(target smooth_fuzz smooth_contours_fuzz)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${CURVESMOOTH_FUZZ_FLAGS})
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The CLI's PNG decoding (tools/cli/gray_png.cpp, codec_png.cpp), edge coverage on its codecs.
+if(TARGET curvesmooth_cli_codecs)
+  find_package(ZLIB REQUIRED)
+  target_compile_options(curvesmooth_cli_codecs PRIVATE -fsanitize=fuzzer-no-link -fno-sanitize-coverage=trace-cmp
+                         ${CURVESMOOTH_FUZZ_FLAGS})
+  add_executable(png_fuzz png_fuzz.cpp)
+  target_link_libraries(png_fuzz PRIVATE curvesmooth_cli_codecs ZLIB::ZLIB)
+  target_compile_options(png_fuzz PRIVATE -fsanitize=fuzzer ${CURVESMOOTH_FUZZ_FLAGS})
+  target_link_options(png_fuzz PRIVATE -fsanitize=fuzzer ${CURVESMOOTH_FUZZ_FLAGS})
+endif()

@@ -111,6 +111,10 @@ bool write_png(png_structp png, png_infop info, const cv::Mat& image, std::vecto
 
 std::optional<cv::Mat> decode_png(const std::vector<unsigned char>& bytes) {
   if (std::optional<cv::Mat> gray = decode_gray_png(bytes)) return gray;  // masks and label images, fast
+  return decode_png_by_libpng(bytes);
+}
+
+cv::Mat decode_png_by_libpng(const std::vector<unsigned char>& bytes) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, jump_on_error, quiet_warning);
   if (!png) return cv::Mat();
   png_infop info = png_create_info_struct(png);

@@ -14,6 +14,8 @@ namespace curvesmooth::cli {
 bool size_allowed(long long width, long long height);
 
 std::optional<cv::Mat> decode_png(const std::vector<unsigned char>& bytes);
+/// decode_png without its grey fast path (gray_png.hpp): libpng for every variant (the fuzz target's reference).
+cv::Mat decode_png_by_libpng(const std::vector<unsigned char>& bytes);
 std::optional<cv::Mat> decode_tiff(const std::vector<unsigned char>& bytes);
 std::optional<cv::Mat> decode_jpeg(const std::vector<unsigned char>& bytes);
 
