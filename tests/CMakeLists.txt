@@ -79,6 +79,7 @@ if(TARGET curvesmooth_cli_codecs)
                                                   Catch2::Catch2WithMain)
   target_compile_options(image_codecs_test PRIVATE -Wall -Wextra -Wpedantic)
   target_compile_definitions(image_codecs_test PRIVATE
+                             CURVESMOOTH_PNG_SEEDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/png"
                              CURVESMOOTH_CODECS_PLUGIN_PATH="$<TARGET_FILE:curvesmooth_opencv_codecs>"
                              CURVESMOOTH_CLI="$<TARGET_FILE:curvesmooth_cli>")
   add_dependencies(image_codecs_test curvesmooth_opencv_codecs curvesmooth_cli)

@@ -410,6 +410,22 @@ TEST_CASE("grey PNGs go by libdeflate and read as libpng reads them, whatever th
     CHECK_FALSE(decode_gray_png(interrupted).has_value());
     CHECK(same_image(quiet_decode(interrupted), opencv_decode(interrupted)));
   }
+  // The fuzz target's seeds (tests/fuzz/corpus/png), among them what a review found the fast path read where libpng
+  // refuses: a side over libpng's million pixels and a zlib window of 512 bytes that a match reaches past.
+  int seeds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(CURVESMOOTH_PNG_SEEDS_DIR)) {
+    const Bytes bytes = read_file(entry.path());
+    const std::string name = entry.path().filename().string();
+    INFO(name);
+    const cv::Mat expected = opencv_decode(bytes);
+    CHECK(same_image(quiet_decode(bytes), expected));
+    if (name == "gray8_width_1000001.png" || name == "gray8_window_512.png") {
+      CHECK(expected.empty());
+      CHECK_FALSE(decode_gray_png(bytes).has_value());
+    }
+    ++seeds;
+  }
+  CHECK(seeds >= 9);
   // What it leaves to libpng.
   for (const PngVariant& other : {PngVariant{"gray 16-bit interlaced", 16, PNG_COLOR_TYPE_GRAY, false, true},
                                   PngVariant{"gray 4-bit", 4, PNG_COLOR_TYPE_GRAY},

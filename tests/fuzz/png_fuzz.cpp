@@ -41,6 +41,12 @@ void check(const std::vector<unsigned char>& bytes) {
 
 }  // namespace
 
+// At most 4 M pixels: a 16-byte header may claim a gigapixel, which both decoders would allocate before failing.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "4194304", 1);
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<unsigned char> bytes(data, data + size);
   check(bytes);

@@ -2,11 +2,15 @@
 // zlib's inflate then takes most of the read (40 of 45 ms at 4096 px), where libdeflate's takes 3. This decoder
 // reads that one variant, non-interlaced grey of 8 or 16 bits, with libdeflate and unfilters the rows itself; it
 // declines (std::nullopt) anything else and anything irregular, which libpng then reads or refuses as before.
+// One difference is left: deflate's reserved codes (lengths 286 and 287, distances 30 and 31), which zlib refuses
+// and libdeflate reads, in a stream whose Adler-32 matches what libdeflate made of them; no encoder writes them,
+// and a damaged file fails the checksum (found by a review with crafted files, BENCHMARKS.md session 27).
 #include "gray_png.hpp"
 
 #include "native_codecs.hpp"
 
 #include <libdeflate.h>
+#include <png.h>
 #include <zlib.h>
 
 #include <cstdint>
@@ -132,7 +136,9 @@ std::optional<cv::Mat> decode_gray_png(const std::vector<unsigned char>& bytes) 
       // Grey (colour type 0), compression and filter method 0, no interlace.
       if ((depth != 8 && depth != 16) || body[9] != 0 || body[10] != 0 || body[11] != 0 || body[12] != 0)
         return std::nullopt;
-      if (!size_allowed(width, height)) return std::nullopt;
+      // OpenCV's size limits, and libpng's own (a million pixels a side by default), which is stricter.
+      if (!size_allowed(width, height) || width > PNG_USER_WIDTH_MAX || height > PNG_USER_HEIGHT_MAX)
+        return std::nullopt;
       seen_header = true;
     } else if (is_type(chunk, "IDAT")) {
       if (data_ended) return std::nullopt;  // the image data is one run of IDAT chunks
@@ -153,10 +159,15 @@ std::optional<cv::Mat> decode_gray_png(const std::vector<unsigned char>& bytes) 
     }
     at += 12 + static_cast<std::size_t>(length);
   }
-  if (!seen_data) return std::nullopt;
+  if (!seen_data || stream_size < 2) return std::nullopt;
 
   const std::size_t bpp = depth / 8, row_bytes = static_cast<std::size_t>(width) * bpp, stride = 1 + row_bytes;
   const std::size_t raw_size = stride * height;
+  // zlib inflates within the window the stream's header declares and refuses a match that reaches farther back;
+  // libdeflate never checks. A window smaller than the image (below the 32 KB most encoders declare; libpng
+  // declares less for small images) goes to libpng.
+  const int window_log = (stream[0] >> 4) + 8;
+  if (window_log > 15 || (window_log < 15 && raw_size > (std::size_t{1} << window_log))) return std::nullopt;
   const std::unique_ptr<unsigned char[]> raw(new unsigned char[raw_size]);  // every byte written by the inflate
   const std::unique_ptr<libdeflate_decompressor, FreeDecompressor> inflater(libdeflate_alloc_decompressor());
   if (!inflater) return std::nullopt;
