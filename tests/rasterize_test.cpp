@@ -133,3 +133,28 @@ TEST_CASE("rows filled inside the curves give the very mask that interpolating e
   }
   CHECK(filled > centres / 10);  // the fields had insides to fill
 }
+
+TEST_CASE("rows are not filled on a mesh with a sliver, where a solid triangle's neighbour could read positive",
+          "[render]") {
+  // A review's counterexample to filling without the mesh's heights: a sliver U, 1e-7 px thin, beside a solid T,
+  // the centre (5.5, 0.5) 5e-8 px outside T and inside U, where U reads a positive value; U comes first.
+  const double e = 5e-8;
+  const FlatMesh mesh =
+      make_flat_mesh(20.0, 20.0, {{5.5 + e, 0.0}, {5.5 + e, 10.0}, {15.0, 5.0}, {5.5 - 1e-7, 0.5}}, {{0, 3, 1}, {0, 2, 1}});
+  const std::vector<double> phi = {-2.0, -2.0, -2.0, 100.0};
+  const cv::Mat mask = rasterize_phi(mesh, phi, 20, 20, 1.0);
+  CHECK(cv::countNonZero(mask != interpolated_mask(mesh, phi, 20, 20, 1.0)) == 0);
+  CHECK(mask.at<unsigned char>(0, 5) == 0);
+}
+
+TEST_CASE("a filled triangle whose corner stops just short of a centre row leaves that row as interpolating does",
+          "[render]") {
+  // The row y = 2.5 is within the box's slack of the top corner but crosses no side (the chord is empty: under
+  // UBSan its infinite ends once became ints, a fuzz finding, tests/fuzz/corpus/smooth_contours/row_past_a_corner).
+  const FlatMesh mesh = make_flat_mesh(10.0, 4.0, {{1.0, 0.1}, {8.0, 0.1}, {4.0, 2.5 - 5e-7}}, {{0, 1, 2}});
+  const std::vector<double> phi = {-1.0, -1.0, -1.0};
+  const cv::Mat mask = rasterize_phi(mesh, phi, 10, 4, 1.0);
+  CHECK(cv::countNonZero(mask != interpolated_mask(mesh, phi, 10, 4, 1.0)) == 0);
+  CHECK(cv::countNonZero(mask.row(1)) > 0);  // the rows it crosses are filled
+  CHECK(cv::countNonZero(mask.row(2)) == 0);
+}

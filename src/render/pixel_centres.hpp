@@ -56,9 +56,13 @@ void for_each_pixel_centre(const FlatMesh& mesh, const std::vector<double>& phi,
             const double x = p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
             left = std::min(left, x), right = std::max(right, x);
           }
-          const int first = std::max(c0, static_cast<int>(std::ceil(left - 0.5 - kRunSlack)));
-          const int last = std::min(c1, static_cast<int>(std::floor(right - 0.5 + kRunSlack)));
-          if (left <= right && first <= last) fill_run(r, first, last);
+          // No side crosses a row that passes within the box's slack of a corner only. The columns are clamped as
+          // doubles before they become ints.
+          if (!(left <= right)) continue;
+          const double from = std::ceil(left - 0.5 - kRunSlack), to = std::floor(right - 0.5 + kRunSlack);
+          if (from > c1 || to < c0) continue;
+          const int first = from <= c0 ? c0 : static_cast<int>(from), last = to >= c1 ? c1 : static_cast<int>(to);
+          if (first <= last) fill_run(r, first, last);
         }
         continue;
       }

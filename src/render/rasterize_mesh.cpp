@@ -8,6 +8,22 @@
 
 namespace curvesmooth {
 
+namespace {
+
+// Whether every triangle is at least `height` high: twice its area at least `height` times its longest side.
+bool no_thinner_than(const FlatMesh& mesh, double height) {
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const TriangleVertices& v = mesh.triangle[t];
+    const Vec2 a = mesh.point[v[0]], b = mesh.point[v[1]], c = mesh.point[v[2]];
+    const double longest_squared = std::max({dot(b - a, b - a), dot(c - b, c - b), dot(a - c, a - c)});
+    const double twice_area = 2.0 * mesh.area[t];
+    if (!(twice_area * twice_area >= height * height * longest_squared)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 cv::Mat rasterize_phi(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height, double pixel) {
   cv::Mat mask(height, width, CV_8UC1, cv::Scalar(0));
   // A triangle whose three values are all at least 1e-6 of the largest |phi| writes only zeros, which the mask
@@ -22,14 +38,16 @@ cv::Mat rasterize_phi(const FlatMesh& mesh, const std::vector<double>& phi, int 
     return phi[v[0]] >= outside && phi[v[1]] >= outside && phi[v[2]] >= outside;
   };
   // A triangle whose three values are all below -1e-2 max |phi| is filled by rows without interpolating (most of the
-  // inside of the curves: at 4096 px, 30 ms of two divisions per centre). The same mask: every triangle that holds a
-  // centre within 1e-7 px of it shares a vertex with it (the meshes' angles and sizes are bounded below), so the
-  // P1 value there is at most -1e-2 max |phi| plus its gradient (2 max |phi| over the triangle's height) times the
-  // centre's distance to that vertex: negative, whichever triangle visits the centre last.
+  // inside of the curves: at 4096 px, 30 ms of two divisions per centre), when no triangle of the mesh is thinner
+  // than 1e-3 px (the product's meshes: sides of 1/4 px and more, angles bounded). The same mask then: a centre
+  // within 1e-7 px of such a triangle lies in a triangle that shares a vertex with it (its neighbours cover a band
+  // as wide as their heights around it), where the P1 value is at most -1e-2 max |phi| plus the gradient (at most
+  // 2 max |phi| over 1e-3 px) times 1e-7 px: negative, whichever triangle visits the centre last.
   const double inside = -1e-2 * largest;
+  const bool fills = no_thinner_than(mesh, 1e-3 * pixel);
   const auto writes_only_ones = [&](int t) {
     const TriangleVertices& v = mesh.triangle[t];
-    return phi[v[0]] < inside && phi[v[1]] < inside && phi[v[2]] < inside;  // none when phi is all 0
+    return fills && phi[v[0]] < inside && phi[v[1]] < inside && phi[v[2]] < inside;  // none when phi is all 0
   };
   for_each_pixel_centre(
       mesh, phi, width, height, pixel,
