@@ -1,4 +1,3 @@
-#include "geometry/polyline.hpp"
 #include "level_set/signed_distance.hpp"
 #include "mesh/triangle_locator.hpp"
 #include "mesh/triangulation.hpp"
@@ -6,6 +5,7 @@
 #include "render/rasterize_mesh.hpp"
 #include "render/sample_phi.hpp"
 #include "solve/first_mesh.hpp"
+#include "synthetic/noisy_shapes.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -65,15 +65,6 @@ TEST_CASE("a pixel's sample is the P1 interpolant at its centre, on any number o
 
 namespace {
 
-Polyline circle(Vec2 centre, double radius, int points) {
-  Polyline ring;
-  for (int k = 0; k < points; ++k) {
-    const double angle = 2.0 * M_PI * k / points;
-    ring.push_back({centre.x + radius * std::cos(angle), centre.y + radius * std::sin(angle)});
-  }
-  return ring;
-}
-
 // The mask as rasterize_phi made it before it filled rows: every centre of every triangle interpolated, in triangle
 // order, the last visit winning; the triangles with only values >= 1e-6 max |phi| skipped (they write zeros).
 cv::Mat interpolated_mask(const FlatMesh& mesh, const std::vector<double>& phi, int width, int height, double pixel) {
@@ -104,7 +95,8 @@ TEST_CASE("rows filled inside the curves give the very mask that interpolating e
   std::vector<Mesh> meshes;
   meshes.push_back({uniform_flat_mesh(1.0, 1.0, 0.5774 / 64.0), 64, 64});
   {
-    const std::vector<Polyline> rings{circle({0.5, 0.5}, 0.25, 400), circle({0.8137, 0.1291}, 0.0015, 8)};
+    const std::vector<Polyline> rings{synthetic::circle({0.5, 0.5}, 0.25, 400),
+                                      synthetic::circle({0.8137, 0.1291}, 0.0015, 8)};
     const SignedDistance psi{rings};
     const GradingRule rule{FinestSize::uniform(1.0 / 512.0), 0.5 * (1.0 - 1e-12), 0.5};
     meshes.push_back({graded_first_mesh(psi, 1.0, 1.0, 1.0 / 32.0, rule, 1e9).mesh, 512, 512});
