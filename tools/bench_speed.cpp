@@ -234,10 +234,15 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out) throw IoError("cannot write " + path);
 }
 
+// A file's bytes (the input to decode, or two rows' outputs to compare).
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 cv::Mat read_input(const Case& c) {
-  std::ifstream in(c.path, std::ios::binary);
-  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  cv::Mat image = cli::decode_image(bytes);
+  const std::string text = read_bytes(c.path);
+  cv::Mat image = cli::decode_image(std::vector<unsigned char>(text.begin(), text.end()));
   if (image.empty()) throw IoError("cannot read " + c.path);
   return image;
 }
@@ -276,12 +281,6 @@ cv::Mat per_label(const cv::Mat& labels, const std::function<cv::Mat(const cv::M
 
 double mean_distance_px(const cv::Mat& mask, const std::vector<Polyline>& truth) {
   return baselines::curve_distance(mask_boundary(mask), truth, 0.25).mean;
-}
-
-// A file's bytes, to compare two rows' outputs.
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // One row: the pipeline `runs` times (median seconds), the peak memory, then the score against the truth.

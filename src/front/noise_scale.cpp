@@ -125,7 +125,7 @@ std::vector<Region> regions(const cv::Mat& inside, bool drop_largest, const Nois
   std::vector<cv::Rect> boxes(found.size());
   long covered = 0;
   const double speck_area = speck_area_bound(settings);
-  std::vector<std::uint8_t> proven(static_cast<std::size_t>(count), 0);  // compact by a disk: no transform
+  std::vector<std::uint8_t> proven(static_cast<std::size_t>(count), 0);  // decided by a bound: no transform
   for (int c = 0; c < count; ++c) {
     if (c == skipped) continue;
     const cv::Rect& box = grouped.box[c];
