@@ -12,6 +12,7 @@
 #include "output/finished_result.hpp"
 #include "pixel_budget.hpp"
 #include "seconds_since.hpp"
+#include "thread_scope.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -176,10 +177,12 @@ Result timed(const Smoothing& smoothing) {
 }  // namespace
 
 Result smooth(const cv::Mat& mask, const Options& options) {
+  const ThreadScope threads(options.threads);
   return timed([&] { return smooth_mask(mask, options); });
 }
 
 Result smooth_contours(const std::vector<Ring>& rings, int width, int height, const Options& options) {
+  const ThreadScope threads(options.threads);
   return timed([&] { return smooth_rings(rings, width, height, options); });
 }
 

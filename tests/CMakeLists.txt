@@ -48,6 +48,7 @@ add_executable(curvesmooth_tests
   union_find_test.cpp
   even_odd_rule_test.cpp
   bucket_table_test.cpp
+  thread_scope_test.cpp
 )
 target_link_libraries(curvesmooth_tests PRIVATE curvesmooth_synthetic curvesmooth_baselines Catch2::Catch2WithMain
                                                OpenMP::OpenMP_CXX)  # tests that run the library inside a team

@@ -12,9 +12,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -24,6 +26,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -570,6 +573,43 @@ TEST_CASE("the --threads option gives the same bytes for every N", "[cli][determ
   CHECK(contours[0] == contours[2]);
   const Run bad = folder.run("in.png -o bad.png --threads -1");
   CHECK(bad.status == 2);
+}
+
+// The CPU seconds of the children that ended so far (user and system).
+double children_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+// One thread cannot spend more CPU time than wall time. With --threads 1 the pixel stages, the meshing and the
+// writers still ran on every core (the one-file team was --jobs; session 28).
+TEST_CASE("one file run with --threads 1 or --jobs 1 stays on one thread, and without either uses every core", "[cli][threads]") {
+  if (std::thread::hardware_concurrency() < 2) {
+    WARN("one core: nothing to tell apart");
+    return;
+  }
+  Folder folder("one_thread");
+  cv::Mat mask(1024, 1024, CV_8UC1, cv::Scalar(0));
+  cv::RNG random(5);
+  for (int k = 0; k < 40; ++k)
+    cv::circle(mask, cv::Point(random.uniform(60, 964), random.uniform(60, 964)), random.uniform(8, 60), cv::Scalar(255),
+               cv::FILLED);
+  for (int k = 0; k < 3000; ++k) mask.at<unsigned char>(random.uniform(0, 1024), random.uniform(0, 1024)) ^= 255;
+  REQUIRE(cv::imwrite(folder / "in.png", mask));
+  for (const std::string flags : {"--threads 1", "--jobs 1", ""}) {
+    const double cpu = children_cpu_seconds();
+    const auto start = std::chrono::steady_clock::now();
+    REQUIRE(folder.run("in.png -o out.png --contours out.geojson -q " + flags).status == 0);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double spent = children_cpu_seconds() - cpu;
+    INFO("'" << flags << "': cpu " << spent << " s, wall " << wall << " s");
+    if (flags.empty())
+      CHECK(spent > wall);
+    else
+      CHECK(spent <= wall + 0.02);
+  }
 }
 
 // --- hostile input (issue 18) ---

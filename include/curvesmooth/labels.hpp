@@ -76,8 +76,8 @@ struct LabelResult {
 /// zero sets of phi_k - min_{j != k} phi_j (background included) sampled at pixel centres, so
 /// neighbours share their boundary exactly and rasterize() of a label's contours gives that label's pixels.
 /// Cost: one adaptive smoothing per label on its crop and one per group of touching labels on the group's
-/// crop (all in parallel, OpenMP; OwnLevelSet: one of the whole background instead of the groups), and a few
-/// passes over the pixels.
+/// crop (in parallel on options.smoothing.threads threads, OpenMP; OwnLevelSet: one of the whole background
+/// instead of the groups), and a few passes over the pixels.
 /// \pre labels is non-empty, single-channel, CV_8U, CV_16U or CV_32S.
 /// \throw InvalidInput for a bad image or option.
 LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options = {});

@@ -60,7 +60,7 @@ struct Options {
   std::function<void(const CycleStats&)> on_cycle;  // when set, called after each solve (one cycle of the
                                                     // adaptive loop) with its statistics, on the thread that
                                                     // ran it: smooth_labels() solves labels on several threads
-                                                    // at once. An exception it throws ends the smoothing.
+                                                    // at once (threads > 1). An exception it throws ends the smoothing.
 
   // --- mesh ---
   MeshMode mesh = MeshMode::Adaptive;
@@ -88,9 +88,11 @@ struct Options {
   double gap_tol = 1e-5;         // Scheme::Fast: stop when the duality gap, a bound on the distance to the minimum,
                                  // is below this fraction of the functional (docs/SPEC.md, "Duality gap")
   long max_steps = 2000000;      // step cap of one solve
-  int threads = 1;               // threads of the solver's loops; 0 = all cores. Results are the same bits for every
-                                 // value. 1 by default: a library caller chooses its own parallelism (one call per
-                                 // core, Dask workers); the CLI uses all cores for one file (BENCHMARKS.md, "Threads")
+  int threads = 1;               // threads of the call (every parallel loop: the pixel stages, the meshing, the
+                                 // solver, the polish; smooth_labels' labels); 0 = all cores. Results are the same
+                                 // bits for every value. 1 by default: a library caller chooses its own parallelism
+                                 // (one call per core, Dask workers); the CLI uses all cores for one file
+                                 // (BENCHMARKS.md, "Threads")
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,

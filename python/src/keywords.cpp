@@ -135,7 +135,7 @@ std::string smoothing_keywords_doc() {
          "    scheme='" + (d.scheme == Scheme::Fast ? "fast" : "paper") + "'  'fast' (primal-dual) or 'paper' (the paper's explicit scheme, slow)\n"
          "    eps, paper_dt, reinit_every, steady_window, steady_tol, gap_tol, max_steps, band_factor, gradation,\n"
          "    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp)\n"
-         "    threads=" + std::to_string(d.threads) + "  the solver's threads (0 = all cores; the same bits for any value)\n"
+         "    threads=" + std::to_string(d.threads) + "  threads of the call, every stage (0 = all cores; the same bits for any value)\n"
          "    max_vertices=" + std::to_string(d.max_vertices) + "  the adaptive mesh's vertex budget (0 = automatic: the smaller of one per pixel + 100000 and 48 per min_size of boundary + 100000)\n"
          "    max_pixels=" + std::to_string(d.max_pixels) + "  larger images are refused (ValueError)\n";
 }

@@ -8,6 +8,7 @@
 #include "labels/smooth_crop.hpp"
 #include "pixel_budget.hpp"
 #include "seconds_since.hpp"
+#include "thread_scope.hpp"
 #include "union_find.hpp"
 
 #include <algorithm>
@@ -95,6 +96,7 @@ std::vector<int> touching_groups(const cv::Mat& labels, int background, const st
 
 LabelResult smooth_labels(const cv::Mat& labels, const LabelOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const ThreadScope threads(options.smoothing.threads);  // the labels' tasks and each crop's loops
   check_input(labels, options);
   const int width = labels.cols, height = labels.rows;
   const int background = options.background_label;

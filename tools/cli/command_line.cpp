@@ -165,8 +165,9 @@ CommandLine parse_command_line(int argc, char** argv) {
       ->capture_default_str();
   int threads = 0;
   app.add_option("--threads", threads,
-                 "threads of the level-set solver per file; 0 = automatic: all cores for one file, the cores left "
-                 "to each file in folder mode; the results are the same bits for every N")
+                 "threads per file (every stage: the pixel stages, the meshing, the solver, the writers); 0 = "
+                 "automatic: --jobs (all cores) for one file, the cores left to each file in folder mode; the "
+                 "results are the same bits for every N")
       ->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr (errors are still printed)");
   bool verbose = false;

@@ -21,7 +21,7 @@ struct Settings {
   int overlay_scale = 1;
   curvesmooth::ContourFormat folder_contour_format = curvesmooth::ContourFormat::Json;
   int jobs = 0;
-  bool threads_given = false;  // --threads N > 0; else all cores for one file, cores / workers in folder mode
+  bool threads_given = false;  // --threads N > 0; else --jobs (all cores) for one file, cores / workers in folder mode
   bool quiet = false;
   bool verbose = false;      // --verbose: the summary line also names the radius used and what it was read from
   bool labels = false;       // --labels: a label image, each label smoothed on its own (issue 7)

@@ -28,8 +28,13 @@ int run(int argc, char** argv) {
   const std::vector<Job>& jobs = command.jobs;
   const int cores = command.cores;
   if (!command.folder_mode) {
-    omp_set_num_threads(settings.jobs);
-    const Outcome outcome = run_job(jobs.front(), settings);
+    // One file: --threads N, else --jobs N (all cores by default), is every loop's team, the library's, OpenCV's
+    // and the writers' (the team was --jobs alone, so --threads 1 still ran the pixel stages on every core).
+    Settings file_settings = settings;
+    if (!settings.threads_given) file_settings.options.threads = settings.jobs;
+    omp_set_num_threads(file_settings.options.threads);
+    cv::setNumThreads(file_settings.options.threads);
+    const Outcome outcome = run_job(jobs.front(), file_settings);
     if (outcome.status != kOk) {
       print_error(outcome.message);
       return outcome.status;

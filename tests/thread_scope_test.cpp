@@ -1,0 +1,83 @@
+#include "thread_scope.hpp"
+#include "synthetic/corner_shapes.hpp"
+
+#include <curvesmooth/labels.hpp>
+#include <curvesmooth/smooth.hpp>
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <functional>
+
+using namespace curvesmooth;
+
+namespace {
+
+// The process's CPU seconds (every thread's, user and system).
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+struct Spent {
+  double cpu = 0.0, wall = 0.0;
+};
+
+Spent spent_on(const std::function<void()>& work) {
+  const double cpu = process_cpu_seconds();
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  return {process_cpu_seconds() - cpu, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
+
+}  // namespace
+
+TEST_CASE("ThreadScope bounds the calling thread's OpenMP team and gives the caller's back", "[threads]") {
+  omp_set_num_threads(3);
+  {
+    const ThreadScope one(1);
+    CHECK(omp_get_max_threads() == 1);
+    {
+      const ThreadScope all(0);
+      CHECK(omp_get_max_threads() == omp_get_num_procs());
+    }
+    CHECK(omp_get_max_threads() == 1);
+  }
+  CHECK(omp_get_max_threads() == 3);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+// One thread cannot spend more CPU time than wall time: a call that did (beyond the clocks' ticks) ran a team. Each
+// call made the pixel stages' and the meshing's teams of every core when they took OpenMP's default (issue 15,
+// session 28), with the default team at all cores as here. Only meaningful on a machine of two cores or more.
+TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the calling thread", "[threads]") {
+  if (omp_get_num_procs() < 2) {
+    WARN("one core: nothing to tell apart");
+    return;
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  const synthetic::CornerShape shape = synthetic::noisy_circle(1024, 2.0);
+  Options options;
+  options.threads = 1;
+  const Spent smoothing = spent_on([&] { smooth(shape.mask, options); });
+  INFO("smooth(): cpu " << smoothing.cpu << " s, wall " << smoothing.wall << " s");
+  CHECK(smoothing.cpu <= smoothing.wall + 0.02);
+
+  cv::Mat labels(512, 512, CV_16UC1, cv::Scalar(0));
+  for (int k = 0; k < 64; ++k)
+    cv::circle(labels, cv::Point(32 + 64 * (k % 8), 32 + 64 * (k / 8)), 20 + k % 7, cv::Scalar(k + 1), cv::FILLED);
+  const Spent labelling = spent_on([&] { smooth_labels(labels, options); });
+  INFO("smooth_labels(): cpu " << labelling.cpu << " s, wall " << labelling.wall << " s");
+  CHECK(labelling.cpu <= labelling.wall + 0.02);
+
+  // And the team is used when asked for: the same call on every core spends more CPU than wall time.
+  options.threads = 0;
+  const Spent all_cores = spent_on([&] { smooth_labels(labels, options); });
+  INFO("smooth_labels() on every core: cpu " << all_cores.cpu << " s, wall " << all_cores.wall << " s");
+  CHECK(all_cores.cpu > all_cores.wall);
+}
