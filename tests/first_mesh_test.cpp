@@ -2,6 +2,9 @@
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
 #include "solve/first_mesh.hpp"
+#include "synthetic/noisy_shapes.hpp"
+
+#include <omp.h>
 
 #include <catch2/catch.hpp>
 
@@ -12,15 +15,6 @@
 using namespace curvesmooth;
 
 namespace {
-
-Polyline circle(Vec2 centre, double radius, int points) {
-  Polyline ring;
-  for (int k = 0; k < points; ++k) {
-    const double angle = 2.0 * std::acos(-1.0) * k / points;
-    ring.push_back({centre.x + radius * std::cos(angle), centre.y + radius * std::sin(angle)});
-  }
-  return ring;
-}
 
 // Each edge of the mesh once (from the triangle that has it as a -> b with a < b, or as its only triangle).
 template <class EdgeVisit>
@@ -35,9 +29,10 @@ void for_each_edge(const FlatMesh& mesh, EdgeVisit visit) {
 // A disk and, far from it, a speck a little larger than the finest size, on the unit square; the default rule
 // (band factor 2, gradation 1.5) at a 1/512 finest size from a 1/32 coarse mesh.
 struct Scene {
-  const double min_size = 1.0 / 512.0, h0 = 1.0 / 32.0, band_factor = 2.0, gradation = 1.5;
+  explicit Scene(double finest = 1.0 / 512.0) : min_size(finest) {}
+  const double min_size, h0 = 1.0 / 32.0, band_factor = 2.0, gradation = 1.5;
   const Vec2 speck{0.8137, 0.1291};
-  const std::vector<Polyline> rings{circle({0.5, 0.5}, 0.25, 400), circle(speck, 0.0015, 8)};
+  const std::vector<Polyline> rings{synthetic::circle({0.5, 0.5}, 0.25, 400), synthetic::circle(speck, 0.0015, 8)};
   const SignedDistance psi{rings};
   const GradingRule rule{FinestSize::uniform(min_size), (1.0 / band_factor) * (1.0 - 1e-12), 0.5};
   double size_at(double psi0) const { return std::max(min_size, rule.slope * (std::abs(psi0) - rule.margin * min_size)); }
@@ -146,4 +141,32 @@ TEST_CASE("the first mesh holds REFINE's edge rule in the band on a lattice far 
   }
   CHECK(band_triangles > 10);
   CHECK(longest <= std::sqrt(2.0) * (1.0 + 1e-9));
+}
+
+// The refinement judges a pass's nodes on all threads, closes the leaves on all threads and numbers the vertices by
+// counting passes on all threads (mesh/red_green.cpp, mesh/hilbert_order.cpp): on a mesh large enough for each of
+// those to split, the same arrays on any number of threads.
+TEST_CASE("the first mesh is the same bits on one, two and three threads", "[adaptive][mesh][determinism]") {
+  const Scene scene(1.0 / 8192.0);
+  const int team = omp_get_max_threads();
+  std::vector<FirstMesh> meshes;
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    meshes.push_back(graded_first_mesh(scene.psi, 1.0, 1.0, scene.h0, scene.rule, 1e9));
+  }
+  omp_set_num_threads(team);
+  REQUIRE(meshes[0].mesh.vertex_count() > (1 << 17));  // passes of more than a block of nodes each
+  for (std::size_t k = 1; k < meshes.size(); ++k) {
+    const FirstMesh& a = meshes[0];
+    const FirstMesh& b = meshes[k];
+    REQUIRE(a.mesh.vertex_count() == b.mesh.vertex_count());
+    CHECK(a.mesh.triangle == b.mesh.triangle);
+    CHECK(std::equal(a.mesh.point.begin(), a.mesh.point.end(), b.mesh.point.begin(),
+                     [](Vec2 p, Vec2 q) { return p.x == q.x && p.y == q.y; }));
+    CHECK(a.size == b.size);
+    CHECK(a.psi0 == b.psi0);
+    CHECK(a.mesh.area == b.mesh.area);
+    CHECK(a.mesh.dual_area == b.mesh.dual_area);
+    CHECK(a.mesh.corner == b.mesh.corner);
+  }
 }

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <set>
@@ -106,7 +108,7 @@ TEST_CASE("hilbert_order is a permutation by index, ties within a cell by (x, y)
   CHECK(hilbert_order(points, 1.0, 1.0) == std::vector<std::size_t>{3, 2, 1, 0});
 }
 
-TEST_CASE("hilbert_order's counting passes give what a sort by (index, x, y) gives", "[mesh][hilbert]") {
+TEST_CASE("hilbert_order's counting passes give what a sort by (index, x, y) gives, on any number of threads", "[mesh][hilbert]") {
   // 200 000 points, a tenth of them crowded into a few cells (many ties) and some on and beyond the sides.
   std::srand(11);
   auto uniform = [] { return static_cast<double>(std::rand()) / RAND_MAX; };
@@ -127,5 +129,12 @@ TEST_CASE("hilbert_order's counting passes give what a sort by (index, x, y) giv
     if (points[a].y != points[b].y) return points[a].y < points[b].y;
     return a < b;
   });
-  CHECK(hilbert_order(points, 1.0, 0.5) == expected);
+  // On any number of threads: each pass's ranges are counted and scattered in order.
+  const int team = omp_get_max_threads();
+  for (const int threads : {1, 2, 3}) {
+    INFO(threads << " threads");
+    omp_set_num_threads(threads);
+    CHECK(hilbert_order(points, 1.0, 0.5) == expected);
+  }
+  omp_set_num_threads(team);
 }

@@ -7,6 +7,8 @@
 #include <limits>
 #include <string>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
@@ -39,17 +41,31 @@ FlatMesh make_flat_mesh(double width, double height, std::vector<Vec2> point,
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) mesh.dual_area[mesh.triangle[t][k]] += mesh.area[t] / 3.0;
 
+  // The nearest vertex to each corner, the first in index order among equals: one pass, on all threads of a
+  // large mesh.
   const Vec2 corners[4] = {{0, 0}, {width, 0}, {width, height}, {0, height}};
-  for (int c = 0; c < 4; ++c) {
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < mesh.point.size(); ++i) {
-      const double d = distance(mesh.point[i], corners[c]);
-      if (d < best) {
-        best = d;
-        mesh.corner[c] = static_cast<int>(i);
+  const long n = static_cast<long>(mesh.point.size());
+  double best[4];
+  long nearest[4];
+  for (int c = 0; c < 4; ++c) best[c] = std::numeric_limits<double>::infinity(), nearest[c] = n;
+#pragma omp parallel if (n > (1 << 16))
+  {
+    double my_best[4];
+    long my_nearest[4];
+    for (int c = 0; c < 4; ++c) my_best[c] = std::numeric_limits<double>::infinity(), my_nearest[c] = n;
+#pragma omp for schedule(static) nowait
+    for (long i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) {
+        const double d = distance(mesh.point[i], corners[c]);
+        if (d < my_best[c]) my_best[c] = d, my_nearest[c] = i;
       }
-    }
+#pragma omp critical(curvesmooth_nearest_corner)
+    for (int c = 0; c < 4; ++c)
+      if (my_best[c] < best[c] || (my_best[c] == best[c] && my_nearest[c] < nearest[c]))
+        best[c] = my_best[c], nearest[c] = my_nearest[c];
   }
+  for (int c = 0; c < 4; ++c)
+    if (nearest[c] < n) mesh.corner[c] = static_cast<int>(nearest[c]);
   return mesh;
 }
 

@@ -5,6 +5,8 @@
 #include <tuple>
 #include <utility>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
@@ -69,16 +71,38 @@ std::vector<std::size_t> hilbert_order(const std::vector<Vec2>& points, double w
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < count; ++k) keyed[k] = {hilbert_index(points[k].x, points[k].y, width, height), k};
   // By the keys' 48 bits, a stable counting pass over each 12-bit digit from the lowest (std::sort of 1.8 M pairs
-  // took 0.07 s on the tile); within a run of equal keys the points stay in index order, then go by (x, y).
+  // took 0.07 s on the tile); within a run of equal keys the points stay in index order, then go by (x, y). A pass
+  // on several threads places every entry where the serial pass would: each thread counts the digits of a
+  // contiguous range, a bucket's entries go range by range, and each thread scatters its range in order.
   constexpr int kDigitBits = 12, kDigits = 2 * kOrder / kDigitBits;
   constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
-  std::vector<std::size_t> start(kBuckets + 1);
+  std::vector<std::size_t> start;  // per thread, per bucket: where its next entry goes
   for (int digit = 0; digit < kDigits; ++digit) {
     const int shift = digit * kDigitBits;
-    std::fill(start.begin(), start.end(), 0);
-    for (const auto& entry : keyed) ++start[((entry.first >> shift) & (kBuckets - 1)) + 1];
-    for (std::size_t b = 1; b <= kBuckets; ++b) start[b] += start[b - 1];
-    for (const auto& entry : keyed) buffer[start[(entry.first >> shift) & (kBuckets - 1)]++] = entry;
+    const auto bucket = [&](const std::pair<std::uint64_t, std::size_t>& entry) {
+      return (entry.first >> shift) & (kBuckets - 1);
+    };
+#pragma omp parallel if (count > (1 << 16))
+    {
+      const long thread = omp_get_thread_num(), threads = omp_get_num_threads();
+      const long begin = count * thread / threads, end = count * (thread + 1) / threads;
+#pragma omp single
+      start.assign(kBuckets * threads, 0);
+      std::size_t* mine = start.data() + thread * kBuckets;
+      for (long k = begin; k < end; ++k) ++mine[bucket(keyed[k])];
+#pragma omp barrier
+#pragma omp single
+      {
+        std::size_t placed = 0;
+        for (std::size_t b = 0; b < kBuckets; ++b)
+          for (long t = 0; t < threads; ++t) {
+            const std::size_t entries = start[t * kBuckets + b];
+            start[t * kBuckets + b] = placed;
+            placed += entries;
+          }
+      }
+      for (long k = begin; k < end; ++k) buffer[mine[bucket(keyed[k])]++] = keyed[k];
+    }
     keyed.swap(buffer);
   }
   for (std::size_t first = 0; first < n;) {
@@ -92,7 +116,8 @@ std::vector<std::size_t> hilbert_order(const std::vector<Vec2>& points, double w
     first = end;
   }
   std::vector<std::size_t> order(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;
+#pragma omp parallel for schedule(static) if (count > (1 << 16))
+  for (long k = 0; k < count; ++k) order[k] = keyed[k].second;
   return order;
 }
 

@@ -9,6 +9,8 @@
 #include <map>
 #include <utility>
 
+#include <omp.h>
+
 namespace curvesmooth {
 
 namespace {
@@ -48,13 +50,26 @@ class Refinement {
   // Splits, pass after pass, every leaf whose edges are all long, and computes the new midpoints' psi0 and size
   // after each pass (the next one judges the children with them). False when the vertices went over vertex_cap.
   bool refine(const SizeField& field, double vertex_cap) {
+    // A verdict reads the node's corners and their sizes, which no split changes: a block of the pass's nodes is
+    // judged on all threads, then split in order (a node split by a finer neighbour before its turn is skipped, as
+    // before). Blocks small enough to stay in cache between the two.
+    constexpr long kBlock = 1 << 15;
+    std::vector<char> wanted(kBlock);
     int judged_from = 0;
     while (judged_from < static_cast<int>(node_.size())) {
       const int judged_to = static_cast<int>(node_.size());
-      for (int t = judged_from; t < judged_to; ++t) {
-        if (node_[t].child < 0 && splits(node_[t])) split(t);
-        // Within the pass too: one pass can double the vertices (and the tree four times over).
-        if (static_cast<double>(point_.size()) > vertex_cap) return false;
+      for (long block = judged_from; block < judged_to; block += kBlock) {
+        const long count = std::min<long>(kBlock, judged_to - block);
+#pragma omp parallel for schedule(static) if (count >= kBlock)
+        for (long k = 0; k < count; ++k) {
+          const Node& node = node_[block + k];
+          wanted[k] = node.child < 0 && splits(node);
+        }
+        for (long k = 0; k < count; ++k) {
+          if (wanted[k] && node_[block + k].child < 0) split(static_cast<int>(block + k));
+          // Within the pass too: one pass can double the vertices (and the tree four times over).
+          if (static_cast<double>(point_.size()) > vertex_cap) return false;
+        }
       }
       judged_from = judged_to;
       evaluate_new_points(field);
@@ -62,46 +77,32 @@ class Refinement {
     return true;
   }
 
-  // The leaves, each closed around the midpoints on its edges (green), as triangles of the final mesh.
+  // The leaves, each closed around the midpoints on its edges (green), as triangles of the final mesh, in the
+  // leaves' order: each thread closes a contiguous range of nodes into a list of its own, and the lists are joined
+  // in order.
   std::vector<TriangleVertices> conforming_triangles() const {
+    const long nodes = static_cast<long>(node_.size());
+    std::vector<std::vector<TriangleVertices>> part;
     std::vector<TriangleVertices> triangles;
-    triangles.reserve(node_.size());
-    for (const Node& node : node_) {
-      if (node.child >= 0) continue;
-      std::array<int, 3> mid;
-      int hanging = 0;
-      for (int i = 0; i < 3; ++i) {
-        mid[i] = hanging_midpoint(node, i);
-        hanging += mid[i] >= 0;
-      }
-      if (hanging == 0) {
-        triangles.push_back({node.v[0], node.v[1], node.v[2]});
-      } else if (hanging == 3) {
-        triangles.push_back({node.v[0], mid[0], mid[2]});
-        triangles.push_back({mid[0], node.v[1], mid[1]});
-        triangles.push_back({mid[2], mid[1], node.v[2]});
-        triangles.push_back({mid[0], mid[1], mid[2]});
-      } else if (hanging == 1) {
-        const int i = mid[0] >= 0 ? 0 : mid[1] >= 0 ? 1 : 2;  // the edge v[i] -> v[i + 1] holds m
-        const int a = node.v[i], b = node.v[(i + 1) % 3], c = node.v[(i + 2) % 3];
-        triangles.push_back({a, mid[i], c});
-        triangles.push_back({mid[i], b, c});
-      } else {
-        const int plain = mid[0] < 0 ? 0 : mid[1] < 0 ? 1 : 2;  // the edge without a midpoint
-        // Rotated so that the plain edge is b -> c: midpoints on a -> b (mab) and c -> a (mca).
-        const int b = node.v[plain], c = node.v[(plain + 1) % 3], a = node.v[(plain + 2) % 3];
-        const int mab = mid[(plain + 2) % 3], mca = mid[(plain + 1) % 3];
-        triangles.push_back({a, mab, mca});
-        // The quad mab, b, c, mca by its shorter diagonal.
-        if (distance(point_[mab], point_[c]) <= distance(point_[b], point_[mca])) {
-          triangles.push_back({mab, b, c});
-          triangles.push_back({mab, c, mca});
-        } else {
-          triangles.push_back({mab, b, mca});
-          triangles.push_back({b, c, mca});
-        }
-      }
+#pragma omp parallel if (nodes > (1 << 15))
+    {
+      const long thread = omp_get_thread_num(), threads = omp_get_num_threads();
+#pragma omp single
+      part.resize(threads);  // the single's barrier: every thread sees the lists
+      std::vector<TriangleVertices>& mine = part[thread];
+      const long begin = nodes * thread / threads, end = nodes * (thread + 1) / threads;
+      mine.reserve(end - begin);
+      for (long t = begin; t < end; ++t)
+        if (node_[t].child < 0) close_leaf(node_[t], mine);
     }
+    if (part.size() == 1) return std::move(part.front());
+    std::size_t total = 0;
+    std::vector<std::size_t> offset;
+    for (const auto& list : part) offset.push_back(total), total += list.size();
+    triangles.resize(total);
+    const long lists = static_cast<long>(part.size());
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < lists; ++k) std::copy(part[k].begin(), part[k].end(), triangles.begin() + offset[k]);
     return triangles;
   }
 
@@ -132,6 +133,43 @@ class Refinement {
       if (!normalized_length_exceeds(length[k], size_[a], size_[b], std::sqrt(2.0) * shape)) return false;
     }
     return true;
+  }
+
+  // Appends the leaf's triangles, closed around the midpoints its finer neighbours put on its edges, to `out`.
+  void close_leaf(const Node& node, std::vector<TriangleVertices>& out) const {
+    std::array<int, 3> mid;
+    int hanging = 0;
+    for (int i = 0; i < 3; ++i) {
+      mid[i] = hanging_midpoint(node, i);
+      hanging += mid[i] >= 0;
+    }
+    if (hanging == 0) {
+      out.push_back({node.v[0], node.v[1], node.v[2]});
+    } else if (hanging == 3) {
+      out.push_back({node.v[0], mid[0], mid[2]});
+      out.push_back({mid[0], node.v[1], mid[1]});
+      out.push_back({mid[2], mid[1], node.v[2]});
+      out.push_back({mid[0], mid[1], mid[2]});
+    } else if (hanging == 1) {
+      const int i = mid[0] >= 0 ? 0 : mid[1] >= 0 ? 1 : 2;  // the edge v[i] -> v[i + 1] holds m
+      const int a = node.v[i], b = node.v[(i + 1) % 3], c = node.v[(i + 2) % 3];
+      out.push_back({a, mid[i], c});
+      out.push_back({mid[i], b, c});
+    } else {
+      const int plain = mid[0] < 0 ? 0 : mid[1] < 0 ? 1 : 2;  // the edge without a midpoint
+      // Rotated so that the plain edge is b -> c: midpoints on a -> b (mab) and c -> a (mca).
+      const int b = node.v[plain], c = node.v[(plain + 1) % 3], a = node.v[(plain + 2) % 3];
+      const int mab = mid[(plain + 2) % 3], mca = mid[(plain + 1) % 3];
+      out.push_back({a, mab, mca});
+      // The quad mab, b, c, mca by its shorter diagonal.
+      if (distance(point_[mab], point_[c]) <= distance(point_[b], point_[mca])) {
+        out.push_back({mab, b, c});
+        out.push_back({mab, c, mca});
+      } else {
+        out.push_back({mab, b, mca});
+        out.push_back({b, c, mca});
+      }
+    }
   }
 
   // The midpoint of edge i made by the split neighbour of the same level across it, or -1.
