@@ -11,6 +11,9 @@
 
 #include <chrono>
 #include <functional>
+#include <mutex>
+#include <set>
+#include <thread>
 
 using namespace curvesmooth;
 
@@ -71,13 +74,21 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
   cv::Mat labels(512, 512, CV_16UC1, cv::Scalar(0));
   for (int k = 0; k < 64; ++k)
     cv::circle(labels, cv::Point(32 + 64 * (k % 8), 32 + 64 * (k / 8)), 20 + k % 7, cv::Scalar(k + 1), cv::FILLED);
+  // The labels' solves report each cycle on the thread that ran it (Options::on_cycle): with threads = 1 all on the
+  // caller's, with every core on more than one (their tasks are shared out dynamically).
+  std::mutex guard;
+  std::set<std::thread::id> reporters;
+  options.on_cycle = [&](const CycleStats&) {
+    const std::lock_guard<std::mutex> lock(guard);
+    reporters.insert(std::this_thread::get_id());
+  };
   const Spent labelling = spent_on([&] { smooth_labels(labels, options); });
   INFO("smooth_labels(): cpu " << labelling.cpu << " s, wall " << labelling.wall << " s");
   CHECK(labelling.cpu <= labelling.wall + 0.02);
+  CHECK(reporters == std::set<std::thread::id>{std::this_thread::get_id()});
 
-  // And the team is used when asked for: the same call on every core spends more CPU than wall time.
   options.threads = 0;
-  const Spent all_cores = spent_on([&] { smooth_labels(labels, options); });
-  INFO("smooth_labels() on every core: cpu " << all_cores.cpu << " s, wall " << all_cores.wall << " s");
-  CHECK(all_cores.cpu > all_cores.wall);
+  reporters.clear();
+  smooth_labels(labels, options);
+  CHECK(reporters.size() > 1);
 }
