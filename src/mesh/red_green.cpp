@@ -78,31 +78,42 @@ class Refinement {
   }
 
   // The leaves, each closed around the midpoints on its edges (green), as triangles of the final mesh, in the
-  // leaves' order: each thread closes a contiguous range of nodes into a list of its own, and the lists are joined
-  // in order.
+  // leaves' order. On a team each thread closes a contiguous range of nodes, from the offset the ranges before it
+  // fill (a first pass counts them); the array is made on the calling thread, whose heap then holds it (another
+  // thread's would keep its memory from the rest of the smoothing: the tile's peak on two threads rose by 40 to 90
+  // MB with per-thread lists).
   std::vector<TriangleVertices> conforming_triangles() const {
     const long nodes = static_cast<long>(node_.size());
-    std::vector<std::vector<TriangleVertices>> part;
     std::vector<TriangleVertices> triangles;
+    std::vector<long> filled;
 #pragma omp parallel if (nodes > (1 << 15))
     {
       const long thread = omp_get_thread_num(), threads = omp_get_num_threads();
-#pragma omp single
-      part.resize(threads);  // the single's barrier: every thread sees the lists
-      std::vector<TriangleVertices>& mine = part[thread];
-      const long begin = nodes * thread / threads, end = nodes * (thread + 1) / threads;
-      mine.reserve(end - begin);
-      for (long t = begin; t < end; ++t)
-        if (node_[t].child < 0) close_leaf(node_[t], mine);
+      if (threads == 1) {
+        triangles.reserve(node_.size());
+        for (const Node& node : node_)
+          if (node.child < 0) close_leaf(node, [&](const TriangleVertices& t) { triangles.push_back(t); });
+      } else {
+        const long begin = nodes * thread / threads, end = nodes * (thread + 1) / threads;
+#pragma omp master
+        filled.assign(threads + 1, 0);
+#pragma omp barrier
+        long mine = 0;
+        for (long t = begin; t < end; ++t)
+          if (node_[t].child < 0) mine += 1 + hanging_count(node_[t]);
+        filled[thread + 1] = mine;
+#pragma omp barrier
+#pragma omp master
+        {
+          for (long k = 1; k <= threads; ++k) filled[k] += filled[k - 1];
+          triangles.resize(filled[threads]);
+        }
+#pragma omp barrier
+        TriangleVertices* out = triangles.data() + filled[thread];
+        for (long t = begin; t < end; ++t)
+          if (node_[t].child < 0) close_leaf(node_[t], [&](const TriangleVertices& triangle) { *out++ = triangle; });
+      }
     }
-    if (part.size() == 1) return std::move(part.front());
-    std::size_t total = 0;
-    std::vector<std::size_t> offset;
-    for (const auto& list : part) offset.push_back(total), total += list.size();
-    triangles.resize(total);
-    const long lists = static_cast<long>(part.size());
-#pragma omp parallel for schedule(static)
-    for (long k = 0; k < lists; ++k) std::copy(part[k].begin(), part[k].end(), triangles.begin() + offset[k]);
     return triangles;
   }
 
@@ -135,8 +146,16 @@ class Refinement {
     return true;
   }
 
-  // Appends the leaf's triangles, closed around the midpoints its finer neighbours put on its edges, to `out`.
-  void close_leaf(const Node& node, std::vector<TriangleVertices>& out) const {
+  int hanging_count(const Node& node) const {
+    int hanging = 0;
+    for (int i = 0; i < 3; ++i) hanging += hanging_midpoint(node, i) >= 0;
+    return hanging;
+  }
+
+  // Calls emit(triangle) for each of the leaf's triangles, closed around the midpoints its finer neighbours put on
+  // its edges.
+  template <class Emit>
+  void close_leaf(const Node& node, Emit emit) const {
     std::array<int, 3> mid;
     int hanging = 0;
     for (int i = 0; i < 3; ++i) {
@@ -144,30 +163,30 @@ class Refinement {
       hanging += mid[i] >= 0;
     }
     if (hanging == 0) {
-      out.push_back({node.v[0], node.v[1], node.v[2]});
+      emit({node.v[0], node.v[1], node.v[2]});
     } else if (hanging == 3) {
-      out.push_back({node.v[0], mid[0], mid[2]});
-      out.push_back({mid[0], node.v[1], mid[1]});
-      out.push_back({mid[2], mid[1], node.v[2]});
-      out.push_back({mid[0], mid[1], mid[2]});
+      emit({node.v[0], mid[0], mid[2]});
+      emit({mid[0], node.v[1], mid[1]});
+      emit({mid[2], mid[1], node.v[2]});
+      emit({mid[0], mid[1], mid[2]});
     } else if (hanging == 1) {
       const int i = mid[0] >= 0 ? 0 : mid[1] >= 0 ? 1 : 2;  // the edge v[i] -> v[i + 1] holds m
       const int a = node.v[i], b = node.v[(i + 1) % 3], c = node.v[(i + 2) % 3];
-      out.push_back({a, mid[i], c});
-      out.push_back({mid[i], b, c});
+      emit({a, mid[i], c});
+      emit({mid[i], b, c});
     } else {
       const int plain = mid[0] < 0 ? 0 : mid[1] < 0 ? 1 : 2;  // the edge without a midpoint
       // Rotated so that the plain edge is b -> c: midpoints on a -> b (mab) and c -> a (mca).
       const int b = node.v[plain], c = node.v[(plain + 1) % 3], a = node.v[(plain + 2) % 3];
       const int mab = mid[(plain + 2) % 3], mca = mid[(plain + 1) % 3];
-      out.push_back({a, mab, mca});
+      emit({a, mab, mca});
       // The quad mab, b, c, mca by its shorter diagonal.
       if (distance(point_[mab], point_[c]) <= distance(point_[b], point_[mca])) {
-        out.push_back({mab, b, c});
-        out.push_back({mab, c, mca});
+        emit({mab, b, c});
+        emit({mab, c, mca});
       } else {
-        out.push_back({mab, b, mca});
-        out.push_back({b, c, mca});
+        emit({mab, b, mca});
+        emit({b, c, mca});
       }
     }
   }

@@ -5,12 +5,10 @@
 #include "level_set/flow.hpp"
 #include "level_set/signed_distance.hpp"
 #include "level_set/zero_contour.hpp"
-#include "first_exception.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 namespace curvesmooth {
 
@@ -45,34 +43,15 @@ void phi_from_rings(const FlatMesh& mesh, std::vector<double>& phi, const std::v
       const Vec2 p = ring[i], q = ring[(i + 1) % ring.size()];
       if (!on_one_side(p, q)) a.push_back(p), b.push_back(q);
     }
-  // The rings' distance, the solve's zero set's (which the clamp measures from) and the rings' winding rule are
-  // independent, and their builds mostly serial: built side by side, each on one thread (a build is the same on
-  // any number of threads). On the nucleus tile 0.17 -> 0.13 s on two threads (BENCHMARKS.md, session 28).
-  std::optional<SegmentDistance> to_curve_built, to_old_built;
-  std::optional<EvenOddRule> crossings_built;
-  ZeroSegments old_set;
-  FirstException failure;
-#pragma omp parallel sections
-  {
-#pragma omp section
-    failure.run([&] { to_curve_built.emplace(a, b); });
-#pragma omp section
-    failure.run([&] {
-      old_set = zero_segments(mesh, phi);
-      to_old_built.emplace(old_set.a, old_set.b);
-    });
-#pragma omp section
-    failure.run([&] { crossings_built.emplace(rings); });
-  }
-  failure.rethrow();
-  const SegmentDistance& to_curve = *to_curve_built;
+  const SegmentDistance to_curve(a, b);
   if (to_curve.empty()) return;
-  const SegmentDistance& to_old = *to_old_built;
-  const EvenOddRule& crossings = *crossings_built;
+  const EvenOddRule crossings(rings);
   const double nudge = 2.0 * side_tolerance;
   const std::vector<int> order = query_order(mesh.point);  // the values do not depend on it, only the time
   const int n = mesh.vertex_count();
   const std::vector<double> old_phi = phi;
+  const ZeroSegments old_set = zero_segments(mesh, old_phi);
+  const SegmentDistance to_old(old_set.a, old_set.b);  // the solve's zero set, which the clamp measures from
   // A vertex's winding number, asked just inside the image when it lies on a side (the rings' closing pieces there,
   // where the crossing rule's half-open test may say either). Inside the sides by the nudge, the segment between two
   // vertices stays off the side pieces, which the distance leaves out; so a vertex inside the disk around the last
