@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <random>
 #include <vector>
 
@@ -38,4 +40,36 @@ TEST_CASE("bucket_table of no items is a table of empty buckets", "[bucket_table
   CHECK(table.entries.empty());
   const auto none = bucket_table<int>(0, 0, [](int, auto&&) {});
   CHECK(none.first == std::vector<int>{0});
+}
+
+TEST_CASE("bucket_table on a team is the serial table, entry for entry, on any number of threads", "[bucket_table]") {
+  // 200 000 items (above the team's threshold), 0 to 3 entries each in 5 000 buckets, most of them in a few.
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> bucket_of(0, 4999), crowded(0, 9), entries_of(0, 3);
+  std::vector<std::vector<std::pair<int, int>>> item_entries(200000);
+  for (int item = 0; item < 200000; ++item)
+    for (int k = entries_of(random); k > 0; --k)
+      item_entries[item].push_back({k == 1 ? crowded(random) : bucket_of(random), 4 * item + k});
+  const auto table_on = [&](int threads) {
+    const int team = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const auto table = bucket_table<int>(5000, 200000, [&](int item, auto&& add) {
+      for (const auto& [bucket, entry] : item_entries[item]) add(bucket, entry);
+    });
+    omp_set_num_threads(team);
+    return table;
+  };
+  const auto serial = table_on(1);
+  std::vector<std::vector<int>> expected(5000);
+  for (const auto& entries : item_entries)
+    for (const auto& [bucket, entry] : entries) expected[bucket].push_back(entry);
+  for (int bucket = 0; bucket < 5000; ++bucket)
+    REQUIRE(std::vector<int>(serial.entries.begin() + serial.first[bucket],
+                             serial.entries.begin() + serial.first[bucket + 1]) == expected[bucket]);
+  for (const int threads : {2, 3}) {
+    INFO(threads << " threads");
+    const auto team = table_on(threads);
+    CHECK(team.first == serial.first);
+    CHECK(team.entries == serial.entries);
+  }
 }
