@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <future>
 #include <memory>
 #include <new>
 #include <optional>
@@ -346,16 +345,9 @@ Outcome run_job(const Job& job, const Settings& settings) {
     if (settings.simplify_px > 0.0) result.contours = curvesmooth::simplify(result.contours, settings.simplify_px);
 
     warn_if_clamped(job, settings, result.report);
-    // The mask's file is encoded on a thread of its own while the job makes the rest, when it may use more than one
-    // thread: the encoders are serial, and a 4096 px mask's PNG took 38 ms, as long as the counts and the contours
-    // together (BENCHMARKS.md, session 28). The same bytes either way.
-    std::future<std::string> mask_bytes;
-    if (!job.output.empty())
-      mask_bytes = std::async(settings.options.threads > 1 ? std::launch::async : std::launch::deferred,
-                              [&] { return encode_output(job.output, result.mask, geo); });
     const ComponentCounts counts = count_components(mask, result.mask);
     std::vector<curvesmooth::PendingFile> files;
-    if (!job.output.empty()) files.push_back({job.output.string(), {}});  // its bytes below
+    if (!job.output.empty()) files.push_back({job.output.string(), encode_output(job.output, result.mask, geo)});
     if (!job.overlay.empty()) {
       curvesmooth::OverlayStyle style;
       style.scale = settings.overlay_scale;
@@ -403,7 +395,6 @@ Outcome run_job(const Job& job, const Settings& settings) {
       const auto replace = nlohmann::ordered_json::error_handler_t::replace;
       files.push_back({job.stats.string(), stats.dump(2, ' ', false, replace) + "\n"});
     }
-    if (mask_bytes.valid()) files.front().bytes = mask_bytes.get();
     try {
       curvesmooth::write_files_atomically(files);
     } catch (const curvesmooth::IoError& e) {
