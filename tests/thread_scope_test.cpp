@@ -41,6 +41,7 @@ Spent spent_on(const std::function<void()>& work) {
 }  // namespace
 
 TEST_CASE("ThreadScope bounds the calling thread's OpenMP team and gives the caller's back", "[threads]") {
+  const int caller = omp_get_max_threads();
   omp_set_num_threads(3);
   {
     const ThreadScope one(1);
@@ -52,7 +53,7 @@ TEST_CASE("ThreadScope bounds the calling thread's OpenMP team and gives the cal
     CHECK(omp_get_max_threads() == 1);
   }
   CHECK(omp_get_max_threads() == 3);
-  omp_set_num_threads(omp_get_num_procs());
+  omp_set_num_threads(caller);
 }
 
 // One thread cannot spend more CPU time than wall time: a call that did (beyond the clocks' ticks) ran a team. Each
@@ -63,13 +64,23 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
     WARN("one core: nothing to tell apart");
     return;
   }
+  const int caller = omp_get_max_threads();
   omp_set_num_threads(omp_get_num_procs());
   const synthetic::CornerShape shape = synthetic::noisy_circle(1024, 2.0);
   Options options;
   options.threads = 1;
+  // smooth() reports its cycles on the calling thread, inside the call's scope: the team its loops get there.
+  int team_in_call = 0;
+  options.on_cycle = [&](const CycleStats&) { team_in_call = omp_get_max_threads(); };
   const Spent smoothing = spent_on([&] { smooth(shape.mask, options); });
   INFO("smooth(): cpu " << smoothing.cpu << " s, wall " << smoothing.wall << " s");
   CHECK(smoothing.cpu <= smoothing.wall + 0.02);
+  CHECK(team_in_call == 1);
+  CHECK(omp_get_max_threads() == omp_get_num_procs());  // the caller's again
+  options.threads = 0;
+  smooth(shape.mask, options);
+  CHECK(team_in_call == omp_get_num_procs());
+  options.threads = 1;
 
   cv::Mat labels(512, 512, CV_16UC1, cv::Scalar(0));
   for (int k = 0; k < 64; ++k)
@@ -91,4 +102,5 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
   reporters.clear();
   smooth_labels(labels, options);
   CHECK(reporters.size() > 1);
+  omp_set_num_threads(caller);
 }

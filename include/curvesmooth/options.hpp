@@ -88,11 +88,12 @@ struct Options {
   double gap_tol = 1e-5;         // Scheme::Fast: stop when the duality gap, a bound on the distance to the minimum,
                                  // is below this fraction of the functional (docs/SPEC.md, "Duality gap")
   long max_steps = 2000000;      // step cap of one solve
-  int threads = 1;               // threads of the call (every parallel loop: the pixel stages, the meshing, the
+  int threads = 1;               // threads of the call (every OpenMP loop: the pixel stages, the meshing, the
                                  // solver, the polish; smooth_labels' labels); 0 = all cores. Results are the same
                                  // bits for every value. 1 by default: a library caller chooses its own parallelism
                                  // (one call per core, Dask workers); the CLI uses all cores for one file
-                                 // (BENCHMARKS.md, "Threads")
+                                 // (BENCHMARKS.md, "Threads"). OpenCV's own pool (its filters) is the process's:
+                                 // cv::setNumThreads sets it
 };
 
 /// lambda in normalized units for an image of the given size: options.lambda when > 0,

@@ -73,35 +73,36 @@ std::vector<std::size_t> hilbert_order(const std::vector<Vec2>& points, double w
   // By the keys' 48 bits, a stable counting pass over each 12-bit digit from the lowest (std::sort of 1.8 M pairs
   // took 0.07 s on the tile); within a run of equal keys the points stay in index order, then go by (x, y). A pass
   // on several threads places every entry where the serial pass would: each thread counts the digits of a
-  // contiguous range, a bucket's entries go range by range, and each thread scatters its range in order.
+  // contiguous chunk, a bucket's entries go chunk by chunk, and each thread scatters its chunk in order.
   constexpr int kDigitBits = 12, kDigits = 2 * kOrder / kDigitBits;
   constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
-  std::vector<std::size_t> start;  // per thread, per bucket: where its next entry goes
+  // The entries in contiguous chunks, one a thread; the per-chunk counts made here, outside the regions (an
+  // allocation's failure is an exception, which may not leave one).
+  const long chunks = omp_in_parallel() || count <= (1 << 16) ? 1 : omp_get_max_threads();
+  const auto chunk_begin = [&](long chunk) { return count * chunk / chunks; };
+  std::vector<std::size_t> start(kBuckets * chunks);  // per chunk, per bucket: where its next entry goes
   for (int digit = 0; digit < kDigits; ++digit) {
     const int shift = digit * kDigitBits;
     const auto bucket = [&](const std::pair<std::uint64_t, std::size_t>& entry) {
       return (entry.first >> shift) & (kBuckets - 1);
     };
-#pragma omp parallel if (count > (1 << 16))
-    {
-      const long thread = omp_get_thread_num(), threads = omp_get_num_threads();
-      const long begin = count * thread / threads, end = count * (thread + 1) / threads;
-#pragma omp single
-      start.assign(kBuckets * threads, 0);
-      std::size_t* mine = start.data() + thread * kBuckets;
-      for (long k = begin; k < end; ++k) ++mine[bucket(keyed[k])];
-#pragma omp barrier
-#pragma omp single
-      {
-        std::size_t placed = 0;
-        for (std::size_t b = 0; b < kBuckets; ++b)
-          for (long t = 0; t < threads; ++t) {
-            const std::size_t entries = start[t * kBuckets + b];
-            start[t * kBuckets + b] = placed;
-            placed += entries;
-          }
+    std::fill(start.begin(), start.end(), 0);
+#pragma omp parallel for schedule(static) if (chunks > 1)
+    for (long chunk = 0; chunk < chunks; ++chunk) {
+      std::size_t* const mine = start.data() + chunk * kBuckets;
+      for (long k = chunk_begin(chunk); k < chunk_begin(chunk + 1); ++k) ++mine[bucket(keyed[k])];
+    }
+    std::size_t placed = 0;
+    for (std::size_t b = 0; b < kBuckets; ++b)
+      for (long chunk = 0; chunk < chunks; ++chunk) {
+        const std::size_t entries = start[chunk * kBuckets + b];
+        start[chunk * kBuckets + b] = placed;
+        placed += entries;
       }
-      for (long k = begin; k < end; ++k) buffer[mine[bucket(keyed[k])]++] = keyed[k];
+#pragma omp parallel for schedule(static) if (chunks > 1)
+    for (long chunk = 0; chunk < chunks; ++chunk) {
+      std::size_t* const mine = start.data() + chunk * kBuckets;
+      for (long k = chunk_begin(chunk); k < chunk_begin(chunk + 1); ++k) buffer[mine[bucket(keyed[k])]++] = keyed[k];
     }
     keyed.swap(buffer);
   }

@@ -78,41 +78,36 @@ class Refinement {
   }
 
   // The leaves, each closed around the midpoints on its edges (green), as triangles of the final mesh, in the
-  // leaves' order. On a team each thread closes a contiguous range of nodes, from the offset the ranges before it
-  // fill (a first pass counts them); the array is made on the calling thread, whose heap then holds it (another
-  // thread's would keep its memory from the rest of the smoothing: the tile's peak on two threads rose by 40 to 90
-  // MB with per-thread lists).
+  // leaves' order. On a team the nodes go in contiguous chunks, one a thread: a first region counts each chunk's
+  // triangles, the array is made between the regions (on the calling thread, whose heap then holds it, and where
+  // an allocation's failure is an exception, which may not leave a region), and a second closes each chunk from its
+  // offset.
   std::vector<TriangleVertices> conforming_triangles() const {
     const long nodes = static_cast<long>(node_.size());
     std::vector<TriangleVertices> triangles;
-    std::vector<long> filled;
-#pragma omp parallel if (nodes > (1 << 15))
-    {
-      const long thread = omp_get_thread_num(), threads = omp_get_num_threads();
-      if (threads == 1) {
-        triangles.reserve(node_.size());
-        for (const Node& node : node_)
-          if (node.child < 0) close_leaf(node, [&](const TriangleVertices& t) { triangles.push_back(t); });
-      } else {
-        const long begin = nodes * thread / threads, end = nodes * (thread + 1) / threads;
-#pragma omp master
-        filled.assign(threads + 1, 0);
-#pragma omp barrier
-        long mine = 0;
-        for (long t = begin; t < end; ++t)
-          if (node_[t].child < 0) mine += 1 + hanging_count(node_[t]);
-        filled[thread + 1] = mine;
-#pragma omp barrier
-#pragma omp master
-        {
-          for (long k = 1; k <= threads; ++k) filled[k] += filled[k - 1];
-          triangles.resize(filled[threads]);
-        }
-#pragma omp barrier
-        TriangleVertices* out = triangles.data() + filled[thread];
-        for (long t = begin; t < end; ++t)
-          if (node_[t].child < 0) close_leaf(node_[t], [&](const TriangleVertices& triangle) { *out++ = triangle; });
-      }
+    const long chunks = omp_in_parallel() || nodes <= (1 << 15) ? 1 : omp_get_max_threads();
+    if (chunks == 1) {
+      triangles.reserve(node_.size());
+      for (const Node& node : node_)
+        if (node.child < 0) close_leaf(node, [&](const TriangleVertices& t) { triangles.push_back(t); });
+      return triangles;
+    }
+    const auto chunk_begin = [&](long chunk) { return nodes * chunk / chunks; };
+    std::vector<long> offset(chunks + 1, 0);
+#pragma omp parallel for schedule(static)
+    for (long chunk = 0; chunk < chunks; ++chunk) {
+      long count = 0;
+      for (long t = chunk_begin(chunk); t < chunk_begin(chunk + 1); ++t)
+        if (node_[t].child < 0) count += 1 + hanging_count(node_[t]);
+      offset[chunk + 1] = count;
+    }
+    for (long chunk = 0; chunk < chunks; ++chunk) offset[chunk + 1] += offset[chunk];
+    triangles.resize(offset[chunks]);
+#pragma omp parallel for schedule(static)
+    for (long chunk = 0; chunk < chunks; ++chunk) {
+      TriangleVertices* out = triangles.data() + offset[chunk];
+      for (long t = chunk_begin(chunk); t < chunk_begin(chunk + 1); ++t)
+        if (node_[t].child < 0) close_leaf(node_[t], [&](const TriangleVertices& triangle) { *out++ = triangle; });
     }
     return triangles;
   }

@@ -50,12 +50,13 @@ int run(int argc, char** argv) {
   const int threads_per_file = std::max(1, cores / workers);
   Settings file_settings = settings;
   if (!settings.threads_given) file_settings.options.threads = threads_per_file;
-  if (workers > 1) cv::setNumThreads(1);
+  // OpenCV's pool is the process's: one thread when the workers share the machine, else the file's threads.
+  cv::setNumThreads(workers > 1 ? 1 : file_settings.options.threads);
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::vector<Outcome> outcomes(jobs.size());
   const auto work = [&] {
-    omp_set_num_threads(threads_per_file);
+    omp_set_num_threads(file_settings.options.threads);  // the file's threads, --threads when given
     for (std::size_t k = next++; k < jobs.size(); k = next++) {
       outcomes[k] = run_job(jobs[k], file_settings);
       const std::size_t finished = ++done;
