@@ -586,7 +586,7 @@ double children_cpu_seconds() {
 // One thread cannot spend more CPU time than wall time. With --threads 1 the pixel stages, the meshing and the
 // writers still ran on every core (the one-file team was --jobs; session 28). (That every core is used without
 // the flags is not asked here: on a loaded machine a team's threads need not overlap.)
-TEST_CASE("one file run with --threads 1 or --jobs 1 stays on one thread", "[cli][threads]") {
+TEST_CASE("a run with --threads 1 or --jobs 1 stays on one thread, one file or a folder", "[cli][threads]") {
   if (std::thread::hardware_concurrency() < 2) {
     WARN("one core: nothing to tell apart");
     return;
@@ -599,13 +599,18 @@ TEST_CASE("one file run with --threads 1 or --jobs 1 stays on one thread", "[cli
                cv::FILLED);
   for (int k = 0; k < 3000; ++k) mask.at<unsigned char>(random.uniform(0, 1024), random.uniform(0, 1024)) ^= 255;
   REQUIRE(cv::imwrite(folder / "in.png", mask));
-  for (const std::string flags : {"--threads 1", "--jobs 1"}) {
+  fs::create_directories(folder / "masks");
+  for (const char* name : {"a.png", "b.png"}) fs::copy_file(folder / "in.png", fs::path(folder / "masks") / name);
+  // One file, and a folder of two on one worker (there the command line's own team and OpenCV's pool followed the
+  // worker's share of the cores, not --threads; at this size their loops were too short for this check to see it).
+  for (const std::string run : {"in.png -o out.png --threads 1", "in.png -o out.png --jobs 1",
+                                "masks -o out --jobs 1 --threads 1"}) {
     const double cpu = children_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
-    REQUIRE(folder.run("in.png -o out.png --contours out.geojson -q " + flags).status == 0);
+    REQUIRE(folder.run(run + " --contours " + (run[0] == 'm' ? "out" : "out.geojson") + " -q").status == 0);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double spent = children_cpu_seconds() - cpu;
-    INFO("'" << flags << "': cpu " << spent << " s, wall " << wall << " s");
+    INFO("'" << run << "': cpu " << spent << " s, wall " << wall << " s");
     CHECK(spent <= wall + 0.02);
   }
 }
