@@ -28,6 +28,7 @@ BucketTable<Entry> bucket_table(int buckets, int items, const ForEachEntry& for_
   BucketTable<Entry> table;
   table.first.assign(static_cast<std::size_t>(buckets) + 1, 0);
   const long team = omp_in_parallel() ? 1 : omp_get_max_threads();
+  // Small tables (a label crop's) go without any region: three inactive ones made a 1000-item table 1.1 -> 4.9 us.
   if (team == 1 || items < (1 << 16) || team * buckets > 2L * items) {
     for (int item = 0; item < items; ++item)
       for_each_entry(item, [&](int bucket, const Entry&) { ++table.first[bucket + 1]; });
@@ -47,7 +48,7 @@ BucketTable<Entry> bucket_table(int buckets, int items, const ForEachEntry& for_
 #pragma omp parallel for schedule(static)
   for (int chunk = 0; chunk < chunks; ++chunk) {
     int* const mine = slot.data() + static_cast<std::size_t>(chunk) * buckets;
-    for (int item = chunk_begin(chunk); item < chunk_begin(chunk + 1); ++item)
+    for (int item = chunk_begin(chunk), end = chunk_begin(chunk + 1); item < end; ++item)
       for_each_entry(item, [&](int bucket, const Entry&) { ++mine[bucket]; });
   }
 #pragma omp parallel for schedule(static)
@@ -66,7 +67,7 @@ BucketTable<Entry> bucket_table(int buckets, int items, const ForEachEntry& for_
 #pragma omp parallel for schedule(static)
   for (int chunk = 0; chunk < chunks; ++chunk) {
     int* const mine = slot.data() + static_cast<std::size_t>(chunk) * buckets;
-    for (int item = chunk_begin(chunk); item < chunk_begin(chunk + 1); ++item)
+    for (int item = chunk_begin(chunk), end = chunk_begin(chunk + 1); item < end; ++item)
       for_each_entry(item, [&](int bucket, const Entry& entry) {
         table.entries[table.first[bucket] + mine[bucket]++] = entry;
       });

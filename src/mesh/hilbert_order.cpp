@@ -86,23 +86,45 @@ std::vector<std::size_t> hilbert_order(const std::vector<Vec2>& points, double w
     const auto bucket = [&](const std::pair<std::uint64_t, std::size_t>& entry) {
       return (entry.first >> shift) & (kBuckets - 1);
     };
-    std::fill(start.begin(), start.end(), 0);
-#pragma omp parallel for schedule(static) if (chunks > 1)
-    for (long chunk = 0; chunk < chunks; ++chunk) {
+    const auto count_chunk = [&](long chunk) {
       std::size_t* const mine = start.data() + chunk * kBuckets;
-      for (long k = chunk_begin(chunk); k < chunk_begin(chunk + 1); ++k) ++mine[bucket(keyed[k])];
+      for (long k = chunk_begin(chunk), end = chunk_begin(chunk + 1); k < end; ++k) ++mine[bucket(keyed[k])];
+    };
+    const auto scatter_chunk = [&](long chunk) {
+      std::size_t* const mine = start.data() + chunk * kBuckets;
+      for (long k = chunk_begin(chunk), end = chunk_begin(chunk + 1); k < end; ++k)
+        buffer[mine[bucket(keyed[k])]++] = keyed[k];
+    };
+    std::fill(start.begin(), start.end(), 0);
+    // One chunk (a crop's mesh) goes without a region and its scan without the loop over chunks: a crop-sized call
+    // (700 points, one thread) had gone from 28 to 45 us with them.
+    if (chunks == 1) {
+      count_chunk(0);
+    } else {
+#pragma omp parallel for schedule(static)
+      for (long chunk = 0; chunk < chunks; ++chunk) count_chunk(chunk);
     }
+    // Each slot becomes the entries placed before it, bucket by bucket and within a bucket chunk by chunk.
     std::size_t placed = 0;
-    for (std::size_t b = 0; b < kBuckets; ++b)
-      for (long chunk = 0; chunk < chunks; ++chunk) {
-        const std::size_t entries = start[chunk * kBuckets + b];
-        start[chunk * kBuckets + b] = placed;
+    if (chunks == 1) {
+      for (std::size_t b = 0; b < kBuckets; ++b) {
+        const std::size_t entries = start[b];
+        start[b] = placed;
         placed += entries;
       }
-#pragma omp parallel for schedule(static) if (chunks > 1)
-    for (long chunk = 0; chunk < chunks; ++chunk) {
-      std::size_t* const mine = start.data() + chunk * kBuckets;
-      for (long k = chunk_begin(chunk); k < chunk_begin(chunk + 1); ++k) buffer[mine[bucket(keyed[k])]++] = keyed[k];
+    } else {
+      for (std::size_t b = 0; b < kBuckets; ++b)
+        for (long chunk = 0; chunk < chunks; ++chunk) {
+          const std::size_t entries = start[chunk * kBuckets + b];
+          start[chunk * kBuckets + b] = placed;
+          placed += entries;
+        }
+    }
+    if (chunks == 1) {
+      scatter_chunk(0);
+    } else {
+#pragma omp parallel for schedule(static)
+      for (long chunk = 0; chunk < chunks; ++chunk) scatter_chunk(chunk);
     }
     keyed.swap(buffer);
   }

@@ -60,10 +60,12 @@ class Refinement {
       const int judged_to = static_cast<int>(node_.size());
       for (long block = judged_from; block < judged_to; block += kBlock) {
         const long count = std::min<long>(kBlock, judged_to - block);
-#pragma omp parallel for schedule(static) if (count >= kBlock)
-        for (long k = 0; k < count; ++k) {
-          const Node& node = node_[block + k];
-          wanted[k] = node.child < 0 && splits(node);
+        const auto judge = [&](long k) { wanted[k] = node_[block + k].child < 0 && splits(node_[block + k]); };
+        if (count < kBlock) {  // a crop's passes: no region, which costs a call into the runtime even inactive
+          for (long k = 0; k < count; ++k) judge(k);
+        } else {
+#pragma omp parallel for schedule(static)
+          for (long k = 0; k < count; ++k) judge(k);
         }
         for (long k = 0; k < count; ++k) {
           if (wanted[k] && node_[block + k].child < 0) split(static_cast<int>(block + k));
@@ -97,7 +99,7 @@ class Refinement {
 #pragma omp parallel for schedule(static)
     for (long chunk = 0; chunk < chunks; ++chunk) {
       long count = 0;
-      for (long t = chunk_begin(chunk); t < chunk_begin(chunk + 1); ++t)
+      for (long t = chunk_begin(chunk), end = chunk_begin(chunk + 1); t < end; ++t)
         if (node_[t].child < 0) count += 1 + hanging_count(node_[t]);
       offset[chunk + 1] = count;
     }
@@ -106,7 +108,7 @@ class Refinement {
 #pragma omp parallel for schedule(static)
     for (long chunk = 0; chunk < chunks; ++chunk) {
       TriangleVertices* out = triangles.data() + offset[chunk];
-      for (long t = chunk_begin(chunk); t < chunk_begin(chunk + 1); ++t)
+      for (long t = chunk_begin(chunk), end = chunk_begin(chunk + 1); t < end; ++t)
         if (node_[t].child < 0) close_leaf(node_[t], [&](const TriangleVertices& triangle) { *out++ = triangle; });
     }
     return triangles;
