@@ -12,7 +12,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,6 +31,7 @@
 
 namespace fs = std::filesystem;
 using curvesmooth::test::mismatches;
+using curvesmooth::test::cpu_seconds;
 using curvesmooth::test::read_text;
 
 namespace {
@@ -575,14 +575,6 @@ TEST_CASE("the --threads option gives the same bytes for every N", "[cli][determ
   CHECK(bad.status == 2);
 }
 
-// The CPU seconds of the children that ended so far (user and system).
-double children_cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_CHILDREN, &usage);
-  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
 // One thread cannot spend more CPU time than wall time. With --threads 1 the pixel stages, the meshing and the
 // writers still ran on every core (the one-file team was --jobs; session 28). (That every core is used without
 // the flags is not asked here: on a loaded machine a team's threads need not overlap.)
@@ -605,11 +597,11 @@ TEST_CASE("a run with --threads 1 or --jobs 1 stays on one thread, one file or a
   // worker's share of the cores, not --threads; at this size their loops were too short for this check to see it).
   for (const std::string run : {"in.png -o out.png --threads 1", "in.png -o out.png --jobs 1",
                                 "masks -o out --jobs 1 --threads 1"}) {
-    const double cpu = children_cpu_seconds();
+    const double cpu = cpu_seconds(RUSAGE_CHILDREN);
     const auto start = std::chrono::steady_clock::now();
     REQUIRE(folder.run(run + " --contours " + (run[0] == 'm' ? "out" : "out.geojson") + " -q").status == 0);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double spent = children_cpu_seconds() - cpu;
+    const double spent = cpu_seconds(RUSAGE_CHILDREN) - cpu;
     INFO("'" << run << "': cpu " << spent << " s, wall " << wall << " s");
     CHECK(spent <= wall + 0.02);
   }

@@ -1,4 +1,5 @@
 #include "thread_scope.hpp"
+#include "support/test_support.hpp"
 #include "synthetic/corner_shapes.hpp"
 
 #include <curvesmooth/labels.hpp>
@@ -7,7 +8,6 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <sys/resource.h>
 
 #include <chrono>
 #include <functional>
@@ -19,23 +19,15 @@ using namespace curvesmooth;
 
 namespace {
 
-// The process's CPU seconds (every thread's, user and system).
-double process_cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
 struct Spent {
   double cpu = 0.0, wall = 0.0;
 };
 
 Spent spent_on(const std::function<void()>& work) {
-  const double cpu = process_cpu_seconds();
+  const double cpu = test::cpu_seconds(RUSAGE_SELF);
   const auto start = std::chrono::steady_clock::now();
   work();
-  return {process_cpu_seconds() - cpu, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  return {test::cpu_seconds(RUSAGE_SELF) - cpu, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
 }
 
 }  // namespace

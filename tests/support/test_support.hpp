@@ -1,7 +1,8 @@
 #pragma once
-// Small helpers the unit tests share: mask comparison, a pixel-exact disk, text files and scratch folders.
+// Small helpers the unit tests share: mask comparison, a pixel-exact disk, text files, scratch folders, CPU time.
 #include <opencv2/core.hpp>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -25,6 +26,15 @@ inline cv::Mat disk_mask(cv::Size size, cv::Point2d centre, double r) {
     for (int x = 0; x < size.width; ++x)
       if (std::hypot(x + 0.5 - centre.x, y + 0.5 - centre.y) < r) mask.at<unsigned char>(y, x) = 255;
   return mask;
+}
+
+/// CPU seconds (user and system) of getrusage's `who`: RUSAGE_SELF, every thread of this process; RUSAGE_CHILDREN,
+/// the children that ended so far.
+inline double cpu_seconds(int who) {
+  rusage usage{};
+  getrusage(who, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 inline std::string read_text(const std::filesystem::path& path) {
