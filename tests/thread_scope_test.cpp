@@ -58,6 +58,10 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
   }
   const int caller = omp_get_max_threads();
   omp_set_num_threads(omp_get_num_procs());
+  // No idle workers of an earlier team (another test's, when the tests share a process) may be spinning while the
+  // calls below are timed: LLVM's runtime (the sanitizers' build) keeps them spinning 200 ms (KMP_BLOCKTIME), GCC's a
+  // few milliseconds (GOMP_SPINCOUNT), and CPU time counts them. A soft pause lets them go.
+  omp_pause_resource_all(omp_pause_soft);
   const synthetic::CornerShape shape = synthetic::noisy_circle(1024, 2.0);
   Options options;
   options.threads = 1;
@@ -69,11 +73,10 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
   CHECK(smoothing.cpu <= smoothing.wall + 0.02);
   CHECK(team_in_call == 1);
   CHECK(omp_get_max_threads() == omp_get_num_procs());  // the caller's again
-  options.threads = 0;
-  smooth(shape.mask, options);
-  CHECK(team_in_call == omp_get_num_procs());
-  options.threads = 1;
 
+  // The calls with threads = 1 come before any team of more, for the same reason (measured: 9 ms of CPU beyond the
+  // wall time after a two-thread smooth() with GCC's runtime, 0.2 ms with GOMP_SPINCOUNT=0; 0.07 to 0.19 s with
+  // LLVM's under the address sanitizer, which failed session 29's CI).
   cv::Mat labels(512, 512, CV_16UC1, cv::Scalar(0));
   for (int k = 0; k < 64; ++k)
     cv::circle(labels, cv::Point(32 + 64 * (k % 8), 32 + 64 * (k / 8)), 20 + k % 7, cv::Scalar(k + 1), cv::FILLED);
@@ -91,6 +94,13 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
   CHECK(reporters == std::set<std::thread::id>{std::this_thread::get_id()});
 
   options.threads = 0;
+  options.on_cycle = [&](const CycleStats&) { team_in_call = omp_get_max_threads(); };
+  smooth(shape.mask, options);
+  CHECK(team_in_call == omp_get_num_procs());
+  options.on_cycle = [&](const CycleStats&) {
+    const std::lock_guard<std::mutex> lock(guard);
+    reporters.insert(std::this_thread::get_id());
+  };
   reporters.clear();
   smooth_labels(labels, options);
   CHECK(reporters.size() > 1);
