@@ -100,7 +100,10 @@ class Refinement {
     for (long chunk = 0; chunk < chunks; ++chunk) {
       long count = 0;
       for (long t = chunk_begin(chunk), end = chunk_begin(chunk + 1); t < end; ++t)
-        if (node_[t].child < 0) count += 1 + hanging_count(node_[t]);
+        if (node_[t].child < 0) {
+          std::array<int, 3> mid;
+          count += 1 + hanging_midpoints(node_[t], mid);
+        }
       offset[chunk + 1] = count;
     }
     for (long chunk = 0; chunk < chunks; ++chunk) offset[chunk + 1] += offset[chunk];
@@ -143,9 +146,14 @@ class Refinement {
     return true;
   }
 
-  int hanging_count(const Node& node) const {
+  // The midpoints the leaf's finer neighbours put on its edges (-1 on an edge without one), and how many there are:
+  // close_leaf makes one triangle more than that.
+  int hanging_midpoints(const Node& node, std::array<int, 3>& mid) const {
     int hanging = 0;
-    for (int i = 0; i < 3; ++i) hanging += hanging_midpoint(node, i) >= 0;
+    for (int i = 0; i < 3; ++i) {
+      mid[i] = hanging_midpoint(node, i);
+      hanging += mid[i] >= 0;
+    }
     return hanging;
   }
 
@@ -154,11 +162,7 @@ class Refinement {
   template <class Emit>
   void close_leaf(const Node& node, Emit emit) const {
     std::array<int, 3> mid;
-    int hanging = 0;
-    for (int i = 0; i < 3; ++i) {
-      mid[i] = hanging_midpoint(node, i);
-      hanging += mid[i] >= 0;
-    }
+    const int hanging = hanging_midpoints(node, mid);
     if (hanging == 0) {
       emit({node.v[0], node.v[1], node.v[2]});
     } else if (hanging == 3) {
