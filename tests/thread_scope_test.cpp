@@ -8,7 +8,6 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
-
 #include <chrono>
 #include <functional>
 #include <mutex>
@@ -67,7 +66,8 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
   options.threads = 1;
   // smooth() reports its cycles on the calling thread, inside the call's scope: the team its loops get there.
   int team_in_call = 0;
-  options.on_cycle = [&](const CycleStats&) { team_in_call = omp_get_max_threads(); };
+  const auto record_team = [&](const CycleStats&) { team_in_call = omp_get_max_threads(); };
+  options.on_cycle = record_team;
   const Spent smoothing = spent_on([&] { smooth(shape.mask, options); });
   INFO("smooth(): cpu " << smoothing.cpu << " s, wall " << smoothing.wall << " s");
   CHECK(smoothing.cpu <= smoothing.wall + 0.02);
@@ -84,23 +84,21 @@ TEST_CASE("threads = 1 keeps every stage of smooth() and smooth_labels() on the 
   // caller's, with every core on more than one (their tasks are shared out dynamically).
   std::mutex guard;
   std::set<std::thread::id> reporters;
-  options.on_cycle = [&](const CycleStats&) {
+  const auto record_reporter = [&](const CycleStats&) {
     const std::lock_guard<std::mutex> lock(guard);
     reporters.insert(std::this_thread::get_id());
   };
+  options.on_cycle = record_reporter;
   const Spent labelling = spent_on([&] { smooth_labels(labels, options); });
   INFO("smooth_labels(): cpu " << labelling.cpu << " s, wall " << labelling.wall << " s");
   CHECK(labelling.cpu <= labelling.wall + 0.02);
   CHECK(reporters == std::set<std::thread::id>{std::this_thread::get_id()});
 
   options.threads = 0;
-  options.on_cycle = [&](const CycleStats&) { team_in_call = omp_get_max_threads(); };
+  options.on_cycle = record_team;
   smooth(shape.mask, options);
   CHECK(team_in_call == omp_get_num_procs());
-  options.on_cycle = [&](const CycleStats&) {
-    const std::lock_guard<std::mutex> lock(guard);
-    reporters.insert(std::this_thread::get_id());
-  };
+  options.on_cycle = record_reporter;
   reporters.clear();
   smooth_labels(labels, options);
   CHECK(reporters.size() > 1);
