@@ -74,6 +74,7 @@ add_library(curvesmooth
   src/level_set/transfer.cpp
   src/level_set/signed_distance.cpp
   src/level_set/energy.cpp
+  src/level_set/zero_plateaus.cpp
   src/level_set/zero_contour.cpp
   src/level_set/explicit_flow.cpp
   src/level_set/active_part.cpp

@@ -46,6 +46,7 @@ add_executable(curvesmooth_tests
   noise_scale_test.cpp
   component_counts_test.cpp
   union_find_test.cpp
+  zero_plateaus_test.cpp
   even_odd_rule_test.cpp
   bucket_table_test.cpp
   thread_scope_test.cpp
