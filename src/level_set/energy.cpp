@@ -3,6 +3,7 @@
 #include "level_set/zero_contour.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace curvesmooth {
@@ -88,26 +89,57 @@ double polygon_area(const ClipPolygon& polygon) {
 }
 }  // namespace
 
+namespace {
+// |{phi < 0} symmetric-difference {psi0 < 0}| in triangle t, for its corners' values phi and psi0.
+double symmetric_difference_area(const FlatMesh& mesh, int t, const std::array<double, 3>& phi,
+                                 const std::array<double, 3>& psi0) {
+  const bool phi_in = phi[0] < 0 || phi[1] < 0 || phi[2] < 0;
+  const bool psi_in = psi0[0] < 0 || psi0[1] < 0 || psi0[2] < 0;
+  if (!phi_in && !psi_in) return 0.0;
+  ClipPolygon triangle;
+  triangle.size = 3;
+  for (int k = 0; k < 3; ++k)
+    triangle.point[k] = mesh.point[mesh.triangle[t][k]], triangle.f[k] = phi[k], triangle.g[k] = psi0[k];
+  const ClipPolygon a = clip_negative(triangle, true);
+  const ClipPolygon b = clip_negative(triangle, false);
+  const ClipPolygon both = clip_negative(a, false);
+  // |A symmetric-difference B| = |A| + |B| - 2 |A and B|
+  return std::max(0.0, polygon_area(a) + polygon_area(b) - 2.0 * polygon_area(both));
+}
+
+std::array<double, 3> corner_values(const TriangleVertices& v, const std::vector<double>& f) {
+  return {f[v[0]], f[v[1]], f[v[2]]};
+}
+}  // namespace
+
 Energy curve_energy(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0,
                     const std::vector<double>& lambda) {
   double fidelity = 0.0;
   for (int t = 0; t < mesh.triangle_count(); ++t) {
     const TriangleVertices& v = mesh.triangle[t];
-    const bool phi_in = phi[v[0]] < 0 || phi[v[1]] < 0 || phi[v[2]] < 0;
-    const bool psi_in = psi0[v[0]] < 0 || psi0[v[1]] < 0 || psi0[v[2]] < 0;
-    if (!phi_in && !psi_in) continue;
-    ClipPolygon triangle;
-    triangle.size = 3;
-    for (int k = 0; k < 3; ++k)
-      triangle.point[k] = mesh.point[v[k]], triangle.f[k] = phi[v[k]], triangle.g[k] = psi0[v[k]];
-    const ClipPolygon a = clip_negative(triangle, true);
-    const ClipPolygon b = clip_negative(triangle, false);
-    const ClipPolygon both = clip_negative(a, false);
-    // |A symmetric-difference B| = |A| + |B| - 2 |A and B|
     const double weight = (lambda[v[0]] + lambda[v[1]] + lambda[v[2]]) / 3.0;
-    fidelity += weight * std::max(0.0, polygon_area(a) + polygon_area(b) - 2.0 * polygon_area(both));
+    fidelity += weight * symmetric_difference_area(mesh, t, corner_values(v, phi), corner_values(v, psi0));
   }
   return Energy{zero_length(mesh, phi), fidelity};
+}
+
+Energy triangle_curve_energy(const FlatMesh& mesh, int t, const std::array<double, 3>& phi,
+                             const std::vector<double>& psi0, const std::vector<double>& lambda) {
+  const TriangleVertices& v = mesh.triangle[t];
+  Energy share;
+  // The segment of {phi = 0}: between the crossings on the two edges whose ends are on different sides.
+  Vec2 crossing[2];
+  int crossings = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3;
+    if ((phi[k] < 0.0) == (phi[j] < 0.0)) continue;
+    const Vec2 a = mesh.point[v[k]], b = mesh.point[v[j]];
+    crossing[crossings++] = a + (phi[k] / (phi[k] - phi[j])) * (b - a);
+  }
+  if (crossings == 2) share.length = distance(crossing[0], crossing[1]);
+  share.fidelity = (lambda[v[0]] + lambda[v[1]] + lambda[v[2]]) / 3.0 *
+                   symmetric_difference_area(mesh, t, phi, corner_values(v, psi0));
+  return share;
 }
 
 double total_variation_energy(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0,

@@ -1,6 +1,7 @@
 #pragma once
 #include "mesh/flat_mesh.hpp"
 
+#include <array>
 #include <vector>
 
 namespace curvesmooth {
@@ -24,6 +25,12 @@ Energy energy(const FlatMesh& mesh, const std::vector<double>& phi, const std::v
 /// change when phi is re-initialized, so it compares schemes that re-initialize with ones that don't.
 Energy curve_energy(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0,
                     const std::vector<double>& lambda);
+
+/// Triangle t's share of curve_energy for the corner values `phi` (in the triangle's vertex order): the length of
+/// the P1 {phi = 0} in it (phi < 0 inside) and lambda (its corners' mean) times the area of {phi < 0}
+/// symmetric-difference {psi0 < 0} in it. Summed over a set of triangles, it compares two choices of phi there.
+Energy triangle_curve_energy(const FlatMesh& mesh, int t, const std::array<double, 3>& phi,
+                             const std::vector<double>& psi0, const std::vector<double>& lambda);
 
 /// Integral over a triangle of area `area` of |f| for the linear f with vertex values f0, f1, f2.
 double integral_of_abs_linear(double area, double f0, double f1, double f2);

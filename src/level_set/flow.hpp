@@ -25,6 +25,11 @@ struct FlowSettings {
   double gap_tol = 1e-5;      // Scheme::Fast: stop when the duality gap is below gap_tol times the functional
   long max_steps = 2000000;
   int threads = 1;            // Scheme::Fast: threads of the solver's loops; 0 = all (results are the same bits)
+  double plateau_slope = 0.01;  // read after the solve (solve_on_mesh, level_set/zero_plateaus.hpp): a triangle whose
+                                // values are all within this many of its smallest height of 0 is flat at the output
+                                // level (|grad phi| <= 0.02 there, a fiftieth of psi0's), and its plateau is decided
+                                // whole. 0.05 also caught single triangles along noisy sides (bench_accuracy 2x:
+                                // 21 more wrong components); docs/SPEC.md section 5, "Plateaus at zero"
 };
 
 /// How one solve ended.

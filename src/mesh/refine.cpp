@@ -224,8 +224,11 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   // A removal re-triangulates its hole by Delaunay, which can join two of its neighbours by an edge too long
   // for their sizes; the next split puts a vertex back near the removed one. Those vertices are kept, or
   // split and contraction would undo each other pass after pass (measured: 223 vertices a pass, to the cap).
-  // Only what changed since the last refinement is looked at: vertices whose size changed, with their neighbours,
-  // and the vertices kept last time (their short edges may go now). Everything, the first time (NaN sizes).
+  // Only what changed since the last refinement is looked at: vertices whose size changed, with their neighbours.
+  // Everything, the first time (NaN sizes). A vertex kept last time stays kept until its own size changes: its short
+  // edge going at the next refinement left the same long edge, and the split put it back, so every later
+  // refinement of the loop split and contracted the same vertices (about 200 on the nucleus tile's corner at R 16 px)
+  // and never came back unchanged.
   FlaggedVertices flagged;
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
     // Flags a refinement stopped early (pass cap, vertex budget) left up are listed too.
@@ -235,8 +238,9 @@ RefineStats refine_to_sizes(Delaunay& triangulation, double width, double height
   for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) {
     VertexInfo& info = v->info();
     const bool resized = !(info.size == info.refined_size);  // NaN compares unequal
-    if (info.kept || resized) flag_new_edges(v, flagged);
-    if (resized) flag_for_contraction_around(triangulation, v, flagged);
+    if (!resized) continue;
+    flag_new_edges(v, flagged);
+    flag_for_contraction_around(triangulation, v, flagged);
     info.kept = false;
   }
   bool contracted = false;

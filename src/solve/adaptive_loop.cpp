@@ -2,7 +2,6 @@
 #include "level_set/energy.hpp"
 #include "level_set/transfer.hpp"
 #include "level_set/zero_contour.hpp"
-#include "level_set/zero_plateaus.hpp"
 #include "mesh/refine.hpp"
 #include "mesh/sizing.hpp"
 #include "mesh/triangulation.hpp"
@@ -14,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 
 namespace curvesmooth {
 
@@ -64,21 +62,6 @@ bool band_coarser_than_finest(const FlatMesh& mesh, const std::vector<double>& p
   for (std::size_t k = 0; k < vertex.size(); ++k)
     if (distance[k] < reach[k]) return true;
   return false;
-}
-
-// phi as SIZING reads it: phi itself, or, where it has plateaus at zero (level_set/zero_plateaus.hpp), a copy in
-// `lifted` whose plateau vertices take psi0's side with their |phi|. A plateau's zero set is the solver's rounding,
-// which moves with every solve: refining around it resolves nothing, and chasing it kept the loop from settling. Read
-// on the data's side, its curve is the data's boundary, whose band the first mesh has already resolved (docs/SPEC.md
-// section 5, "Plateaus at zero"). The output reads phi as solved.
-const std::vector<double>& phi_for_sizing(const FlatMesh& mesh, const std::vector<double>& phi,
-                                          const std::vector<double>& psi0, double slope, std::vector<double>& lifted) {
-  const std::vector<int> plateau = zero_plateau_vertices(mesh, phi, slope);
-  if (plateau.empty()) return phi;
-  lifted = phi;
-  for (int v : plateau)
-    lifted[v] = (psi0[v] < 0.0 ? -1.0 : 1.0) * std::max(std::abs(phi[v]), std::numeric_limits<double>::denorm_min());
-  return lifted;
 }
 
 // The mesh of the adaptive loop: the flat mesh that is solved on, with phi and psi0 on it, and the CGAL
@@ -243,7 +226,6 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     return true;
   };
   auto phase_end = [&] { return phase_start + (corners.empty() ? options.max_cycles : settings.corner_cycles); };
-  std::vector<double> lifted;  // phi_for_sizing's copy, when phi has plateaus at zero
   for (int cycle = 0; cycle < phase_end(); ++cycle) {
     const std::vector<double> field =
         lambda_field(solution.mesh.point, corners, lambda, pixel, floor, corner_settings);  // issues 6, 14
@@ -251,16 +233,15 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
     stats.remesh_seconds = remesh_seconds;
     report.cycles.push_back(stats);
 
-    // SIZING on the solved mesh: the band of the data's boundary and of phi's zero set, where that is a curve.
+    // SIZING on the solved mesh: the band of the data's boundary and of phi's zero set.
     clock = std::chrono::steady_clock::now();
-    const std::vector<double>& sized_phi = phi_for_sizing(solution.mesh, solution.phi, solution.psi0, settings.plateau_slope, lifted);
     std::vector<double> size = mesh.sizes();
-    const bool at_finest = !band_coarser_than_finest(solution.mesh, sized_phi, solution.psi0, size,
+    const bool at_finest = !band_coarser_than_finest(solution.mesh, solution.phi, solution.psi0, size,
                                                      options.band_factor, finest, settings.size_slack, 0.0);
     // The energy test counts only once all of the band resolves the data, at a pixel or the finest size
     // allowed: two coarse meshes can give the same energy by chance (a 1024 px mask stopped at a
     // 14 px mesh that way, with a wedge across the background where one triangle spanned it).
-    if (cycle > phase_start && (at_finest || !band_coarser_than_finest(solution.mesh, sized_phi, solution.psi0, size,
+    if (cycle > phase_start && (at_finest || !band_coarser_than_finest(solution.mesh, solution.phi, solution.psi0, size,
                                                                        options.band_factor, finest,
                                                                        settings.size_slack, pixel))) {
       const double previous = report.cycles[cycle - 1].energy;
@@ -276,7 +257,7 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
       break;
     }
     // SIZING proper, now that the loop refines: the band's vertices keep half their size.
-    halve_sizes_in_band(size, band_distance(solution.mesh, sized_phi, solution.psi0), options.band_factor, finest,
+    halve_sizes_in_band(size, band_distance(solution.mesh, solution.phi, solution.psi0), options.band_factor, finest,
                         solution.mesh.point);
     if (!corners.empty())
       halve_sizes_near_corners(solution.mesh.point, size, corners, lambda, pixel, min_size, corner_settings);

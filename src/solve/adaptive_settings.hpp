@@ -26,12 +26,6 @@ struct AdaptiveSettings {
   double budget_per_band = 24.0;  // boundary term: this times band_factor vertices per min_size of boundary
                                   // (48 at band_factor 2: 2.7 times the most measured at 3, BENCHMARKS.md "Vertex
                                   // budget"; the same budget as 16 at the band factor 3 it had before issue 15)
-  double plateau_slope = 0.01;    // SIZING reads a triangle whose values are all within this many of its smallest
-                                  // height of 0 as flat at zero (|grad phi| <= 0.02 there, a fiftieth of psi0's), its
-                                  // zero set on the data's side (level_set/zero_plateaus.hpp; docs/SPEC.md section 5,
-                                  // "Plateaus at zero"). The tile's 512 px corner at R 16 px: 10 cycles (the cap) ->
-                                  // 5; 0.05 also caught a first solve's transient flats (dsb2018_0f1f896d_image: 2 -> 4
-                                  // cycles); 0.01 and 0.02 the same on both
   int corner_cycles = 3;          // most cycles of the corner phase (its energy settles within 0.5 % by the 2nd)
 };
 

@@ -1,5 +1,6 @@
 #include "level_set/energy.hpp"
 #include "level_set/flow.hpp"
+#include "level_set/zero_plateaus.hpp"
 #include "solve/lambda_field.hpp"
 #include "solve/solve_cycle.hpp"
 #include "mesh/triangulation.hpp"
@@ -26,7 +27,11 @@ FlowSettings flow_settings(const Options& options) {
 CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, const std::vector<double>& lambda,
                          std::vector<double>& phi, const Options& options, std::vector<Vec2>* dual) {
   const FlowProblem problem{mesh, psi0, lambda, options.eps};
-  const FlowResult flow = solve_flow(problem, phi, flow_settings(options), dual);
+  const FlowSettings settings = flow_settings(options);
+  FlowResult flow = solve_flow(problem, phi, settings, dual);
+  // Where phi came out flat at 0 its zero set is the solver's rounding: each such plateau goes whole to one side.
+  if (decide_zero_plateaus(mesh, phi, psi0, lambda, settings.plateau_slope) > 0)
+    flow.energy = energy(mesh, phi, psi0, lambda).total();
   CycleStats stats;
   stats.vertices = mesh.vertex_count();
   stats.triangles = mesh.triangle_count();
