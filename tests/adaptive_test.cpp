@@ -63,6 +63,23 @@ TEST_CASE("a refined mesh conforms to its sizing and keeps its quality and its r
   for (const Vec2& p : mesh.point) CHECK((p.x >= 0.0 && p.x <= w && p.y >= 0.0 && p.y <= h));
 }
 
+TEST_CASE("a refinement to the sizes the mesh already meets changes nothing", "[adaptive][mesh]") {
+  // The loop refines again after every solve, most vertices at the sizes of before. A vertex REFINE put back after a
+  // contraction (kept) stays kept until its own size changes: re-examined at the next refinement, its short edge went,
+  // the same long edge came back and the split put it back, so no refinement of the loop ever came back unchanged.
+  const double w = 1.0, h = 0.8;
+  Delaunay triangulation = uniform_triangulation(w, h, 1.0 / 16.0);
+  set_band_sizes(triangulation, {0.5, 0.4}, 0.25, 0.005, 1.0 / 16.0, 1.4);
+  const RefineStats first = refine_to_sizes(triangulation, w, h);
+  int kept = 0;
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v) kept += v->info().kept;
+  CHECK(first.splits > 0);
+  CHECK(kept > 0);  // the case this is about
+  const RefineStats again = refine_to_sizes(triangulation, w, h);
+  CHECK(again.splits == 0);
+  CHECK(again.removals == 0);
+}
+
 TEST_CASE("P1 transfer is exact for linear fields", "[adaptive][transfer][identity]") {
   Delaunay old_triangulation = uniform_triangulation(1.0, 1.0, 0.1);
   const FlatMesh old_mesh = flatten(old_triangulation, 1.0, 1.0);
