@@ -159,7 +159,8 @@ TEST_CASE("SVG has one evenodd path per outer ring with its holes, and stats JSO
   CHECK(stats["lambda"].get<double>() == Approx(2.0 / (4.0 / 40.0)));  // radius 4 px, p = 1/40
   CHECK(stats["radius_px"].get<double>() == Approx(4.0));
   REQUIRE(stats["cycles"].size() >= 1);
-  for (const char* key : {"vertices", "triangles", "min_size", "energy", "steps", "solve_seconds", "remesh_seconds"})
+  for (const char* key :
+       {"vertices", "triangles", "min_size", "energy", "steps", "solve_seconds", "remesh_seconds", "zero_plateaus"})
     CHECK(stats["cycles"][0].contains(key));
   CHECK(stats["vertices"].get<int>() > 0);
 }

@@ -157,4 +157,5 @@ TEST_CASE("near-critical nuclei at R 16 px: the loop stops by its own rule, not 
   CHECK(result.report.stop != StopReason::MaxCycles);
   CHECK(result.report.cycles.size() <= 3);  // measured: 2
   for (const CycleStats& cycle : result.report.cycles) CHECK(cycle.steady);
+  CHECK(result.report.cycles.front().zero_plateaus > 0);  // the report says where the decision happened
 }

@@ -41,7 +41,7 @@ std::string format_contours(const std::vector<Contour>& contours, int width, int
 
 /// Statistics of a smoothing as JSON: {"energy", "seconds", "lambda", "vertices", "stop", "width",
 /// "height", "pixel_size", "radius_px", "contours", "cycles": [{"vertices", "triangles", "min_size",
-/// "min_angle_deg", "energy", "steps", "pseudo_time", "steady", "solve_seconds", "remesh_seconds"}, ...]}.
+/// "min_angle_deg", "energy", "steps", "pseudo_time", "steady", "solve_seconds", "remesh_seconds", "zero_plateaus"}, ...]}.
 /// Energies, lambda and min_size are in normalized units (longer side = 1); radius_px = 2 / (lambda * p).
 std::string stats_to_json(const Result& result);
 

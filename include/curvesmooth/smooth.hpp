@@ -31,6 +31,9 @@ struct CycleStats {
                                // relative distance to the minimum (0 for the paper's scheme)
   double solve_seconds = 0.0;
   double remesh_seconds = 0.0; // building this cycle's mesh (sizing, refinement, transfer)
+  int zero_plateaus = 0;       // plateaus of phi at 0 the solve left (near-critical blobs, lobes and gaps whose sign
+                               // there is the solver's rounding), each decided whole by the curve energy
+                               // (docs/SPEC.md section 5, "Plateaus at zero")
 };
 
 struct SmoothReport {

@@ -17,7 +17,7 @@ namespace {
 // or a pickled result comes back without it.
 py::tuple cycle_state(const CycleStats& c) {
   return py::make_tuple(c.vertices, c.triangles, c.min_size, c.min_angle_deg, c.energy, c.steps, c.pseudo_time,
-                        c.steady, c.gap, c.solve_seconds, c.remesh_seconds);
+                        c.steady, c.gap, c.solve_seconds, c.remesh_seconds, c.zero_plateaus);
 }
 
 CycleStats cycle_from_state(const py::tuple& s) {
@@ -33,6 +33,7 @@ CycleStats cycle_from_state(const py::tuple& s) {
   c.gap = s[8].cast<double>();
   c.solve_seconds = s[9].cast<double>();
   c.remesh_seconds = s[10].cast<double>();
+  c.zero_plateaus = s[11].cast<int>();
   return c;
 }
 

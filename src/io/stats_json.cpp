@@ -24,7 +24,8 @@ std::string stats_to_json(const Result& result) {
                       {"steady", cycle.steady},
                       {"gap", cycle.gap},
                       {"solve_seconds", cycle.solve_seconds},
-                      {"remesh_seconds", cycle.remesh_seconds}});
+                      {"remesh_seconds", cycle.remesh_seconds},
+                      {"zero_plateaus", cycle.zero_plateaus}});
   }
   // NaN or infinite values (never expected) come out as null.
   const nlohmann::ordered_json document{

@@ -30,9 +30,10 @@ CycleStats solve_on_mesh(const FlatMesh& mesh, const std::vector<double>& psi0, 
   const FlowSettings settings = flow_settings(options);
   FlowResult flow = solve_flow(problem, phi, settings, dual);
   // Where phi came out flat at 0 its zero set is the solver's rounding: each such plateau goes whole to one side.
-  if (decide_zero_plateaus(mesh, phi, psi0, lambda, settings.plateau_slope) > 0)
-    flow.energy = energy(mesh, phi, psi0, lambda).total();
+  const int plateaus = decide_zero_plateaus(mesh, phi, psi0, lambda, settings.plateau_slope);
+  if (plateaus > 0) flow.energy = energy(mesh, phi, psi0, lambda).total();
   CycleStats stats;
+  stats.zero_plateaus = plateaus;
   stats.vertices = mesh.vertex_count();
   stats.triangles = mesh.triangle_count();
   const std::vector<double> size = mean_edge_length(mesh);
