@@ -197,6 +197,9 @@ std::string model_summary(const curvesmooth::SmoothReport& report) {
         << report.noise_speck_px << " px)";
   out << ", " << report.thin_parts << " thin parts kept, " << report.specks_cleared << " isolated specks cleared, polish " << report.polish_px << " px, data sigma "
       << report.data_sigma_px << " px, " << report.vertices << " vertices in " << report.cycles.size() << " cycles";
+  // Near-critical blobs, lobes and gaps the last solve left flat at 0, each decided whole (docs/SPEC.md section 5).
+  if (!report.cycles.empty() && report.cycles.back().zero_plateaus > 0)
+    out << ", " << report.cycles.back().zero_plateaus << " plateaus at zero decided";
   return out.str();
 }
 
