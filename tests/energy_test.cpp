@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -191,4 +193,32 @@ TEST_CASE("the fidelity of a constant offset is lambda times the offset times th
   const double tv_fidelity = total_variation_energy(mesh, phi, psi0, lambda, 0.0) -
                              total_variation_energy(mesh, phi, phi, lambda, 0.0);
   CHECK(tv_fidelity == Approx(30.0 * 0.01 * 0.6).epsilon(1e-12));
+}
+
+TEST_CASE("the energy on a team is the serial sum, bit for bit, on any number of threads", "[energy][threads]") {
+  // 80 000 triangles, above the size where the terms go to the team; the fidelity's terms are summed in triangle
+  // order whatever the team, so the bits are those of one thread's loop, written out here.
+  const FlatMesh mesh = uniform_flat_mesh(1.0, 1.0, 0.005);
+  REQUIRE(mesh.triangle_count() > (1 << 14));
+  const Polyline noisy = synthetic::radial_noise(synthetic::circle({0.5, 0.5}, 0.3, 200), {0.5, 0.5}, 0.02, 5);
+  const std::vector<double> psi0 = SignedDistance({noisy}).evaluate(mesh.point);
+  std::vector<double> phi(psi0), lambda(mesh.vertex_count());
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> offset(-0.01, 0.01), weight(20.0, 40.0);
+  for (int i = 0; i < mesh.vertex_count(); ++i) phi[i] += offset(random), lambda[i] = weight(random);
+  double serial = 0.0;
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const TriangleVertices& v = mesh.triangle[t];
+    serial += (lambda[v[0]] + lambda[v[1]] + lambda[v[2]]) / 3.0 *
+              integral_of_abs_linear(mesh.area[t], phi[v[0]] - psi0[v[0]], phi[v[1]] - psi0[v[1]],
+                                     phi[v[2]] - psi0[v[2]]);
+  }
+  const int team = omp_get_max_threads();
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    const Energy e = energy(mesh, phi, psi0, lambda);
+    CHECK(e.fidelity == serial);
+    CHECK(e.length == zero_length(mesh, phi));
+  }
+  omp_set_num_threads(team);
 }

@@ -1,10 +1,13 @@
 #include "level_set/energy.hpp"
 
 #include "level_set/zero_contour.hpp"
+#include "uninitialized_vector.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+
+#include <omp.h>
 
 namespace curvesmooth {
 
@@ -37,13 +40,24 @@ double zero_length(const FlatMesh& mesh, const std::vector<double>& phi) {
 namespace {
 double fidelity_integral(const FlatMesh& mesh, const std::vector<double>& phi, const std::vector<double>& psi0,
                          const std::vector<double>& lambda) {
-  double sum = 0.0;
-  for (int t = 0; t < mesh.triangle_count(); ++t) {
+  const auto term = [&](int t) {
     const TriangleVertices& v = mesh.triangle[t];
     const double weight = (lambda[v[0]] + lambda[v[1]] + lambda[v[2]]) / 3.0;
-    sum += weight * integral_of_abs_linear(mesh.area[t], phi[v[0]] - psi0[v[0]], phi[v[1]] - psi0[v[1]],
+    return weight * integral_of_abs_linear(mesh.area[t], phi[v[0]] - psi0[v[0]], phi[v[1]] - psi0[v[1]],
                                            phi[v[2]] - psi0[v[2]]);
+  };
+  const int triangles = mesh.triangle_count();
+  double sum = 0.0;
+  if (triangles <= (1 << 14) || omp_in_parallel() || omp_get_max_threads() == 1) {
+    for (int t = 0; t < triangles; ++t) sum += term(t);
+    return sum;
   }
+  // The terms on the team, then summed in triangle order on this thread: the serial sum's bits for every team (the
+  // terms cost some 20 ns a triangle, the sum under 1).
+  UninitializedVector<double> terms(triangles);
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < triangles; ++t) terms[t] = term(t);
+  for (const double value : terms) sum += value;
   return sum;
 }
 }  // namespace
