@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <opencv2/imgproc.hpp>
 
 #include <array>
@@ -119,4 +121,39 @@ TEST_CASE("run_components reads any non-zero value as inside (or any zero, asked
       }
     }
   }
+}
+
+TEST_CASE("run_components on a team finds the serial runs and components, on any number of threads",
+          "[front][components][threads]") {
+  // Above the size whose rows go to the team; empty rows where the threads' ranges meet, and components across them.
+  cv::RNG rng(20261225);
+  cv::Mat noise(1030, 1100, CV_32FC1);
+  rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
+  cv::Mat image = noise < 0.4;
+  image.rowRange(510, 520).setTo(0);
+  image.rowRange(340, 345).setTo(0);
+  cv::rectangle(image, {100, 300}, {140, 700}, cv::Scalar(255), cv::FILLED);
+  const auto on = [&](int threads) {
+    const int team = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    RunComponents found = run_components(image, 8);
+    omp_set_num_threads(team);
+    return found;
+  };
+  const RunComponents serial = on(1);
+  for (const int threads : {2, 3}) {
+    const RunComponents found = on(threads);
+    INFO(threads << " threads");
+    REQUIRE(found.runs.size() == serial.runs.size());
+    bool same = found.count == serial.count && found.component == serial.component;
+    for (std::size_t k = 0; k < found.runs.size(); ++k)
+      same = same && found.runs[k].y == serial.runs[k].y && found.runs[k].x0 == serial.runs[k].x0 &&
+             found.runs[k].x1 == serial.runs[k].x1;
+    CHECK(same);
+  }
+  const int team = omp_get_max_threads();
+  omp_set_num_threads(2);
+  check_runs_against_opencv(image, 8);
+  check_runs_against_opencv(image, 4);
+  omp_set_num_threads(team);
 }

@@ -1,12 +1,16 @@
 #include "front/pixel_components.hpp"
 
+#include "first_exception.hpp"
 #include "union_find.hpp"
 
 #include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
+
+#include <omp.h>
 
 namespace curvesmooth {
 
@@ -44,22 +48,60 @@ int next_pixel(const unsigned char* row, int x, int end, RunPixels pixels) {
   return pixels == RunPixels::NonZero ? skip_zeros(row, x, end) : skip_non_zeros(row, x, end);
 }
 
-RunComponents run_components(const cv::Mat& image, int connectivity, RunPixels pixels) {
-  CV_Assert(image.type() == CV_8UC1 && (connectivity == 4 || connectivity == 8));
-  RunComponents found;
-  std::vector<RunComponents::Run>& runs = found.runs;
+namespace {
+
+// Appends the runs of rows [y0, y1) to `runs`, and each row's first run's index in `runs` to row_first[y].
+void scan_rows(const cv::Mat& image, int y0, int y1, RunPixels pixels, std::vector<RunComponents::Run>& runs,
+               std::vector<int>& row_first) {
   const RunPixels other = pixels == RunPixels::NonZero ? RunPixels::Zero : RunPixels::NonZero;
-  std::vector<int> row_first(static_cast<std::size_t>(image.rows) + 1, 0);
-  for (int y = 0; y < image.rows; ++y) {
+  const int width = image.cols;
+  for (int y = y0; y < y1; ++y) {
     row_first[y] = static_cast<int>(runs.size());
     const unsigned char* row = image.ptr<unsigned char>(y);
-    const int width = image.cols;
     for (int x = 0; x < width;) {
       x = next_pixel(row, x, width, pixels);
       if (x == width) break;
       const int start = x;
       x = next_pixel(row, x, width, other);
       runs.push_back({y, start, x});
+    }
+  }
+}
+
+// An image of fewer pixels is scanned on the calling thread (the team's start costs more than its rows).
+constexpr long kTeamPixels = 1L << 20;
+
+}  // namespace
+
+RunComponents run_components(const cv::Mat& image, int connectivity, RunPixels pixels) {
+  CV_Assert(image.type() == CV_8UC1 && (connectivity == 4 || connectivity == 8));
+  RunComponents found;
+  std::vector<RunComponents::Run>& runs = found.runs;
+  std::vector<int> row_first(static_cast<std::size_t>(image.rows) + 1, 0);
+  const int team = omp_in_parallel() ? 1 : omp_get_max_threads();
+  if (team == 1 || static_cast<long>(image.total()) < kTeamPixels) {
+    scan_rows(image, 0, image.rows, pixels, runs, row_first);
+  } else {
+    // Each thread scans a range of rows into a list of its own; the lists in row order are the serial scan's runs.
+    std::vector<std::vector<RunComponents::Run>> strips(team);
+    std::vector<std::pair<int, int>> rows(team, {0, 0});  // each list's rows (the runtime may give fewer threads)
+    FirstException failure;
+#pragma omp parallel num_threads(team)
+    failure.run([&] {
+      const int member = omp_get_thread_num(), members = omp_get_num_threads();
+      const int y0 = static_cast<int>(static_cast<long>(image.rows) * member / members);
+      const int y1 = static_cast<int>(static_cast<long>(image.rows) * (member + 1) / members);
+      rows[member] = {y0, y1};
+      scan_rows(image, y0, y1, pixels, strips[member], row_first);
+    });
+    failure.rethrow();
+    std::size_t total = 0;
+    for (const auto& strip : strips) total += strip.size();
+    runs.reserve(total);
+    for (int member = 0; member < team; ++member) {  // a list's row offsets were relative to it
+      const int base = static_cast<int>(runs.size());
+      for (int y = rows[member].first; y < rows[member].second; ++y) row_first[y] += base;
+      runs.insert(runs.end(), strips[member].begin(), strips[member].end());
     }
   }
   row_first[image.rows] = static_cast<int>(runs.size());
