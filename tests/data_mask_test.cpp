@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <opencv2/imgproc.hpp>
 
 using namespace curvesmooth;
@@ -121,6 +123,30 @@ TEST_CASE("the tiled blur gives the whole image's blur, bit for bit", "[data][id
         }
       }
   }
+}
+
+TEST_CASE("the tiled blur of a large image on a team gives the whole image's blur, bit for bit", "[data][identity][threads]") {
+  // Above a megapixel the tiles are counted and the foreground made and copied by strips on the team.
+  cv::Mat sparse(1000, 1100, CV_8UC1, cv::Scalar(0)), dense = sparse.clone();
+  cv::circle(sparse, {300, 400}, 40, cv::Scalar(255), cv::FILLED);
+  cv::circle(sparse, {1098, 2}, 6, cv::Scalar(255), cv::FILLED);
+  cv::RNG random(5);
+  for (int k = 0; k < 3000; ++k)
+    cv::circle(dense, {random.uniform(0, 1100), random.uniform(0, 1000)}, random.uniform(1, 12), cv::Scalar(255), cv::FILLED);
+  const int team = omp_get_max_threads();
+  for (const cv::Mat& mask : {sparse, dense})
+    for (const int border : {cv::BORDER_REFLECT, cv::BORDER_CONSTANT}) {
+      cv::Mat unit, blurred, reference;
+      mask.convertTo(unit, CV_32F, 1.0 / 255.0);
+      cv::GaussianBlur(unit, blurred, cv::Size(2 * 6 + 1, 2 * 6 + 1), 1.3, 1.3, border);
+      cv::compare(blurred, 0.5f, reference, cv::CMP_GT);
+      for (const int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        INFO(threads << " threads, border " << border);
+        CHECK(cv::countNonZero(gaussian_threshold(mask, 1.3, border) != reference) == 0);
+      }
+    }
+  omp_set_num_threads(team);
 }
 
 TEST_CASE("the data blur at the thin parts' scale reads the floor's box only: the same mask as a whole-image floor",

@@ -1,6 +1,7 @@
 #include "front/data_mask.hpp"
 
 #include "critical_radius.hpp"
+#include "front/row_strips.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -94,8 +95,7 @@ cv::Mat gaussian_threshold_in(const cv::Mat& binary, double sigma_px, int border
 }
 
 cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
-  cv::Mat foreground;
-  cv::compare(binary, 0, foreground, cv::CMP_NE);
+  const cv::Mat foreground = non_zero_mask(binary);
   const int half = kernel_half(sigma_px);
   // Tile by tile. Where a tile's window (the tile grown by the kernel's reach) is all foreground or all background,
   // the blur there is that value and the threshold gives the mask back; a constant border of 0 beyond a side
@@ -107,19 +107,29 @@ cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
   // independent, so they run in parallel (OpenMP's threads; in a parallel region, on its thread).
   const cv::Rect image(0, 0, binary.cols, binary.rows);
   const int side = std::max(64, 8 * half);
-  std::vector<std::pair<cv::Rect, cv::Rect>> mixed;  // (tile, window)
-  long mixed_area = 0;
-  for (int y = 0; y < binary.rows; y += side)
-    for (int x = 0; x < binary.cols; x += side) {
-      const cv::Rect tile = cv::Rect(x, y, side, side) & image;
-      const cv::Rect reach(tile.x - half, tile.y - half, tile.width + 2 * half, tile.height + 2 * half);
-      const cv::Rect window = reach & image;
+  const int tiles_across = (binary.cols + side - 1) / side, tiles_down = (binary.rows + side - 1) / side;
+  // Each tile's window counted on the team (a whole-image read), then the mixed ones listed in tile order.
+  std::vector<std::uint8_t> is_mixed(static_cast<std::size_t>(tiles_across) * tiles_down);
+  const auto tile_at = [&](int k) { return cv::Rect((k % tiles_across) * side, (k / tiles_across) * side, side, side) & image; };
+  const auto reach_of = [&](const cv::Rect& tile) {
+    return cv::Rect(tile.x - half, tile.y - half, tile.width + 2 * half, tile.height + 2 * half);
+  };
+  for_row_strips(tiles_down, static_cast<long>(tiles_across) * side * side, [&](int first_row, int last_row) {
+    for (int k = first_row * tiles_across; k < last_row * tiles_across; ++k) {
+      const cv::Rect reach = reach_of(tile_at(k)), window = reach & image;
       const int count = cv::countNonZero(foreground(window));
       const bool zeros_beyond = border == cv::BORDER_CONSTANT && window != reach;
-      if (count == 0 || (count == window.area() && !zeros_beyond)) continue;
-      mixed.push_back({tile, window});
-      mixed_area += window.area();
+      is_mixed[k] = !(count == 0 || (count == window.area() && !zeros_beyond));
     }
+  });
+  std::vector<std::pair<cv::Rect, cv::Rect>> mixed;  // (tile, window)
+  long mixed_area = 0;
+  for (int k = 0; k < static_cast<int>(is_mixed.size()); ++k) {
+    if (!is_mixed[k]) continue;
+    const cv::Rect tile = tile_at(k), window = reach_of(tile) & image;
+    mixed.push_back({tile, window});
+    mixed_area += window.area();
+  }
   cv::Mat out;
   if (2 * mixed_area >= image.area()) {
     mixed.clear();
@@ -130,7 +140,7 @@ cv::Mat gaussian_threshold(const cv::Mat& binary, double sigma_px, int border) {
     }
     out.create(binary.size(), CV_8UC1);
   } else {
-    out = foreground.clone();
+    out = copy_of(foreground);
   }
   const int count = static_cast<int>(mixed.size());
 #pragma omp parallel for schedule(dynamic, 1)

@@ -3,6 +3,7 @@
 #include "first_exception.hpp"
 #include "front/inscribed_radius.hpp"
 #include "front/pixel_components.hpp"
+#include "front/row_strips.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -224,14 +225,16 @@ double largest_speck(const std::vector<Region>& all, const NoiseScaleSettings& s
 NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings& settings) {
   CV_Assert(binary.type() == CV_8UC1);
   NoiseScale scale;
-  cv::Mat inside;
-  cv::compare(binary, 0, inside, cv::CMP_NE);
+  const cv::Mat inside = non_zero_mask(binary);
   const double fit = median_fit_distance(inside, settings.fit_half_window);
   const double floor = settings.digitization_px;
   scale.boundary_px = fit > floor ? std::sqrt(fit * fit - floor * floor) : 0.0;
   // Components and holes alike (TV-L1 treats them alike), less the background that holds the objects.
   // The largest background region is what surrounds the objects, not a hole.
-  std::vector<Region> all = regions(inside, false, settings), holes = regions(~inside, true, settings);
+  const cv::Mat outside = made_by_strips(inside.size(), CV_8UC1, [&](int y0, int y1, cv::Mat& strip) {
+    cv::bitwise_not(inside.rowRange(y0, y1), strip);
+  });
+  std::vector<Region> all = regions(inside, false, settings), holes = regions(outside, true, settings);
   std::sort(holes.begin(), holes.end(), [](const Region& a, const Region& b) { return a.area < b.area; });
   all.insert(all.end(), holes.begin(), holes.end());
   scale.speck_px = largest_speck(all, settings);

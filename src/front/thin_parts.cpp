@@ -1,6 +1,7 @@
 #include "front/thin_parts.hpp"
 
 #include "front/pixel_components.hpp"
+#include "front/row_strips.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -193,6 +194,13 @@ std::vector<cv::Point> bead_gaps(const cv::Mat& inside, const cv::Mat& opened, c
 // is a small piece too, and with no narrow pixels it is not a candidate. By runs, with no label image.
 cv::Mat body_of(const cv::Mat& opened, double body_area) { return components_at_least(opened, 8, body_area); }
 
+// a - b, saturated at 0 (cv::subtract's), by strips.
+cv::Mat difference(const cv::Mat& a, const cv::Mat& b) {
+  return made_by_strips(a.size(), a.type(), [&](int y0, int y1, cv::Mat& strip) {
+    cv::subtract(a.rowRange(y0, y1), b.rowRange(y0, y1), strip);
+  });
+}
+
 // A thin part's lambda floor (pixel units) on its box, to be painted where `raise` is set.
 struct PartFloor {
   cv::Rect box;
@@ -208,12 +216,12 @@ int find_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& 
   // where flooring took 3 px and left the bands of 3 to 3.3 px that TV-L1 removes out of the candidates).
   const int diameter = std::max(3, 2 * static_cast<int>(std::ceil(radius_px / 2.0)) + 1);
   const cv::Mat disk = symmetric_disk(diameter);
-  cv::Mat opened, narrow;
+  cv::Mat opened;
   cv::morphologyEx(inside, opened, cv::MORPH_OPEN, disk);
-  cv::subtract(inside, opened, narrow);
+  const cv::Mat narrow = difference(inside, opened);
   const cv::Mat body = body_of(opened, settings.body_radii * settings.body_radii * M_PI * radius_px * radius_px);
-  cv::Mat candidates, touching_body;
-  cv::subtract(inside, body, candidates);
+  const cv::Mat candidates = difference(inside, body);
+  cv::Mat touching_body;
   cv::dilate(body, touching_body, cv::Mat());  // pixels next to the body (8-neighbours)
   // Beads join across gaps up to join_gap_px wide: noise that cuts a band where its two sides cross leaves beads a
   // pixel apart, and the band is the beads and the gaps between them (bead_gaps). The gaps are few: only then are
@@ -282,11 +290,13 @@ int find_parts(const cv::Mat& inside, double radius_px, const ThinPartSettings& 
 ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPartSettings& settings) {
   CV_Assert(binary.type() == CV_8UC1 && radius_px > 0.0);
   ThinParts parts;
-  cv::Mat inside;
-  cv::compare(binary, 0, inside, cv::CMP_NE);
+  cv::Mat inside = non_zero_mask(binary);
   std::vector<PartFloor> floors;
   parts.foreground = find_parts(inside, radius_px, settings, floors, parts.joined);
-  cv::bitwise_not(inside, inside);  // the background's turn, in the same pixels
+  for_row_strips(inside.rows, inside.cols, [&](int y0, int y1) {  // the background's turn, in the same pixels
+    cv::Mat strip = inside.rowRange(y0, y1);
+    cv::bitwise_not(strip, strip);
+  });
   parts.background = find_parts(inside, radius_px, settings, floors, parts.cut);
   if (floors.empty()) return parts;
   // The floor also holds within about R / 2 of each part: the fidelity there decides whether the part's sides
