@@ -19,10 +19,11 @@ bool on_side(Vec2 p, double width, double height, double tolerance) {
 }
 
 // Solves the cyclic tridiagonal system -a_i x_{i-1} + b_i x_i - c_i x_{i+1} = r_i (indices mod n, n >= 3,
-// b_i > a_i + c_i >= 0) in place of r, by the Thomas algorithm and one Sherman-Morrison correction for the
-// two corner entries. `scratch` holds 3 n values.
+// b_i > a_i + c_i >= 0) for two right-hand sides r and s, in place, by the Thomas algorithm and one
+// Sherman-Morrison correction for the two corner entries: one sweep of the matrix for both (each side's values
+// are those of a solve of its own). `scratch` holds 3 n values.
 void solve_cyclic(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c,
-                  std::vector<double>& r, std::vector<double>& scratch) {
+                  std::vector<double>& r, std::vector<double>& s, std::vector<double>& scratch) {
   const std::size_t n = r.size();
   double* modified = scratch.data();   // the forward sweep's upper coefficients
   double* z = scratch.data() + n;      // the correction's right-hand side, then its solution
@@ -33,22 +34,27 @@ void solve_cyclic(const std::vector<double>& a, const std::vector<double>& b, co
   diagonal[n - 1] -= bottom_left * top_right / gamma;
   z[0] = gamma;
   z[n - 1] = bottom_left;
-  // One forward sweep for both right-hand sides, then both back substitutions.
+  // One forward sweep for the three right-hand sides, then the back substitutions.
   double pivot = diagonal[0];
   r[0] /= pivot;
+  s[0] /= pivot;
   z[0] /= pivot;
   for (std::size_t i = 1; i < n; ++i) {
     modified[i - 1] = -c[i - 1] / pivot;
     pivot = diagonal[i] + a[i] * modified[i - 1];
     r[i] = (r[i] + a[i] * r[i - 1]) / pivot;
+    s[i] = (s[i] + a[i] * s[i - 1]) / pivot;
     z[i] = (z[i] + a[i] * z[i - 1]) / pivot;
   }
   for (std::size_t i = n - 1; i-- > 0;) {
     r[i] -= modified[i] * r[i + 1];
+    s[i] -= modified[i] * s[i + 1];
     z[i] -= modified[i] * z[i + 1];
   }
-  const double factor = (r[0] + top_right * r[n - 1] / gamma) / (1.0 + z[0] + top_right * z[n - 1] / gamma);
-  for (std::size_t i = 0; i < n; ++i) r[i] -= factor * z[i];
+  const double denominator = 1.0 + z[0] + top_right * z[n - 1] / gamma;
+  const double r_factor = (r[0] + top_right * r[n - 1] / gamma) / denominator;
+  const double s_factor = (s[0] + top_right * s[n - 1] / gamma) / denominator;
+  for (std::size_t i = 0; i < n; ++i) r[i] -= r_factor * z[i], s[i] -= s_factor * z[i];
 }
 
 // Drops the points nearer than `merge_length` to the last point kept, with their weights; points on a side
@@ -139,8 +145,7 @@ std::vector<Polyline> curve_shortening_flow(std::vector<Polyline> rings, const s
           x[i] = flowed[i].x;
           y[i] = flowed[i].y;
         }
-        solve_cyclic(a, b, c, x, scratch);
-        solve_cyclic(a, b, c, y, scratch);
+        solve_cyclic(a, b, c, x, y, scratch);
         for (std::size_t i = 0; i < n; ++i) flowed[i] = {x[i], y[i]};
         fixed.swap(merged_fixed);
         merge_close_points(flowed, w, fixed, merged_fixed, merge_length);
