@@ -95,13 +95,14 @@ class ActivePart {
   const std::vector<int>& triangles() const { return triangle_; }
 
  private:
-  // The part's own arrays, once its vertices (stepped, in the mesh's order) and triangles are listed.
-  void build_arrays(const FlatMesh& mesh);
+  // The part's own arrays, once its stepped vertices and triangles are listed (member `member` of `team`).
+  void build_arrays(const FlatMesh& mesh, int member, int team);
 
   std::vector<int> local_;                // per vertex of the whole mesh: its index in the part, or -1
   std::vector<std::uint8_t> seed_;       // per vertex of the whole mesh: a corner of a hot triangle
   std::vector<std::uint8_t> vertex_in_;  // per vertex of the whole mesh: stepped by the part
   std::vector<std::vector<int>> member_triangles_;  // the part's triangles each team member found, in its range
+  std::vector<int> member_offset_;  // where each member's vertices go in vertex_ (counts, then their prefix sums)
   std::vector<int> vertex_, triangle_;    // the part's vertices (stepped first) and triangles, whole-mesh indices
   int stepped_ = 0;
   // The copies start unwritten (copy_in writes them on the team's threads, which then read them): a zeroing resize
