@@ -211,5 +211,11 @@ TEST_CASE("the active part chosen by a team of threads is the one chosen by one"
     CHECK(team.triangles() == one.triangles());
     CHECK(team.stepped_count() == one.stepped_count());
     for (int v = 0; v < mesh.vertex_count(); v += 97) CHECK(team.steps(v) == one.steps(v));
+    // The arrays the steps read: each stepped vertex's pairs in the same order, the triangles in the same numbers.
+    const StepArrays &a = team.arrays(), &b = one.arrays();
+    const int stepped = one.stepped_count();
+    CHECK(std::equal(a.first, a.first + stepped + 1, b.first));
+    CHECK(std::equal(a.corner, a.corner + b.first[stepped], b.corner));
+    CHECK(std::equal(a.triangle, a.triangle + one.triangle_count(), b.triangle));
   }
 }
