@@ -37,7 +37,8 @@ void validate(const Options& o) {
   require(o.band_factor >= 2.0 && o.band_factor <= 4.0, "band_factor", "in [2, 4]", o.band_factor);
   require(o.gradation > 1.0 && o.gradation <= 4.0, "gradation", "in (1, 4]", o.gradation);
   // Below 0.1 px the mesh grows like 1 / min_size^2 near the curve for no visible gain (1e-300 ran 97 s).
-  require(std::isfinite(o.min_size_px) && o.min_size_px >= 0.1, "min_size_px", "finite and >= 0.1", o.min_size_px);
+  require(o.min_size_px == 0.0 || (std::isfinite(o.min_size_px) && o.min_size_px >= 0.1), "min_size_px",
+          "0 (automatic) or finite and >= 0.1", o.min_size_px);
   require(std::isfinite(o.energy_rel_tol) && o.energy_rel_tol > 0.0, "energy_rel_tol", "finite and > 0", o.energy_rel_tol);
   require(o.max_cycles >= 1, "max_cycles", ">= 1", o.max_cycles);
   require(o.model == Model::Polished || o.model == Model::Paper, "model", "Polished or Paper",

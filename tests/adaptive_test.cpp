@@ -155,7 +155,7 @@ TEST_CASE("the energy test never stops the loop on a mesh coarser than the fines
   const SignedDistance psi({synthetic::circle(centre, 0.3, 300), synthetic::circle({0.85, 0.2}, 0.03, 60)});
   Options options;
   options.energy_rel_tol = 0.5;
-  const double pixel = 1.0 / 256.0, finest = options.min_size_px * pixel;
+  const double pixel = 1.0 / 256.0, finest = 1.0 * pixel;  // the automatic finest size at R = 4 px
   const LevelSetSolution solution = solve_adaptive(psi, 1.0, 1.0, pixel, 2.0 / (4.0 * pixel), options);
   REQUIRE(!solution.report.cycles.empty());
   CHECK(solution.report.cycles.front().min_size <= 1.01 * finest);  // graded before the first solve
@@ -283,10 +283,10 @@ TEST_CASE("the automatic vertex budget follows the boundary, not the image, and 
   cv::Mat disk(n, n, CV_8UC1, cv::Scalar(0));
   cv::circle(disk, {900, 700}, 100, cv::Scalar(255), cv::FILLED);
   Options options;
-  options.radius_px = 4.0;  // min_size is min(min_size_px, R / 4): 1 px here (a clean disk reads R 2 px)
+  options.radius_px = 4.0;  // the finest size is the automatic 1 px here (a clean disk reads R 2 px)
   const Result result = smooth(disk, options);
-  // The data's boundary is the pixel staircase: 4 / pi times the circle's length, 800 px.
-  const double boundary_over_min_size = 4.0 / std::acos(-1.0) * 2.0 * std::acos(-1.0) * 100.0 / Options{}.min_size_px;
+  // The data's boundary is the pixel staircase: 4 / pi times the circle's length, 800 px; the finest size 1 px.
+  const double boundary_over_min_size = 4.0 / std::acos(-1.0) * 2.0 * std::acos(-1.0) * 100.0 / 1.0;
   // 48 vertices per min_size of boundary plus 100000 (options.hpp): far below one per pixel.
   CHECK(result.report.vertex_budget < 100000 + 50 * boundary_over_min_size);
   CHECK(result.report.vertex_budget < n * n / 10);
@@ -296,9 +296,11 @@ TEST_CASE("the automatic vertex budget follows the boundary, not the image, and 
 
 TEST_CASE("validate refuses a finest mesh size below 0.1 px, as the command line does", "[adaptive][options]") {
   Options options;
+  CHECK(options.min_size_px == 0.0);  // automatic
+  CHECK_NOTHROW(validate(options));
   options.min_size_px = 0.1;
   CHECK_NOTHROW(validate(options));
-  for (const double bad : {0.099, 1e-300, 0.0}) {
+  for (const double bad : {0.099, 1e-300, -0.0 - 1.0, std::nan("")}) {
     options.min_size_px = bad;
     CHECK_THROWS_AS(validate(options), InvalidInput);
   }
@@ -327,6 +329,31 @@ TEST_CASE("the finest size is half the radius under the polish, a quarter where 
   floor.origin = cv::Point(10, 10);
   floor.value = cv::Mat(4, 4, CV_32FC1, cv::Scalar(static_cast<float>(4.0 * lambda)));
   CHECK(finest_edge_px(polished, floor) <= 0.5 * std::sqrt(2.0));
+}
+
+TEST_CASE("the automatic finest size is 1 px up to R = 8 px and R / 8 above it under the polish; an asked size is kept",
+          "[adaptive][loop]") {
+  // A circle of radius 0.3 on a 256 px image; the cycle's min_size (the smallest mean edge length at a vertex) is
+  // within [1 / sqrt(2), sqrt(2)] of the finest size.
+  const SignedDistance psi({synthetic::circle({0.5, 0.5}, 0.3, 300)});
+  const double pixel = 1.0 / 256.0;
+  const auto finest_edge_px = [&](double radius_px, const Options& options) {
+    const LevelSetSolution solution = solve_adaptive(psi, 1.0, 1.0, pixel, 2.0 / (radius_px * pixel), options, PixelMap());
+    REQUIRE(!solution.report.cycles.empty());
+    return solution.report.cycles.front().min_size / pixel;
+  };
+  const auto within = [](double edge, double size) { return edge >= size / std::sqrt(2.0) && edge <= size * std::sqrt(2.0); };
+  const Options automatic;
+  CHECK(within(finest_edge_px(4.0, automatic), 1.0));
+  CHECK(within(finest_edge_px(8.0, automatic), 1.0));
+  CHECK(within(finest_edge_px(16.0, automatic), 2.0));
+  CHECK(within(finest_edge_px(32.0, automatic), 4.0));
+  Options asked;  // asked for, a size is the finest size at any radius
+  asked.min_size_px = 1.0;
+  CHECK(within(finest_edge_px(16.0, asked), 1.0));
+  Options paper;  // the curve is the output: R / 4, capped at 1 px
+  paper.model = Model::Paper;
+  CHECK(within(finest_edge_px(16.0, paper), 1.0));
 }
 
 TEST_CASE("the finer finest size follows the rings lambda is raised on, the coarser one the rest", "[adaptive][loop]") {

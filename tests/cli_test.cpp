@@ -1187,6 +1187,29 @@ TEST_CASE("a radius read from the mask (--radius auto) is reported with its esti
   CHECK(!fs::exists(folder / "bad.png"));
 }
 
+TEST_CASE("--min-size auto is the default: 1 px up to R = 8 px, R / 8 above; a number is kept at any radius",
+          "[cli][mesh]") {
+  Folder folder("min_size_auto");
+  cv::Mat mask(200, 200, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {100, 100}, 60, cv::Scalar(255), cv::FILLED);
+  cv::imwrite(folder / "in.png", mask);
+  int run = 0;
+  const auto finest_px = [&](const std::string& arguments) {
+    const std::string name = std::to_string(++run);
+    REQUIRE(folder.run("in.png -o " + name + ".png --stats " + name + ".json -q " + arguments).status == 0);
+    const nlohmann::json stats = nlohmann::json::parse(read_text(folder / (name + ".json")));
+    return stats["cycles"][0]["min_size"].get<double>() / stats["pixel_size"].get<double>();
+  };
+  // The cycle's min_size is the smallest mean edge at a vertex: within a factor sqrt 2 of the finest size.
+  CHECK(finest_px("--radius 16") > 1.5);
+  CHECK(finest_px("--radius 16 --min-size auto") > 1.5);
+  CHECK(finest_px("--radius 16 --min-size 1") < 1.5);
+  CHECK(finest_px("--radius 4") < 1.5);
+  const Run bad = folder.run("in.png -o bad.png --min-size big");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("--min-size big") != std::string::npos);
+}
+
 TEST_CASE("the tunable that asks for huge pages is added once, after the user's own", "[cli][memory]") {
   using curvesmooth::cli::tunables_with_huge_pages;
   const std::string madvise = "always [madvise] never";

@@ -69,9 +69,12 @@ struct Options {
   double band_factor = 2.0;      // c: halve the size of vertices with |phi| < c * h (allowed 2 to 4). 2 since issue
                                  // 15: 3 gave the same accuracy tables (96 cases, within 0.01 px) with 20 % more vertices
   double gradation = 1.5;        // largest size ratio allowed along an edge (H-correction)
-  double min_size_px = 1.0;      // adaptive mode: never refine below this size (pixels; at most half the radius
+  double min_size_px = 0.0;      // adaptive mode: never refine below this size (pixels; at most half the radius
                                  // under the polish, a quarter with thin parts, corners or Model::Paper, and a
-                                 // quarter of the shorter side). 1 px since issue 15: 0.5 was 1.8 to 4.0 times slower, as accurate
+                                 // quarter of the shorter side). 0 = automatic: 1 px, and under the polish R / 8
+                                 // where that is larger (R > 8 px: the smallest arcs, radius R / 2, within R / 256
+                                 // px of the mesh's chords). 1 px since issue 15: 0.5 was 1.8 to 4.0 times slower,
+                                 // as accurate; R / 8 from R = 8 px since session 31: at R 16 px 4 times faster
   double energy_rel_tol = 1e-4;  // adaptive mode: stop when |E_n - E_{n-1}| / E_{n-1} < tol
   int max_cycles = 10;           // adaptive mode: cycle cap
   long max_vertices = 0;         // adaptive mode: a refinement that would make more vertices is not done, and the

@@ -131,7 +131,7 @@ std::string smoothing_keywords_doc() {
          "    keep_thin=" + (d.keep_thin ? "True" : "False") + "  keep parts narrower than the radius that are at least 4 widths long\n"
          "    mesh='" + (d.mesh == MeshMode::Adaptive ? "adaptive" : "uniform") + "'  'adaptive' or 'uniform'\n"
          "    h=" + number(d.h) + ", h0=" + number(d.h0) + "  uniform mesh size (0 = one pixel); the adaptive loop's first size (normalized)\n"
-         "    min_size=" + number(d.min_size_px) + "  the adaptive mesh's smallest edge near the curve, pixels\n"
+         "    min_size=" + number(d.min_size_px) + "  the adaptive mesh's smallest edge near the curve, pixels (0 = automatic: 1 px, R / 8 above R = 8 px)\n"
          "    scheme='" + (d.scheme == Scheme::Fast ? "fast" : "paper") + "'  'fast' (primal-dual) or 'paper' (the paper's explicit scheme, slow)\n"
          "    eps, paper_dt, reinit_every, steady_window, steady_tol, gap_tol, max_steps, band_factor, gradation,\n"
          "    energy_rel_tol, max_cycles: the solver's and the adaptive loop's settings (include/curvesmooth/options.hpp)\n"

@@ -169,14 +169,20 @@ LevelSetSolution solve_adaptive(const SignedDistance& psi, double width, double 
   // 14) on the rings they belong to, which keep the quarter (docs/SPEC.md section 5, "The finest size"); though
   // never finer for it than a quarter pixel, nor coarser than a quarter of the shorter side (a band one pixel high
   // needs a mesh finer than a pixel).
+  // The size asked for is min_size_px, or by default 1 px and, under the polish, an eighth of R above R = 8 px: the
+  // minimizer's arcs (radius R / 2 and more) then lie within (R / 8)^2 / (4 R) = R / 256 px of their chords, the
+  // 1 / 16 px of a 1 px mesh at R = 4 px (docs/SPEC.md section 5, "Smallest size").
   const bool polished = options.model == Model::Polished && options.polish_px > 0.0;
   const double radius = 2.0 / lambda;
-  auto finest_bound = [&](double radius_share) {
-    return std::min({options.min_size_px * pixel, std::max(radius_share * radius, settings.min_size_pixel * pixel),
+  const bool automatic = options.min_size_px == 0.0;
+  const double asked = (automatic ? settings.automatic_min_size_px : options.min_size_px) * pixel;
+  const double asked_polished = automatic ? std::max(asked, settings.automatic_min_size_radius * radius) : asked;
+  auto finest_bound = [&](double asked_size, double radius_share) {
+    return std::min({asked_size, std::max(radius_share * radius, settings.min_size_pixel * pixel),
                      settings.min_size_side * std::min(width, height)});
   };
-  const double fine_bound = finest_bound(settings.raised_min_size_radius);
-  const double coarse_bound = finest_bound(settings.min_size_radius);
+  const double fine_bound = finest_bound(asked, settings.raised_min_size_radius);
+  const double coarse_bound = finest_bound(asked_polished, settings.min_size_radius);
   // The raised rings' region reaches as far as their minimizer's zero set may lie (R, SPEC.md section 3, "The box")
   // and the first mesh's finest band around it, with room for the grading to the coarser size.
   const double reach = radius + 2.0 * (options.band_factor + settings.grading_margin + 1.0) * coarse_bound;

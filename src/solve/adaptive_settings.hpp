@@ -6,6 +6,10 @@ namespace curvesmooth {
 
 /// Tuning of the adaptive loop (solve/solve_cycle.hpp, solve_adaptive), beyond the public Options.
 struct AdaptiveSettings {
+  double automatic_min_size_px = 1.0;       // Options::min_size_px = 0 (automatic): the finest size asked for, and
+                                            // under the polish at least ...
+  double automatic_min_size_radius = 0.125; // ... this many radii (R / 8 from R = 8 px: a quarter of the smallest
+                                            // arcs' radius, R / 2; docs/SPEC.md section 5, "Smallest size")
   double min_size_radius = 0.5;   // the finest mesh size is at most this many radii R = 2 / lambda when the polish
                                   // redraws the curve and lambda is raised nowhere (R / 2 against R / 4: the
                                   // default's accuracy tables the same within 0.01 px; BENCHMARKS.md, "Speed and

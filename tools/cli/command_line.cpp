@@ -133,9 +133,10 @@ CommandLine parse_command_line(int argc, char** argv) {
       ->check(CLI::IsMember({"adaptive", "uniform"}))
       ->capture_default_str();
   app.add_option("--h", h, "mesh size, normalized units: the uniform mesh's size, or the adaptive loop's first size");
-  double min_size = curvesmooth::Options{}.min_size_px;
-  app.add_option("--min-size", min_size,
-                 "adaptive mesh: smallest edge length near the curve, in pixels; vertices grow like 1/PX")
+  std::string min_size_text = "auto";
+  app.add_option("--min-size", min_size_text,
+                 "adaptive mesh: smallest edge length near the curve, in pixels (0.1 to 64); vertices grow like 1/PX; "
+                 "auto = 1 px, and R / 8 above a radius of 8 px")
       ->capture_default_str();
   std::string model = "polished";
   app.add_option("--model", model,
@@ -237,8 +238,17 @@ CommandLine parse_command_line(int argc, char** argv) {
     require(app.count("--h") == 0 || (std::isfinite(h) && h > 0.0 && h <= 1.0),
             "--h " + number(h) + ": must be a number in (0, 1] (normalized units)");
     // Below 0.1 px the mesh grows like 1/PX without changing the mask (1e-300 ran for 97 s, issue 18).
-    require(std::isfinite(min_size) && min_size >= 0.1 && min_size <= 64.0,
-            "--min-size " + number(min_size) + ": must be a number in [0.1, 64] (pixels)");
+    double min_size = 0.0;  // automatic
+    if (min_size_text != "auto") {
+      std::size_t used = 0;
+      try {
+        min_size = std::stod(min_size_text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      require(used == min_size_text.size() && std::isfinite(min_size) && min_size >= 0.1 && min_size <= 64.0,
+              "--min-size " + min_size_text + ": must be a number in [0.1, 64] (pixels) or auto");
+    }
     require(std::isfinite(polish) && polish >= 0.0 && polish <= 64.0,
             "--polish " + number(polish) + ": must be a number in [0, 64] (pixels)");
     require(model != "paper" || polish_option->count() == 0, "--polish needs --model polished");

@@ -254,6 +254,11 @@ int main(int argc, char** argv) {
     Options o = defaults;
     o.radius_px = radius;
     runs.push_back(run_ours(setting_text("ours, radius %g px", radius), setting_text("radius %g px", radius), o));
+    for (double px : min_sizes) {  // with --min-size too: each radius at each smallest mesh size
+      o.min_size_px = px;
+      const std::string setting = setting_text("radius %g px", radius) + setting_text(", min size %g px", px);
+      runs.push_back(run_ours("ours, " + setting, setting, o));
+    }
   }
   if (without_thin) {
     Options o = defaults;
