@@ -10,7 +10,7 @@ namespace curvesmooth {
 /// Why the adaptive loop stopped (none of these is an error).
 enum class StopReason {
   Converged,   // relative energy change between cycles below energy_rel_tol
-  MinSize,     // the next cycle would refine below min_size_px
+  MinSize,     // the next cycle would refine below the finest size (Options::min_size_px, or the automatic one)
   MaxCycles,   // cycle cap reached
   UniformMesh, // uniform mode: one solve, no loop
   Trivial,     // nothing to smooth (empty or full mask)
