@@ -1187,7 +1187,8 @@ TEST_CASE("a radius read from the mask (--radius auto) is reported with its esti
   CHECK(!fs::exists(folder / "bad.png"));
 }
 
-TEST_CASE("--min-size auto is the default: 1 px up to R = 8 px, R / 8 above; a number is kept at any radius",
+TEST_CASE("the finest mesh size is automatic by default (min-size auto): 1 px up to R = 8 px, R / 8 above, and a "
+          "number given is kept at any radius",
           "[cli][mesh]") {
   Folder folder("min_size_auto");
   cv::Mat mask(200, 200, CV_8UC1, cv::Scalar(0));

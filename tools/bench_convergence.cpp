@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   Options options;
   options.model = Model::Paper;
   options.gap_tol = tol;
+  options.min_size_px = 1.0;  // what the automatic size is for this model (Model::Paper): printed as a number
   std::printf("noisy circle, lambda %g, %d px, min size %g px, gap tol %g\n\n", lambda, size, options.min_size_px, tol);
   std::printf("| run | cycle | vertices | steps | gap | E (paper) | curve energy | seconds |\n|---|---|---|---|---|---|---|---|\n");
   const LevelSetSolution adaptive = solve_adaptive(psi, 1.0, 1.0, pixel, lambda, options);

@@ -231,7 +231,7 @@ NoiseScale estimate_noise_scale(const cv::Mat& binary, const NoiseScaleSettings&
   scale.boundary_px = fit > floor ? std::sqrt(fit * fit - floor * floor) : 0.0;
   // Components and holes alike (TV-L1 treats them alike), less the background that holds the objects.
   // The largest background region is what surrounds the objects, not a hole.
-  const cv::Mat outside = made_by_strips(inside.size(), CV_8UC1, [&](int y0, int y1, cv::Mat& strip) {
+  const cv::Mat outside = made_by_strips(inside.size(), CV_8UC1, [&](int y0, int y1, const cv::Mat& strip) {
     cv::bitwise_not(inside.rowRange(y0, y1), strip);
   });
   std::vector<Region> all = regions(inside, false, settings), holes = regions(outside, true, settings);

@@ -33,12 +33,13 @@ void for_row_strips(int rows, long cols, Pass&& pass) {
 }
 
 /// A new image of `size` and `type` whose rows [y0, y1) op(y0, y1, strip) writes into `strip` (those rows of it),
-/// by strips. An OpenCV function given the strip as its output writes into it (the right size and type).
+/// by strips. The strip is a const header: an OpenCV function given it as its output writes into it, and one that
+/// would make an output of another size or type throws instead of filling a buffer of its own.
 template <class Op>
 cv::Mat made_by_strips(cv::Size size, int type, Op&& op) {
   cv::Mat out(size, type);
   for_row_strips(size.height, size.width, [&](int y0, int y1) {
-    cv::Mat strip = out.rowRange(y0, y1);
+    const cv::Mat strip = out.rowRange(y0, y1);
     op(y0, y1, strip);
   });
   return out;
@@ -47,13 +48,13 @@ cv::Mat made_by_strips(cv::Size size, int type, Op&& op) {
 /// 255 where `image` (single-channel) is not 0, else 0: cv::compare(image, 0, out, cv::CMP_NE), by strips.
 inline cv::Mat non_zero_mask(const cv::Mat& image) {
   return made_by_strips(image.size(), CV_8UC1,
-                        [&](int y0, int y1, cv::Mat& strip) { cv::compare(image.rowRange(y0, y1), 0, strip, cv::CMP_NE); });
+                        [&](int y0, int y1, const cv::Mat& strip) { cv::compare(image.rowRange(y0, y1), 0, strip, cv::CMP_NE); });
 }
 
 /// A copy of `image`, by strips.
 inline cv::Mat copy_of(const cv::Mat& image) {
   return made_by_strips(image.size(), image.type(),
-                        [&](int y0, int y1, cv::Mat& strip) { image.rowRange(y0, y1).copyTo(strip); });
+                        [&](int y0, int y1, const cv::Mat& strip) { image.rowRange(y0, y1).copyTo(strip); });
 }
 
 }  // namespace curvesmooth

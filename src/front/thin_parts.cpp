@@ -196,7 +196,7 @@ cv::Mat body_of(const cv::Mat& opened, double body_area) { return components_at_
 
 // a - b, saturated at 0 (cv::subtract's), by strips.
 cv::Mat difference(const cv::Mat& a, const cv::Mat& b) {
-  return made_by_strips(a.size(), a.type(), [&](int y0, int y1, cv::Mat& strip) {
+  return made_by_strips(a.size(), a.type(), [&](int y0, int y1, const cv::Mat& strip) {
     cv::subtract(a.rowRange(y0, y1), b.rowRange(y0, y1), strip);
   });
 }
@@ -294,7 +294,7 @@ ThinParts find_thin_parts(const cv::Mat& binary, double radius_px, const ThinPar
   std::vector<PartFloor> floors;
   parts.foreground = find_parts(inside, radius_px, settings, floors, parts.joined);
   for_row_strips(inside.rows, inside.cols, [&](int y0, int y1) {  // the background's turn, in the same pixels
-    cv::Mat strip = inside.rowRange(y0, y1);
+    const cv::Mat strip = inside.rowRange(y0, y1);
     cv::bitwise_not(strip, strip);
   });
   parts.background = find_parts(inside, radius_px, settings, floors, parts.cut);

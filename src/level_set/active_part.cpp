@@ -54,8 +54,9 @@ void ActivePart::select(const FlatMesh& mesh, const std::vector<std::uint8_t>& t
   // arrays then always come from (another thread's arena would keep them from the rest of the solve when freed: the
   // tile's peak on two threads varied by 140 MB). The last part's marks go first.
   const int last_part = static_cast<int>(vertex_.size());
-#pragma omp single
+#pragma omp master
   member_triangles_.resize(team), member_offset_.assign(team + 1, 0);
+#pragma omp barrier
 #pragma omp for schedule(static)
   for (int k = 0; k < last_part; ++k) local_[vertex_[k]] = -1, vertex_in_[vertex_[k]] = 0;
   // The seeds: the hot vertices and the corners of the hot triangles.
